@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.22)
+project(cheetah_mmc VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(MMC_WITH_ALGLIB "Build the GPL ALGLIB reference QP adapter (tests and benchmarks only)" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Debian's mujocoConfig.cmake names include folders that its -dev package does not ship,
+# so locate the library directly
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+add_library(mmc_mujoco INTERFACE)
+target_include_directories(mmc_mujoco INTERFACE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(mmc_mujoco INTERFACE ${MUJOCO_LIBRARY})
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# the repository root, so that tools find models/ and experiments/ from any directory
+add_compile_definitions(MMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_subdirectory(src/common)
+add_subdirectory(src/model)
+add_subdirectory(src/control)
+add_subdirectory(src/sim)
+add_subdirectory(src/experiment)
+add_subdirectory(src/app)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,191 @@
+#include "common/config.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace mmc {
+
+std::string FormatRange(const Range& r) {
+  std::ostringstream s;
+  s << "[" << r.lo << ", " << r.hi << "]";
+  return s.str();
+}
+
+void CheckValue(const std::string& source, const std::string& field, double x, const Range& r) {
+  if (std::isnan(x) || x < r.lo || x > r.hi) {
+    std::ostringstream s;
+    s << source << ": field '" << field << "' is " << x << ", allowed range " << FormatRange(r);
+    throw ConfigError(s.str());
+  }
+}
+
+YamlReader::YamlReader(YAML::Node node, std::string source, std::string prefix)
+    : node_(std::move(node)), source_(std::move(source)), prefix_(std::move(prefix)) {
+  if (!node_.IsMap() && !node_.IsNull() && node_.IsDefined()) {
+    throw ConfigError(source_ + ": '" + (prefix_.empty() ? "<root>" : prefix_) +
+                      "' must be a map of fields");
+  }
+}
+
+bool YamlReader::Take(const char* key) {
+  taken_.insert(key);
+  return node_.IsMap() && node_[key].IsDefined();
+}
+
+double YamlReader::ReadNumber(const YAML::Node& n, const std::string& field) const {
+  if (!n.IsScalar()) throw ConfigError(source_ + ": field '" + field + "' must be a number");
+  try {
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(source_ + ": field '" + field + "' must be a number, got '" +
+                      n.Scalar() + "'");
+  }
+}
+
+void YamlReader::operator()(const char* key, double& x, Range r) {
+  if (!Take(key)) return;
+  const double v = ReadNumber(node_[key], Path(key));
+  CheckValue(source_, Path(key), v, r);
+  x = v;
+}
+
+void YamlReader::operator()(const char* key, int& x, Range r) {
+  if (!Take(key)) return;
+  const YAML::Node n = node_[key];
+  int v = 0;
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
+    v = n.as<int>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(source_ + ": field '" + Path(key) + "' must be an integer in " +
+                      FormatRange(r));
+  }
+  CheckValue(source_, Path(key), v, r);
+  x = v;
+}
+
+void YamlReader::operator()(const char* key, std::uint64_t& x) {
+  if (!Take(key)) return;
+  const YAML::Node n = node_[key];
+  try {
+    if (!n.IsScalar() || n.Scalar().starts_with("-")) throw YAML::Exception(YAML::Mark(), "");
+    x = n.as<std::uint64_t>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(source_ + ": field '" + Path(key) + "' must be a non-negative integer");
+  }
+}
+
+void YamlReader::operator()(const char* key, bool& x) {
+  if (!Take(key)) return;
+  const YAML::Node n = node_[key];
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
+    x = n.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(source_ + ": field '" + Path(key) + "' must be true or false");
+  }
+}
+
+void YamlReader::operator()(const char* key, std::string& x, const Choices& choices) {
+  if (!Take(key)) return;
+  const YAML::Node n = node_[key];
+  if (!n.IsScalar()) throw ConfigError(source_ + ": field '" + Path(key) + "' must be a string");
+  ParamChecker(source_, prefix_)(key, n.Scalar(), choices);
+  x = n.Scalar();
+}
+
+void YamlReader::operator()(const char* key, std::vector<double>& x, Range r) {
+  if (!Take(key)) return;
+  ReadVector(key, x, r, 0);
+}
+
+void YamlReader::ReadVector(const char* key, std::vector<double>& x, Range r, std::size_t size) {
+  const YAML::Node n = node_[key];
+  const std::string field = Path(key);
+  if (!n.IsSequence() || (size > 0 && n.size() != size)) {
+    throw ConfigError(source_ + ": field '" + field + "' must be a list of " +
+                      (size > 0 ? std::to_string(size) + " " : "") + "numbers in " +
+                      FormatRange(r));
+  }
+  std::vector<double> v;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string fi = field + "[" + std::to_string(i) + "]";
+    v.push_back(ReadNumber(n[i], fi));
+    CheckValue(source_, fi, v.back(), r);
+  }
+  x = std::move(v);
+}
+
+void YamlReader::Finish() const {
+  if (!node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.as<std::string>();
+    if (!taken_.count(k)) {
+      std::string known;
+      for (const auto& t : taken_) known += (known.empty() ? "" : ", ") + t;
+      throw ConfigError(source_ + ": unknown key '" + prefix_ + k + "' (known keys here: " +
+                        known + ")");
+    }
+  }
+}
+
+void ParamChecker::operator()(const char* key, const std::string& x, const Choices& choices) {
+  if (choices.empty()) return;
+  for (const auto& c : choices) {
+    if (c == x) return;
+  }
+  std::string allowed;
+  for (const auto& c : choices) allowed += (allowed.empty() ? "" : ", ") + c;
+  throw ConfigError(source_ + ": field '" + prefix_ + key + "' is '" + x +
+                    "', allowed values: " + allowed);
+}
+
+void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& overrides) {
+  for (const std::string& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw ConfigError("--set '" + o + "': expected key.path=value");
+    }
+    const std::string path = o.substr(0, eq);
+    YAML::Node value;
+    try {
+      value = YAML::Load(o.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      throw ConfigError("--set '" + o + "': malformed value: " + e.what());
+    }
+    std::vector<std::string> keys;
+    std::stringstream ss(path);
+    for (std::string k; std::getline(ss, k, '.');) {
+      if (k.empty()) throw ConfigError("--set '" + o + "': empty key in '" + path + "'");
+      keys.push_back(k);
+    }
+    // yaml-cpp nodes are handles: walk with reset() so that assignment never writes
+    // through to the parent's value.
+    YAML::Node node;
+    node.reset(root);
+    for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+      if (node[keys[i]].IsDefined() && !node[keys[i]].IsMap()) {
+        throw ConfigError("--set '" + o + "': '" + keys[i] + "' is not a section");
+      }
+      YAML::Node child = node[keys[i]];
+      node.reset(child);
+    }
+    node[keys.back()] = value;
+  }
+}
+
+YAML::Node LoadYamlFile(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw ConfigError(path + ": no such file");
+  }
+  try {
+    YAML::Node n = YAML::LoadFile(path);
+    if (n.IsNull()) return YAML::Node(YAML::NodeType::Map);
+    return n;
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ": malformed YAML: " + e.what());
+  }
+}
+
+}  // namespace mmc

@@ -1,0 +1,193 @@
+// Strict parameter loading.
+//
+// Every parameter struct lists its fields once, in a member template
+//
+//   template <class V> void Visit(V& v) {
+//     v("kp", kp, {0.0, 1e4});           // a number with its allowed closed range
+//     v("gait", gait, {"stand", "trot"}); // a string with its allowed values
+//     v.Section("swing", swing);         // a nested struct
+//   }
+//
+// and three visitors walk that list: YamlReader loads it strictly (an unknown key, a
+// wrong type, NaN or a value out of range is a ConfigError naming the file, the full
+// key path and the allowed range), YamlWriter saves it (the resolved scenario), and
+// CheckParams validates a struct built in code.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mmc {
+
+// A bad configuration: the message names the source, the field and the allowed range.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A closed range [lo, hi] for a number.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+};
+
+// Allowed values of a string field.
+using Choices = std::vector<std::string>;
+
+std::string FormatRange(const Range& r);
+
+// Throws ConfigError unless x is finite and in r.
+void CheckValue(const std::string& source, const std::string& field, double x, const Range& r);
+
+// Loads a struct from a YAML map, rejecting unknown keys. Missing keys keep the
+// struct's in-class defaults, which the resolved scenario then records.
+class YamlReader {
+ public:
+  YamlReader(YAML::Node node, std::string source, std::string prefix = "");
+
+  void operator()(const char* key, double& x, Range r);
+  void operator()(const char* key, int& x, Range r);
+  void operator()(const char* key, std::uint64_t& x);
+  void operator()(const char* key, bool& x);
+  void operator()(const char* key, std::string& x, const Choices& choices = {});
+  void operator()(const char* key, std::vector<double>& x, Range r);
+  template <std::size_t N>
+  void operator()(const char* key, std::array<double, N>& x, Range r) {
+    std::vector<double> v(x.begin(), x.end());
+    if (!Take(key)) return;
+    ReadVector(key, v, r, N);
+    std::copy(v.begin(), v.end(), x.begin());
+  }
+
+  template <class S>
+  void Section(const char* key, S& s) {
+    if (!Take(key)) return;
+    YAML::Node child = node_[key];
+    if (!child.IsMap() && !child.IsNull()) {
+      throw ConfigError(source_ + ": field '" + Path(key) + "' must be a map");
+    }
+    YamlReader sub(child, source_, Path(key) + ".");
+    s.Visit(sub);
+    sub.Finish();
+  }
+
+  // Throws on any key of the map that no field took.
+  void Finish() const;
+
+ private:
+  bool Take(const char* key);
+  std::string Path(const char* key) const { return prefix_ + key; }
+  void ReadVector(const char* key, std::vector<double>& x, Range r, std::size_t size);
+  double ReadNumber(const YAML::Node& n, const std::string& field) const;
+
+  YAML::Node node_;
+  std::string source_;
+  std::string prefix_;
+  std::set<std::string> taken_;
+};
+
+// Writes every field of a struct into a YAML map.
+class YamlWriter {
+ public:
+  explicit YamlWriter(YAML::Node node) : node_(std::move(node)) {}
+
+  template <class T, class... Rest>
+  void operator()(const char* key, const T& x, Rest&&...) {
+    node_[key] = x;
+  }
+  template <std::size_t N, class... Rest>
+  void operator()(const char* key, const std::array<double, N>& x, Rest&&...) {
+    node_[key] = std::vector<double>(x.begin(), x.end());
+    node_[key].SetStyle(YAML::EmitterStyle::Flow);
+  }
+  template <class... Rest>
+  void operator()(const char* key, const std::vector<double>& x, Rest&&...) {
+    node_[key] = x;
+    node_[key].SetStyle(YAML::EmitterStyle::Flow);
+  }
+  template <class S>
+  void Section(const char* key, S& s) {
+    YAML::Node child(YAML::NodeType::Map);
+    YamlWriter sub(child);
+    s.Visit(sub);
+    node_[key] = child;
+  }
+
+ private:
+  YAML::Node node_;
+};
+
+// Range-checks a struct built in code, for components to validate their Params.
+class ParamChecker {
+ public:
+  explicit ParamChecker(std::string source, std::string prefix = "")
+      : source_(std::move(source)), prefix_(std::move(prefix)) {}
+
+  void operator()(const char* key, const double& x, Range r) {
+    CheckValue(source_, prefix_ + key, x, r);
+  }
+  void operator()(const char* key, const int& x, Range r) {
+    CheckValue(source_, prefix_ + key, x, r);
+  }
+  void operator()(const char*, const std::uint64_t&) {}
+  void operator()(const char*, const bool&) {}
+  void operator()(const char* key, const std::string& x, const Choices& choices = {});
+  void operator()(const char* key, const std::vector<double>& x, Range r) {
+    for (double e : x) CheckValue(source_, prefix_ + key, e, r);
+  }
+  template <std::size_t N>
+  void operator()(const char* key, const std::array<double, N>& x, Range r) {
+    for (double e : x) CheckValue(source_, prefix_ + key, e, r);
+  }
+  template <class S>
+  void Section(const char* key, S& s) {
+    ParamChecker sub(source_, prefix_ + key + ".");
+    s.Visit(sub);
+  }
+
+ private:
+  std::string source_;
+  std::string prefix_;
+};
+
+// Validates a Params struct; `source` names the component in the error.
+template <class P>
+void CheckParams(const P& p, const std::string& source) {
+  ParamChecker checker(source);
+  const_cast<P&>(p).Visit(checker);
+}
+
+template <class P>
+P LoadParams(const YAML::Node& node, const std::string& source) {
+  P p;
+  YamlReader reader(node, source);
+  p.Visit(reader);
+  reader.Finish();
+  return p;
+}
+
+template <class P>
+YAML::Node SaveParams(const P& p) {
+  YAML::Node node(YAML::NodeType::Map);
+  YamlWriter writer(node);
+  const_cast<P&>(p).Visit(writer);
+  return node;
+}
+
+// Applies "a.b.c=value" overrides to a YAML tree; the value is parsed as YAML.
+// Throws ConfigError on a malformed override. Unknown keys are caught later by the
+// strict reader, which names them.
+void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& overrides);
+
+// Reads a YAML file; a missing or malformed file is a ConfigError naming it.
+YAML::Node LoadYamlFile(const std::string& path);
+
+}  // namespace mmc

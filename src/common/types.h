@@ -1,0 +1,34 @@
+// Small fixed-size types shared by every layer.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+
+namespace mmc {
+
+using Vec3 = Eigen::Vector3d;
+using Vec4 = Eigen::Vector4d;
+using Vec12 = Eigen::Matrix<double, 12, 1>;
+using Mat3 = Eigen::Matrix3d;
+using Quat = Eigen::Quaterniond;
+
+inline constexpr int kNumLegs = 4;
+inline constexpr int kJointsPerLeg = 3;
+inline constexpr int kNumJoints = kNumLegs * kJointsPerLeg;
+
+// Leg order, as in the MIT controller.
+enum Leg : int { kFR = 0, kFL = 1, kHR = 2, kHL = 3 };
+inline constexpr std::array<const char*, kNumLegs> kLegNames = {"FR", "FL", "HR", "HL"};
+inline constexpr std::array<const char*, kJointsPerLeg> kJointNames = {"abad", "hip", "knee"};
+
+// -1 for right legs, +1 for left legs (body y is to the left).
+inline constexpr double LegSide(int leg) { return (leg == kFR || leg == kHR) ? -1.0 : 1.0; }
+// +1 for front legs, -1 for hind legs.
+inline constexpr double LegFront(int leg) { return leg <= kFL ? 1.0 : -1.0; }
+
+inline constexpr double kDegPerRad = 57.29577951308232;
+inline constexpr double kGravity = 9.81;  // m/s^2, the controller's belief
+
+}  // namespace mmc

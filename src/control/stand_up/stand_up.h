@@ -1,0 +1,48 @@
+// Stand-up: joint PD from the starting pose to the stand posture, then hold.
+//   q_des(t) = q0 + b(t / T) (q_stand - q0),  b(s) = 3 s^2 - 2 s^3 clamped to [0, 1]
+//   tau      = kp (q_des - q) - kd qd                       (per joint, N m)
+#pragma once
+
+#include <array>
+
+#include "common/config.h"
+#include "common/robot_state.h"
+
+namespace mmc::control {
+
+struct StandUpParams {
+  double period_s = 0.002;        // 500 Hz
+  double kp = 80.0;               // N m / rad
+  double kd = 1.0;                // N m s / rad
+  double rise_time_s = 1.0;       // T: time to reach the stand posture
+  std::array<double, 3> q_stand_rad = {0.0, -0.8, 1.6};  // ab/ad, hip, knee of every leg
+
+  template <class V>
+  void Visit(V& v) {
+    v("period_s", period_s, Range{1e-4, 0.1});
+    v("kp", kp, Range{0.0, 1000.0});
+    v("kd", kd, Range{0.0, 100.0});
+    v("rise_time_s", rise_time_s, Range{0.01, 60.0});
+    v("q_stand_rad", q_stand_rad, Range{-3.0, 3.0});
+  }
+};
+
+class StandUp {
+ public:
+  explicit StandUp(const StandUpParams& params);
+
+  // Latches the starting joint angles; the ramp starts at state.time_s.
+  void Reset(const RobotState& state);
+
+  // The joint torque command for this tick.
+  Vec12 Update(const RobotState& state);
+
+  double period_s() const { return params_.period_s; }
+
+ private:
+  StandUpParams params_;
+  Vec12 q_start_ = Vec12::Zero();
+  double t_start_s_ = 0.0;
+};
+
+}  // namespace mmc::control

@@ -1,0 +1,145 @@
+#include "experiment/runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "control/stand_up/stand_up.h"
+#include "sim/csv_log.h"
+#include "sim/plant.h"
+#include "sim/scheduler.h"
+
+namespace mmc::experiment {
+namespace {
+
+std::vector<std::string> LogColumns() {
+  std::vector<std::string> c = {"t", "roll", "pitch", "yaw", "x", "y", "z", "vx", "vy", "vz"};
+  for (const char* kind : {"q", "qd", "tau"}) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      for (int j = 0; j < kJointsPerLeg; ++j) {
+        c.push_back(std::string(kind) + "_" + kLegNames[leg] + "_" + kJointNames[j]);
+      }
+    }
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) c.push_back(std::string("contact_") + kLegNames[leg]);
+  return c;
+}
+
+void LogRow(const RobotState& s, std::vector<double>* row) {
+  row->clear();
+  row->push_back(s.time_s);
+  for (int k = 0; k < 3; ++k) row->push_back(s.rpy[k]);
+  for (int k = 0; k < 3; ++k) row->push_back(s.p_WB[k]);
+  for (int k = 0; k < 3; ++k) row->push_back(s.v_WB[k]);
+  for (const Vec12* v : {&s.q, &s.qd, &s.tau}) {
+    for (int k = 0; k < kNumJoints; ++k) row->push_back((*v)[k]);
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) row->push_back(s.contact[leg] ? 1.0 : 0.0);
+}
+
+// Empty when the state is safe, otherwise the reason.
+std::string FallReason(const SafetyParams& p, const RobotState& s, double height_m) {
+  std::ostringstream r;
+  const double roll = std::abs(s.rpy.x()) * kDegPerRad;
+  const double pitch = std::abs(s.rpy.y()) * kDegPerRad;
+  if (roll > p.max_tilt_deg) r << "|roll| " << roll << " deg > " << p.max_tilt_deg;
+  else if (pitch > p.max_tilt_deg) r << "|pitch| " << pitch << " deg > " << p.max_tilt_deg;
+  else if (height_m < p.min_height_m) r << "height " << height_m << " m < " << p.min_height_m;
+  return r.str();
+}
+
+}  // namespace
+
+RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  CheckParams(s, "scenario '" + s.name + "'");
+  // the controller's belief: the model as written, never loaded
+  const model::ModelPtr nominal = model::LoadScene(s.model, s.terrain);
+  sim::Plant plant(nominal.get(), s.load, s.actuator, s.plant);
+  plant.Reset(s.initial);
+
+  std::unique_ptr<sim::CsvLog> log;
+  if (!out_dir.empty()) {
+    std::filesystem::create_directories(out_dir);
+    SaveScenario(s, out_dir + "/scenario.resolved.yaml");
+    log = std::make_unique<sim::CsvLog>(out_dir + "/log.csv", LogColumns());
+  }
+
+  RobotState state;
+  plant.ReadState(&state);
+  sim::MultiRateLoop loop(s.plant.physics_dt_s);
+
+  control::StandUp stand_up(s.stand_up);
+  if (s.controller == "stand_up") {
+    stand_up.Reset(state);
+    loop.AddTask("stand_up", stand_up.period_s(),
+                 [&](double) { plant.SetTorqueCommand(stand_up.Update(state)); });
+  }
+  std::vector<double> row;
+  if (log) {
+    loop.AddTask("log", s.log.period_s, [&](double) {
+      LogRow(state, &row);
+      log->Write(row);
+    });
+  }
+
+  RunResult result;
+  const auto steps = static_cast<std::int64_t>(std::llround(s.duration_s / s.plant.physics_dt_s));
+  for (std::int64_t i = 0; i < steps; ++i) {
+    loop.RunDue();
+    plant.Step();
+    plant.ReadState(&state);
+    ++result.physics_steps;
+    const double height = state.p_WB.z() - model::TerrainHeight(s.terrain, state.p_WB.x());
+    if (state.time_s >= s.log.metrics_start_s) result.steady.Add(state, height);
+    if (state.time_s >= s.safety.arm_after_s) {
+      result.fall_reason = FallReason(s.safety, state, height);
+      if (!result.fall_reason.empty()) {
+        result.status = "fell";
+        break;
+      }
+    }
+  }
+  result.end_time_s = state.time_s;
+  result.final_state = state;
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  if (!out_dir.empty()) {
+    std::ofstream f(out_dir + "/summary.json");
+    f << SummaryJson(s, result).dump(2) << "\n";
+  }
+  return result;
+}
+
+nlohmann::json SummaryJson(const Scenario& s, const RunResult& r) {
+  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
+  const Metrics& m = r.steady;
+  nlohmann::json j;
+  j["scenario"] = s.name;
+  j["seed"] = s.seed;
+  j["status"] = r.status;
+  if (!r.fall_reason.empty()) j["fall_reason"] = r.fall_reason;
+  j["end_time_s"] = r.end_time_s;
+  j["physics_steps"] = r.physics_steps;
+  j["wall_time_s"] = r.wall_time_s;
+  j["real_time_factor"] = r.end_time_s / std::max(r.wall_time_s, 1e-9);
+  j["steady"] = {
+      {"from_s", s.log.metrics_start_s},
+      {"samples", m.pitch_deg.count()},
+      {"mean_pitch_deg", num(m.pitch_deg.mean())},
+      {"std_pitch_deg", num(m.pitch_deg.stddev())},
+      {"rms_pitch_deg", num(m.pitch_deg.rms())},
+      {"mean_roll_deg", num(m.roll_deg.mean())},
+      {"mean_height_m", num(m.height_m.mean())},
+      {"mean_vx_mps", num(m.vx_mps.mean())},
+      {"mean_vy_mps", num(m.vy_mps.mean())},
+      {"drift_xy_m", num((m.p_end - m.p_start).head<2>().norm())},
+  };
+  return j;
+}
+
+}  // namespace mmc::experiment

@@ -1,0 +1,29 @@
+// Runs one scenario: builds the nominal model and the loaded plant, wires the
+// components into the multi-rate loop, checks safety every physics step, and writes
+// scenario.resolved.yaml, log.csv and summary.json.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "experiment/metrics.h"
+#include "experiment/scenario.h"
+
+namespace mmc::experiment {
+
+struct RunResult {
+  std::string status = "completed";  // completed | fell
+  std::string fall_reason;
+  double end_time_s = 0.0;
+  double wall_time_s = 0.0;
+  std::int64_t physics_steps = 0;
+  Metrics steady;                    // over [log.metrics_start_s, end]
+  RobotState final_state;
+};
+
+// Runs `s`; with a non-empty out_dir, creates it and writes the run's files there.
+RunResult RunScenario(const Scenario& s, const std::string& out_dir);
+
+nlohmann::json SummaryJson(const Scenario& s, const RunResult& r);
+
+}  // namespace mmc::experiment

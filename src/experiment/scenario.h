@@ -1,0 +1,86 @@
+// A scenario: everything one run needs, loaded strictly from YAML with --set overrides,
+// and saved back fully resolved next to the results.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/config.h"
+#include "control/stand_up/stand_up.h"
+#include "model/load.h"
+#include "model/scene.h"
+#include "sim/actuator.h"
+#include "sim/plant.h"
+
+namespace mmc::experiment {
+
+// Ends a run when the robot has fallen. Checked every physics step once armed.
+struct SafetyParams {
+  double max_tilt_deg = 40.0;     // |roll| or |pitch| above this is a fall
+  double min_height_m = 0.12;     // torso height above the ground below this is a fall
+  double arm_after_s = 0.0;       // checks start here (a stand-up starts lying down)
+
+  template <class V>
+  void Visit(V& v) {
+    v("max_tilt_deg", max_tilt_deg, Range{1.0, 180.0});
+    v("min_height_m", min_height_m, Range{0.0, 1.0});
+    v("arm_after_s", arm_after_s, Range{0.0, 1e4});
+  }
+};
+
+struct LogParams {
+  double period_s = 0.002;        // log.csv row period
+  double metrics_start_s = 0.0;   // steady-state metrics average over [this, end]
+
+  template <class V>
+  void Visit(V& v) {
+    v("period_s", period_s, Range{1e-5, 10.0});
+    v("metrics_start_s", metrics_start_s, Range{0.0, 1e5});
+  }
+};
+
+struct Scenario {
+  std::string name = "unnamed";
+  std::uint64_t seed = 1;
+  double duration_s = 5.0;
+  std::string model;               // robot MJCF; relative to the scenario file; empty: shipped
+  std::string controller = "stand_up";
+  sim::PlantParams plant;
+  sim::ActuatorParams actuator;
+  model::TerrainParams terrain;
+  model::LoadParams load;
+  sim::InitialPose initial;
+  control::StandUpParams stand_up;
+  SafetyParams safety;
+  LogParams log;
+
+  template <class V>
+  void Visit(V& v) {
+    v("name", name);
+    v("seed", seed);
+    v("duration_s", duration_s, Range{0.0, 1e5});
+    v("model", model);
+    v("controller", controller, Choices{"stand_up", "passive"});
+    v.Section("plant", plant);
+    v.Section("actuator", actuator);
+    v.Section("terrain", terrain);
+    v.Section("load", load);
+    v.Section("initial", initial);
+    v.Section("stand_up", stand_up);
+    v.Section("safety", safety);
+    v.Section("log", log);
+  }
+};
+
+// Loads `path` strictly, after applying the overrides; resolves `model` to an absolute
+// path. Throws ConfigError naming the file and field on any problem.
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides);
+
+// The defaults with overrides only (for commands that need no scenario file).
+Scenario DefaultScenario(const std::vector<std::string>& overrides);
+
+// Writes the fully resolved scenario.
+void SaveScenario(const Scenario& s, const std::string& path);
+
+}  // namespace mmc::experiment

@@ -1,0 +1,77 @@
+#include "model/load.h"
+
+#include <Eigen/Eigenvalues>
+
+#include "common/types.h"
+
+namespace mmc::model {
+namespace {
+
+void ScaleBody(mjModel* m, int body, double scale) {
+  m->body_mass[body] *= scale;
+  for (int k = 0; k < 3; ++k) m->body_inertia[3 * body + k] *= scale;
+}
+
+// Adds a point mass at p_B (in the body frame) to `body`.
+void AddPointMass(mjModel* m, int body, double mass, const Vec3& p_B) {
+  const double m0 = m->body_mass[body];
+  const Vec3 c0(m->body_ipos + 3 * body);
+  const Quat q0(m->body_iquat[4 * body], m->body_iquat[4 * body + 1],
+                m->body_iquat[4 * body + 2], m->body_iquat[4 * body + 3]);
+  const Mat3 R0 = q0.toRotationMatrix();
+  const Mat3 I0 = R0 * Vec3(m->body_inertia + 3 * body).asDiagonal() * R0.transpose();
+
+  // combined COM, and each part's inertia moved there (parallel axis)
+  const double m1 = m0 + mass;
+  const Vec3 c1 = (m0 * c0 + mass * p_B) / m1;
+  auto shift = [](double mi, const Vec3& d) {
+    return Mat3(mi * (d.squaredNorm() * Mat3::Identity() - d * d.transpose()));
+  };
+  const Mat3 I1 = I0 + shift(m0, c0 - c1) + shift(mass, p_B - c1);
+
+  // MuJoCo stores a diagonal inertia in the frame body_iquat
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(I1);
+  Mat3 axes = eig.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) *= -1.0;
+  const Quat q1(axes);
+  m->body_mass[body] = m1;
+  for (int k = 0; k < 3; ++k) {
+    m->body_ipos[3 * body + k] = c1[k];
+    m->body_inertia[3 * body + k] = eig.eigenvalues()[k];
+  }
+  m->body_iquat[4 * body] = q1.w();
+  m->body_iquat[4 * body + 1] = q1.x();
+  m->body_iquat[4 * body + 2] = q1.y();
+  m->body_iquat[4 * body + 3] = q1.z();
+}
+
+}  // namespace
+
+void ApplyLoad(const LoadParams& load, const RobotIndex& index, mjModel* plant) {
+  CheckParams(load, "load");
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double scale = LegFront(leg) > 0 ? load.front_leg_mass_scale : load.rear_leg_mass_scale;
+    for (int body : index.link_body[leg]) ScaleBody(plant, body, scale);
+  }
+  if (load.payload_kg > 0) {
+    AddPointMass(plant, index.body_id, load.payload_kg,
+                 Vec3(load.payload_pos_m[0], load.payload_pos_m[1], load.payload_pos_m[2]));
+  }
+  // derived constants (subtree masses, dof_M0, ...) follow the edited masses
+  DataPtr d = MakeData(plant);
+  mj_setConst(plant, d.get());
+}
+
+double LegLinkMass(const mjModel* m, const RobotIndex& index, int leg) {
+  double sum = 0;
+  for (int body : index.link_body[leg]) sum += m->body_mass[body];
+  return sum;
+}
+
+double TotalMass(const mjModel* m) {
+  double sum = 0;
+  for (int b = 0; b < m->nbody; ++b) sum += m->body_mass[b];
+  return sum;
+}
+
+}  // namespace mmc::model

@@ -1,0 +1,41 @@
+// Unmodelled loads, applied to the PLANT's model only. The controller keeps the
+// nominal model it was built with and never sees these changes.
+#pragma once
+
+#include <array>
+
+#include "common/config.h"
+#include "model/mujoco_ptr.h"
+#include "model/robot_index.h"
+
+namespace mmc::model {
+
+struct LoadParams {
+  // mass and inertia scale of the ab/ad, hip and knee links of FR and FL (rotors are
+  // not scaled). The paper's case is 2: 1.238 -> 2.476 kg a leg.
+  double front_leg_mass_scale = 1.0;
+  double rear_leg_mass_scale = 1.0;   // the same for HR and HL
+  double payload_kg = 0.0;            // a point mass rigidly fixed to the torso
+  std::array<double, 3> payload_pos_m = {0.0, 0.0, 0.0};  // its position in B, m
+
+  template <class V>
+  void Visit(V& v) {
+    v("front_leg_mass_scale", front_leg_mass_scale, Range{0.1, 10.0});
+    v("rear_leg_mass_scale", rear_leg_mass_scale, Range{0.1, 10.0});
+    v("payload_kg", payload_kg, Range{0.0, 20.0});
+    v("payload_pos_m", payload_pos_m, Range{-0.5, 0.5});
+  }
+};
+
+// Scales leg links and merges the payload into the torso's mass, COM and inertia
+// (parallel-axis theorem, re-diagonalised into body_iquat), then recomputes MuJoCo's
+// derived constants. Validates `load` first.
+void ApplyLoad(const LoadParams& load, const RobotIndex& index, mjModel* plant);
+
+// Mass in kg of one leg's three links (ab/ad, hip, knee), rotors excluded.
+double LegLinkMass(const mjModel* m, const RobotIndex& index, int leg);
+
+// Total mass in kg of every body of the model.
+double TotalMass(const mjModel* m);
+
+}  // namespace mmc::model

@@ -1,0 +1,111 @@
+#include "model/scene.h"
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace mmc::model {
+namespace {
+
+constexpr double kSlopeThickness = 0.2;  // m, thickness of each slope box
+
+struct Segment {
+  double x0, z0, x1, z1;
+};
+
+std::vector<Segment> SlopeSegments(const TerrainParams& t) {
+  std::vector<Segment> s;
+  const double rise = t.slope_length_m * std::tan(t.slope_deg / 180.0 * M_PI);
+  double x = t.run_in_m;
+  for (int i = 0; i < t.slope_count; ++i) {
+    const double z0 = (i % 2 == 0) ? 0.0 : rise;
+    const double z1 = (i % 2 == 0) ? rise : 0.0;
+    s.push_back({x, z0, x + t.slope_length_m, z1});
+    x += t.slope_length_m;
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string DefaultRobotPath() { return std::string(MMC_SOURCE_DIR) + "/models/mini_cheetah/mini_cheetah.xml"; }
+
+std::string BuildSceneXml(const TerrainParams& t, const std::string& robot_file) {
+  std::ostringstream x;
+  x.precision(10);
+  x << "<mujoco model=\"mini_cheetah_" << t.type << "\">\n"
+    << "  <include file=\"" << robot_file << "\"/>\n"
+    << "  <visual><headlight ambient=\"0.4 0.4 0.4\" diffuse=\"0.6 0.6 0.6\"/>"
+    << "<global offwidth=\"1280\" offheight=\"720\"/></visual>\n"
+    << "  <asset>\n"
+    << "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.3 0.35 0.4\" "
+       "rgb2=\"0.2 0.25 0.3\" width=\"512\" height=\"512\"/>\n"
+    << "    <material name=\"grid\" texture=\"grid\" texrepeat=\"8 8\" reflectance=\"0.1\"/>\n"
+    << "    <material name=\"slope\" rgba=\"0.45 0.5 0.4 1\"/>\n"
+    << "  </asset>\n"
+    << "  <default><default class=\"ground\"><geom contype=\"1\" conaffinity=\"1\" "
+       "priority=\"1\" condim=\"3\" friction=\""
+    << t.friction << " 0.02 0.01\"/></default></default>\n"
+    << "  <worldbody>\n"
+    << "    <light pos=\"0 0 3\" dir=\"0 0 -1\" directional=\"true\"/>\n"
+    << "    <geom name=\"floor\" class=\"ground\" type=\"plane\" size=\"0 0 0.05\" "
+       "material=\"grid\"/>\n";
+  if (t.type == "slopes") {
+    int i = 0;
+    for (const Segment& s : SlopeSegments(t)) {
+      // a box whose top face is the segment: rotate about y, then sink it by half its
+      // thickness along the face normal
+      const double dx = s.x1 - s.x0, dz = s.z1 - s.z0;
+      const double len = std::hypot(dx, dz);
+      // a positive rotation about +y tips +x down, so the uphill angle enters negated
+      const double angle = std::atan2(dz, dx);
+      const double nx = -std::sin(angle), nz = std::cos(angle);
+      const double cx = 0.5 * (s.x0 + s.x1) - nx * 0.5 * kSlopeThickness;
+      const double cz = 0.5 * (s.z0 + s.z1) - nz * 0.5 * kSlopeThickness;
+      x << "    <geom name=\"slope" << i++ << "\" class=\"ground\" type=\"box\" material=\"slope\" "
+        << "size=\"" << 0.5 * len << " 2 " << 0.5 * kSlopeThickness << "\" pos=\"" << cx
+        << " 0 " << cz << "\" axisangle=\"0 1 0 " << -angle << "\"/>\n";
+    }
+  }
+  x << "  </worldbody>\n</mujoco>\n";
+  return x.str();
+}
+
+double TerrainHeight(const TerrainParams& t, double x) {
+  if (t.type != "slopes") return 0.0;
+  for (const Segment& s : SlopeSegments(t)) {
+    if (x >= s.x0 && x <= s.x1) return s.z0 + (x - s.x0) / (s.x1 - s.x0) * (s.z1 - s.z0);
+  }
+  return 0.0;
+}
+
+ModelPtr LoadScene(const std::string& robot_xml_path, const TerrainParams& terrain) {
+  CheckParams(terrain, "terrain");
+  std::ifstream f(robot_xml_path);
+  if (!f) throw ConfigError(robot_xml_path + ": model file not found or unreadable");
+  std::stringstream robot;
+  robot << f.rdbuf();
+  const std::string robot_name = std::filesystem::path(robot_xml_path).filename().string();
+  const std::string scene = BuildSceneXml(terrain, robot_name);
+
+  // the VFS is large (it holds fixed arrays): keep it off the stack
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  auto add = [&](const std::string& name, const std::string& text) {
+    if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(text.size())) != 0) {
+      throw ConfigError(robot_xml_path + ": cannot stage '" + name + "' for MuJoCo");
+    }
+    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name.c_str())], text.data(), text.size());
+  };
+  add(robot_name, robot.str());
+  add("scene.xml", scene);
+  char error[1024] = "";
+  ModelPtr m(mj_loadXML("scene.xml", vfs.get(), error, sizeof(error)));
+  mj_deleteVFS(vfs.get());
+  if (!m) throw ConfigError(robot_xml_path + ": MuJoCo could not compile the model: " + error);
+  return m;
+}
+
+}  // namespace mmc::model

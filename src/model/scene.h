@@ -1,0 +1,48 @@
+// Scenes: the robot MJCF plus ground and terrain, built as MJCF text and compiled by
+// MuJoCo through a virtual file system, so no file is written.
+#pragma once
+
+#include <string>
+
+#include "common/config.h"
+#include "model/mujoco_ptr.h"
+
+namespace mmc::model {
+
+// The terrain under the robot. x is the walking direction.
+struct TerrainParams {
+  std::string type = "flat";    // flat | slopes
+  double friction = 0.8;        // ground friction coefficient; it governs every contact
+  // slopes: after a flat run-in, `slope_count` planar segments alternate between
+  // +slope_deg (uphill) and -slope_deg, each `slope_length_m` long in x, forming ridges.
+  double slope_deg = 14.0;
+  double slope_length_m = 2.0;
+  int slope_count = 6;
+  double run_in_m = 1.5;        // flat ground before the first slope, from x = 0
+
+  template <class V>
+  void Visit(V& v) {
+    v("type", type, Choices{"flat", "slopes"});
+    v("friction", friction, Range{0.05, 2.0});
+    v("slope_deg", slope_deg, Range{0.0, 30.0});
+    v("slope_length_m", slope_length_m, Range{0.3, 20.0});
+    v("slope_count", slope_count, Range{1, 100});
+    v("run_in_m", run_in_m, Range{0.0, 50.0});
+  }
+};
+
+// The MJCF text of a scene that includes `robot_file` (a name in the same directory).
+std::string BuildSceneXml(const TerrainParams& terrain, const std::string& robot_file);
+
+// Compiles the robot at `robot_xml_path` inside the terrain's scene. A missing or
+// malformed model is a ConfigError naming the file and MuJoCo's message.
+ModelPtr LoadScene(const std::string& robot_xml_path, const TerrainParams& terrain);
+
+// Ground height in m at horizontal position x for this terrain (the surface formula the
+// scene realises; tests hold the compiled scene against it with ray casts).
+double TerrainHeight(const TerrainParams& terrain, double x);
+
+// The default robot model shipped in models/.
+std::string DefaultRobotPath();
+
+}  // namespace mmc::model

@@ -1,0 +1,73 @@
+#include "sim/plant.h"
+
+#include "common/rotation.h"
+
+namespace mmc::sim {
+
+Plant::Plant(const mjModel* nominal, const model::LoadParams& load,
+             const ActuatorParams& actuator, const PlantParams& params)
+    : model_(model::CopyModel(nominal)),
+      index_(model::RobotIndex::Build(nominal)),
+      actuator_(actuator),
+      params_(params) {
+  CheckParams(params_, "plant");
+  model::ApplyLoad(load, index_, model_.get());
+  model_->opt.timestep = params_.physics_dt_s;
+  data_ = model::MakeData(model_.get());
+  Reset(InitialPose{});
+}
+
+void Plant::Reset(const InitialPose& pose) {
+  mj_resetData(model_.get(), data_.get());
+  double* qpos = data_->qpos + index_.root_qpos;
+  for (int k = 0; k < 3; ++k) qpos[k] = pose.p_WB_m[k];
+  const Quat q(RotationFromRpy(Vec3(pose.rpy_rad[0], pose.rpy_rad[1], pose.rpy_rad[2])));
+  qpos[3] = q.w();
+  qpos[4] = q.x();
+  qpos[5] = q.y();
+  qpos[6] = q.z();
+  for (int k = 0; k < kNumJoints; ++k) {
+    data_->qpos[index_.qpos_adr[k]] = pose.leg_q_rad[k % kJointsPerLeg];
+  }
+  tau_cmd_.setZero();
+  tau_applied_.setZero();
+  // step1 computes positions, velocities and collisions for the current state
+  mj_step1(model_.get(), data_.get());
+}
+
+void Plant::Step() {
+  for (int k = 0; k < kNumJoints; ++k) {
+    const double qd = data_->qvel[index_.dof_adr[k]];
+    tau_applied_[k] = actuator_.Torque(k % kJointsPerLeg, tau_cmd_[k], qd);
+    data_->ctrl[index_.actuator_id[k]] = tau_applied_[k];
+  }
+  mj_step2(model_.get(), data_.get());
+  mj_step1(model_.get(), data_.get());
+}
+
+void Plant::ReadState(RobotState* s) const {
+  const mjData* d = data_.get();
+  const double* qpos = d->qpos + index_.root_qpos;
+  const double* qvel = d->qvel + index_.root_dof;
+  s->time_s = d->time;
+  s->p_WB = Vec3(qpos[0], qpos[1], qpos[2]);
+  s->q_WB = Quat(qpos[3], qpos[4], qpos[5], qpos[6]).normalized();
+  s->R_WB = s->q_WB.toRotationMatrix();
+  s->rpy = RpyFromRotation(s->R_WB);
+  // a free joint's linear velocity is in W, its angular velocity in B
+  s->v_WB = Vec3(qvel[0], qvel[1], qvel[2]);
+  s->w_B = Vec3(qvel[3], qvel[4], qvel[5]);
+  s->v_B = s->R_WB.transpose() * s->v_WB;
+  s->w_WB = s->R_WB * s->w_B;
+  for (int k = 0; k < kNumJoints; ++k) {
+    s->q[k] = d->qpos[index_.qpos_adr[k]];
+    s->qd[k] = d->qvel[index_.dof_adr[k]];
+  }
+  s->tau = tau_applied_;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    s->p_WF[leg] = Vec3(d->site_xpos + 3 * index_.foot_site[leg]);
+    s->contact[leg] = d->sensordata[index_.touch_adr[leg]] > params_.contact_threshold_n;
+  }
+}
+
+}  // namespace mmc::sim

@@ -1,0 +1,73 @@
+// The simulated robot: MuJoCo with the load applied and the motor model in the loop.
+// The plant owns its own copy of the model; the nominal model it was made from is
+// left untouched, for the controller.
+#pragma once
+
+#include "common/robot_state.h"
+#include "model/load.h"
+#include "model/mujoco_ptr.h"
+#include "model/robot_index.h"
+#include "sim/actuator.h"
+
+namespace mmc::sim {
+
+struct PlantParams {
+  double physics_dt_s = 0.0005;      // MuJoCo step, s
+  double contact_threshold_n = 1.0;  // foot touch force above which the foot is in contact
+
+  template <class V>
+  void Visit(V& v) {
+    v("physics_dt_s", physics_dt_s, Range{1e-5, 0.005});
+    v("contact_threshold_n", contact_threshold_n, Range{0.0, 100.0});
+  }
+};
+
+// The starting configuration: torso position and roll/pitch/yaw, joint angles.
+struct InitialPose {
+  std::array<double, 3> p_WB_m = {0.0, 0.0, 0.3};
+  std::array<double, 3> rpy_rad = {0.0, 0.0, 0.0};
+  std::array<double, 3> leg_q_rad = {0.0, -0.8, 1.6};  // every leg: ab/ad, hip, knee
+
+  template <class V>
+  void Visit(V& v) {
+    v("p_WB_m", p_WB_m, Range{-100.0, 100.0});
+    v("rpy_rad", rpy_rad, Range{-3.2, 3.2});
+    v("leg_q_rad", leg_q_rad, Range{-3.0, 3.0});
+  }
+};
+
+class Plant {
+ public:
+  Plant(const mjModel* nominal, const model::LoadParams& load, const ActuatorParams& actuator,
+        const PlantParams& params);
+
+  void Reset(const InitialPose& pose);
+
+  // Joint torques to request from the motors until the next command, N m.
+  void SetTorqueCommand(const Vec12& tau_cmd) { tau_cmd_ = tau_cmd; }
+
+  // One physics step: the motor model turns the command into torques, then MuJoCo
+  // integrates. Afterwards the kinematics match the new state.
+  void Step();
+
+  // The true state, in the conventions of RobotState.
+  void ReadState(RobotState* state) const;
+
+  double time() const { return data_->time; }
+  const Vec12& applied_torque() const { return tau_applied_; }
+  const model::RobotIndex& index() const { return index_; }
+  const mjModel* model() const { return model_.get(); }
+  const mjData* data() const { return data_.get(); }
+  const PlantParams& params() const { return params_; }
+
+ private:
+  model::ModelPtr model_;
+  model::DataPtr data_;
+  model::RobotIndex index_;
+  ActuatorModel actuator_;
+  PlantParams params_;
+  Vec12 tau_cmd_ = Vec12::Zero();
+  Vec12 tau_applied_ = Vec12::Zero();
+};
+
+}  // namespace mmc::sim
