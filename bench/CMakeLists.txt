@@ -1,1 +1,8 @@
+# Benchmarks are built like tests; run them with build/bin/bench_*.
+function(mmc_bench name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark)
+endfunction()
 
+mmc_bench(bench_sim SOURCES bench_sim.cc LIBS mmc_sim)

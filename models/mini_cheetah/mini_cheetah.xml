@@ -24,7 +24,7 @@
     </default>
     <default class="knee">
       <!-- armature = 63e-6 kg m^2 * 9.33^2 -->
-      <joint axis="0 -1 0" range="-2.7053 2.7053" armature="0.00548411"/>
+      <joint axis="0 -1 0" range="-2.7053 2.7053" armature="0.0054840807"/>
       <motor ctrlrange="-26 26"/>
     </default>
     <default class="visual">

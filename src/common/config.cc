@@ -142,6 +142,7 @@ void ParamChecker::operator()(const char* key, const std::string& x, const Choic
 }
 
 void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& overrides) {
+  if (!overrides.empty() && (root.IsNull() || !root.IsDefined())) root = YAML::Node(YAML::NodeType::Map);
   for (const std::string& o : overrides) {
     const auto eq = o.find('=');
     if (eq == std::string::npos || eq == 0) {

@@ -43,6 +43,15 @@ void AddPointMass(mjModel* m, int body, double mass, const Vec3& p_B) {
   m->body_iquat[4 * body + 1] = q1.x();
   m->body_iquat[4 * body + 2] = q1.y();
   m->body_iquat[4 * body + 3] = q1.z();
+  // the inertial frame has left the body frame: drop the compiler's shortcuts that
+  // assumed they coincide
+  m->body_sameframe[body] = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] == body && m->geom_sameframe[g] == 2) m->geom_sameframe[g] = 0;
+  }
+  for (int s = 0; s < m->nsite; ++s) {
+    if (m->site_bodyid[s] == body && m->site_sameframe[s] == 2) m->site_sameframe[s] = 0;
+  }
 }
 
 }  // namespace

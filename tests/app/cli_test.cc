@@ -1,0 +1,87 @@
+// The built binary, run as a user would: output files, JSON, exit codes, messages.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct Output {
+  int code;
+  std::string text;  // stdout and stderr
+};
+
+Output RunCli(const std::string& args) {
+  const std::string cmd = std::string(MMC_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string text;
+  std::array<char, 4096> buf;
+  while (fgets(buf.data(), buf.size(), p)) text += buf.data();
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), text};
+}
+
+const std::string kStandUp = std::string(MMC_SOURCE_DIR) + "/experiments/stand_up.yaml";
+
+TEST(CliTest, InfoReportsNominalAndPlantMasses) {
+  const Output o = RunCli("info --set load.front_leg_mass_scale=2");
+  ASSERT_EQ(o.code, 0) << o.text;
+  const auto j = nlohmann::json::parse(o.text);
+  EXPECT_NEAR(j["total_mass_kg"]["nominal"].get<double>(), 8.912, 1e-9);
+  EXPECT_NEAR(j["total_mass_kg"]["plant"].get<double>(), 8.912 + 2.476, 1e-9);
+  EXPECT_NEAR(j["leg_link_mass_kg"]["FL"]["plant"].get<double>(), 2.476, 1e-9);
+  EXPECT_NEAR(j["leg_link_mass_kg"]["HL"]["plant"].get<double>(), 1.238, 1e-9);
+  int changed = 0;
+  for (const auto& b : j["bodies"]) changed += b.contains("plant_mass_kg");
+  EXPECT_EQ(changed, 6);  // ab/ad, hip and knee of FR and FL
+}
+
+TEST(CliTest, RunWritesResolvedScenarioLogAndSummary) {
+  const std::string out = testing::TempDir() + "/cli_run";
+  std::filesystem::remove_all(out);
+  const Output o = RunCli("run " + kStandUp + " --set duration_s=3 --out " + out);
+  ASSERT_EQ(o.code, 0) << o.text;
+  std::ifstream summary(out + "/summary.json");
+  const auto j = nlohmann::json::parse(summary);
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_NEAR(j["end_time_s"].get<double>(), 3.0, 1e-6);
+  std::ifstream resolved(out + "/scenario.resolved.yaml");
+  const std::string text((std::istreambuf_iterator<char>(resolved)), {});
+  EXPECT_NE(text.find("duration_s: 3"), std::string::npos);
+  EXPECT_NE(text.find("front_leg_mass_scale: 1"), std::string::npos);
+  std::ifstream log(out + "/log.csv");
+  std::string header, line;
+  std::getline(log, header);
+  EXPECT_EQ(header.rfind("t,roll,pitch,yaw,x,y,z,vx,vy,vz,q_FR_abad", 0), 0u);
+  int rows = 0;
+  while (std::getline(log, line)) ++rows;
+  EXPECT_EQ(rows, 300);  // 3 s at the 0.01 s log period
+}
+
+TEST(CliTest, BadInputIsExitCodeTwoWithAClearMessage) {
+  Output o = RunCli("run /no/such/scenario.yaml");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.text.find("/no/such/scenario.yaml: no such file"), std::string::npos) << o.text;
+  o = RunCli("run " + kStandUp + " --set load.bogus=1");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.text.find("unknown key 'load.bogus'"), std::string::npos) << o.text;
+  o = RunCli("run " + kStandUp + " --set model=/no/robot.xml");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.text.find("/no/robot.xml"), std::string::npos) << o.text;
+  o = RunCli("info --set load.payload_kg=-3");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.text.find("'load.payload_kg' is -3, allowed range [0, 20]"), std::string::npos) << o.text;
+}
+
+TEST(CliTest, EverySubcommandHasHelp) {
+  for (const char* sub : {"", "info", "run"}) {
+    const Output o = RunCli(std::string(sub) + " --help");
+    EXPECT_EQ(o.code, 0) << sub;
+    EXPECT_NE(o.text.find("Usage"), std::string::npos) << o.text;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,68 @@
+#include "sim/plant.h"
+
+#include <gtest/gtest.h>
+
+#include "model/kinematics.h"
+#include "model/scene.h"
+
+namespace mmc::sim {
+namespace {
+
+class PlantTest : public testing::Test {
+ protected:
+  void SetUp() override { nominal_ = model::LoadScene(model::DefaultRobotPath(), {}); }
+  model::ModelPtr nominal_;
+};
+
+TEST_F(PlantTest, StateIsConsistentAcrossFrames) {
+  PlantParams pp;
+  Plant plant(nominal_.get(), {}, {}, pp);
+  InitialPose pose;
+  pose.p_WB_m = {0.3, -0.2, 0.6};
+  pose.rpy_rad = {0.1, -0.2, 0.7};
+  plant.Reset(pose);
+  for (int i = 0; i < 200; ++i) plant.Step();  // falling and tumbling a little
+  RobotState s;
+  plant.ReadState(&s);
+  EXPECT_NEAR(s.time_s, 0.1, 1e-9);
+  EXPECT_LT((s.R_WB * s.v_B - s.v_WB).norm(), 1e-12);
+  EXPECT_LT((s.R_WB * s.w_B - s.w_WB).norm(), 1e-12);
+  // free fall for 0.1 s from rest
+  EXPECT_NEAR(s.v_WB.z(), -9.81 * 0.1, 0.02);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 expected = s.p_WB + s.R_WB * model::FootPositionInBody(leg, s.q.segment<3>(3 * leg));
+    EXPECT_LT((s.p_WF[leg] - expected).norm(), 1e-9);
+    EXPECT_FALSE(s.contact[leg]);
+  }
+}
+
+TEST_F(PlantTest, FeetReportContactWhenStanding) {
+  Plant plant(nominal_.get(), {}, {}, PlantParams{});
+  InitialPose pose;
+  pose.p_WB_m = {0, 0, 0.31};
+  plant.Reset(pose);
+  RobotState s;
+  for (int i = 0; i < 600; ++i) {
+    plant.ReadState(&s);
+    Vec12 tau;
+    for (int k = 0; k < kNumJoints; ++k) tau[k] = 80 * (pose.leg_q_rad[k % 3] - s.q[k]) - s.qd[k];
+    plant.SetTorqueCommand(tau);
+    plant.Step();
+  }
+  plant.ReadState(&s);
+  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(s.contact[leg]) << kLegNames[leg];
+  EXPECT_LT((s.tau - plant.applied_torque()).norm(), 1e-15);
+}
+
+TEST_F(PlantTest, PhysicsStepIsConfigurable) {
+  PlantParams pp;
+  pp.physics_dt_s = 0.0001;
+  Plant plant(nominal_.get(), {}, {}, pp);
+  EXPECT_DOUBLE_EQ(plant.model()->opt.timestep, 0.0001);
+  EXPECT_DOUBLE_EQ(nominal_->opt.timestep, 0.0005);  // the nominal model is untouched
+  pp.physics_dt_s = 0.1;
+  EXPECT_THROW(Plant(nominal_.get(), {}, {}, pp), ConfigError);
+}
+
+}  // namespace
+}  // namespace mmc::sim
