@@ -6,3 +6,4 @@ function(mmc_bench name)
 endfunction()
 
 mmc_bench(bench_sim SOURCES bench_sim.cc LIBS mmc_sim)
+mmc_bench(bench_motormap SOURCES bench_motormap.cc LIBS mmc_motormap)

@@ -15,3 +15,5 @@ mmc_test(experiment_test SOURCES experiment/stand_up_test.cc LIBS mmc_experiment
 mmc_test(app_test SOURCES app/cli_test.cc LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE MMC_CLI="$<TARGET_FILE:cheetah-mmc>")
 add_dependencies(app_test cheetah-mmc)
+mmc_test(motormap_test SOURCES motormap/motor_map_test.cc LIBS mmc_motormap)
+mmc_test(motormap_no_alloc_test SOURCES motormap/no_alloc_test.cc LIBS mmc_motormap)

@@ -1,0 +1,414 @@
+#include "motormap/motor_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace mmc::motormap {
+namespace {
+
+// File layout (little-endian), version 1:
+//   char[8] "MOTORMAP"; u32 version; u32 rows, cols, n_in, n_out
+//   u64 L; L bytes: the MotorMapParams as YAML
+//   i64 iteration, epoch, updates; f64 eta_in_now, eta_out_now, radius_now; u32 mode
+//   u64 M; M bytes: the random engine's state (std::mt19937_64 text form)
+//   f64[size n_in] w_in; f64[size n_out] w_out; f64[size] baselines; f64[size] gains
+//   u64 FNV-1a hash of every byte before it
+constexpr char kMagic[8] = {'M', 'O', 'T', 'O', 'R', 'M', 'A', 'P'};
+constexpr std::uint32_t kVersion = 1;
+
+std::uint64_t Fnv1a(const char* data, std::size_t n) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+class Writer {
+ public:
+  template <class T>
+  void Put(const T& x) {
+    const char* p = reinterpret_cast<const char*>(&x);
+    buf_.insert(buf_.end(), p, p + sizeof(T));
+  }
+  void PutBytes(const std::string& s) {
+    Put<std::uint64_t>(s.size());
+    buf_.insert(buf_.end(), s.begin(), s.end());
+  }
+  void PutDoubles(const double* x, std::size_t n) {
+    const char* p = reinterpret_cast<const char*>(x);
+    buf_.insert(buf_.end(), p, p + n * sizeof(double));
+  }
+  std::vector<char>& buffer() { return buf_; }
+
+ private:
+  std::vector<char> buf_;
+};
+
+class Reader {
+ public:
+  Reader(const std::vector<char>& buf, std::string path) : buf_(buf), path_(std::move(path)) {}
+  template <class T>
+  T Get(const char* what) {
+    Need(sizeof(T), what);
+    T x;
+    std::memcpy(&x, buf_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return x;
+  }
+  std::string GetBytes(const char* what) {
+    const auto n = Get<std::uint64_t>(what);
+    Need(n, what);
+    std::string s(buf_.data() + pos_, n);
+    pos_ += n;
+    return s;
+  }
+  void GetDoubles(double* x, std::size_t n, const char* what) {
+    Need(n * sizeof(double), what);
+    std::memcpy(x, buf_.data() + pos_, n * sizeof(double));
+    pos_ += n * sizeof(double);
+  }
+  std::size_t pos() const { return pos_; }
+  [[noreturn]] void Fail(const std::string& why) const {
+    throw std::runtime_error(path_ + ": " + why);
+  }
+
+ private:
+  void Need(std::size_t n, const char* what) const {
+    if (n > buf_.size() - pos_) {
+      Fail(std::string("truncated: the file ends inside '") + what + "' (" +
+           std::to_string(buf_.size()) + " bytes)");
+    }
+  }
+  const std::vector<char>& buf_;
+  std::string path_;
+  std::size_t pos_ = 0;
+};
+
+// A per-input vector given with one entry applies to all inputs.
+double PerInput(const std::vector<double>& v, int k) { return v.size() == 1 ? v[0] : v[k]; }
+
+// d[j] = sum_k (x_k - w[k stride + j])^2 for j < len, one fused pass per pair of inputs.
+void BlockDistances(const double* w, int stride, const double* x, int n_in, int len, double* d) {
+  const double x0 = x[0];
+  if (n_in == 1) {
+    for (int j = 0; j < len; ++j) d[j] = (x0 - w[j]) * (x0 - w[j]);
+    return;
+  }
+  const double* w1 = w + stride;
+  const double x1 = x[1];
+  for (int j = 0; j < len; ++j) {
+    const double e0 = x0 - w[j], e1 = x1 - w1[j];
+    d[j] = e0 * e0 + e1 * e1;
+  }
+  for (int k = 2; k < n_in; ++k) {
+    const double* wk = w + static_cast<std::ptrdiff_t>(k) * stride;
+    const double xk = x[k];
+    for (int j = 0; j < len; ++j) d[j] += (xk - wk[j]) * (xk - wk[j]);
+  }
+}
+
+double Schedule(const std::string& shape, double v0, double v1, double progress) {
+  if (shape == "exponential" && v0 > 0 && v1 > 0) return v0 * std::pow(v1 / v0, progress);
+  return v0 + (v1 - v0) * progress;
+}
+
+}  // namespace
+
+void ValidateParams(const MotorMapParams& p, const std::string& source) {
+  CheckParams(p, source);
+  auto per_input = [&](const char* field, const std::vector<double>& v) {
+    if (v.size() != 1 && v.size() != static_cast<std::size_t>(p.n_in)) {
+      throw ConfigError(source + ": field '" + field + "' needs 1 or n_in = " +
+                        std::to_string(p.n_in) + " entries, has " + std::to_string(v.size()));
+    }
+  };
+  per_input("input_scale", p.input_scale);
+  per_input("input_init_lo", p.input_init_lo);
+  per_input("input_init_hi", p.input_init_hi);
+  for (int k = 0; k < p.n_in; ++k) {
+    if (PerInput(p.input_init_lo, k) > PerInput(p.input_init_hi, k)) {
+      throw ConfigError(source + ": field 'input_init_lo' must not exceed 'input_init_hi'");
+    }
+  }
+  if (p.alpha.empty() || p.n_out % static_cast<int>(p.alpha.size()) != 0) {
+    throw ConfigError(source + ": field 'alpha' has " + std::to_string(p.alpha.size()) +
+                      " entries, which must divide n_out = " + std::to_string(p.n_out));
+  }
+}
+
+double PaperReward(double e_deg, double edot_deg_s, double beta) {
+  const double e2 = e_deg * e_deg;
+  return -e2 - beta * edot_deg_s * edot_deg_s / (e2 * e2 + 1.0);
+}
+
+MotorMap::MotorMap(const MotorMapParams& params) : params_(params), rng_(params.seed) {
+  ValidateParams(params_, "motor_map");
+  const int n = size();
+  w_in_.resize(n, params_.n_in);
+  w_out_.resize(n, params_.n_out);
+  baseline_ = Vector::Zero(n);
+  gain_ = Vector::Ones(n);
+  alpha_.resize(params_.n_out);
+  for (int k = 0; k < params_.n_out; ++k) alpha_[k] = params_.alpha[k % params_.alpha.size()];
+  inv_scale_.resize(params_.n_in);
+  for (int k = 0; k < params_.n_in; ++k) inv_scale_[k] = 1.0 / PerInput(params_.input_scale, k);
+  search_.resize(n, params_.n_in);
+  pending_in_.resize(params_.n_in);
+  pending_out_.resize(params_.n_out);
+
+  // initial weights: inputs uniform in their box, outputs uniform in +-output_init
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < params_.n_in; ++k) {
+      const double lo = PerInput(params_.input_init_lo, k), hi = PerInput(params_.input_init_hi, k);
+      w_in_(i, k) = lo + (hi - lo) * unit(rng_);
+    }
+    for (int k = 0; k < params_.n_out; ++k) {
+      w_out_(i, k) = params_.output_init * (2.0 * unit(rng_) - 1.0);
+    }
+  }
+  for (int i = 0; i < n; ++i) RefreshSearch(i);
+  eta_in_now_ = params_.eta_in;
+  eta_out_now_ = params_.eta_out;
+  radius_now_ = params_.radius;
+}
+
+int MotorMap::Winner(ConstRef input) const {
+  // distances over blocks of neurons into a stack buffer (a loop the compiler
+  // vectorises), then a scan for the least; the search copy is input-major and
+  // pre-scaled, so each input's weights are contiguous
+  constexpr int kBlock = 64;
+  const int n = size(), n_in = params_.n_in;
+  double x[64];
+  for (int k = 0; k < n_in; ++k) x[k] = input[k] * inv_scale_[k];
+  int best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  alignas(64) double d[kBlock];
+  for (int i0 = 0; i0 < n; i0 += kBlock) {
+    const int len = std::min(kBlock, n - i0);
+    BlockDistances(search_.data() + i0, n, x, n_in, len, d);
+    // the block's least distance, then (rarely) where it is: ties go to the lowest index
+    double m = std::numeric_limits<double>::infinity();
+#pragma omp simd reduction(min : m)
+    for (int j = 0; j < len; ++j) m = m < d[j] ? m : d[j];
+    if (m < best_d) {
+      best_d = m;
+      for (int j = 0; j < len; ++j) {
+        if (d[j] == m) {
+          best = i0 + j;
+          break;
+        }
+      }
+    }
+  }
+  return best;
+}
+
+void MotorMap::SetNeuron(int i, ConstRef w_in, ConstRef w_out) {
+  w_in_.row(i) = w_in.transpose();
+  w_out_.row(i) = w_out.transpose();
+  RefreshSearch(i);
+}
+
+void MotorMap::RefreshSearch(int i) {
+  for (int k = 0; k < params_.n_in; ++k) search_(i, k) = w_in_(i, k) * inv_scale_[k];
+}
+
+void MotorMap::Lookup(ConstRef input, Ref output) const {
+  output = w_out_.row(Winner(input)).transpose();
+}
+
+double MotorMap::LatticeDistance(int a, int b) const {
+  const int dr = std::abs(a / params_.cols - b / params_.cols);
+  const int dc = std::abs(a % params_.cols - b % params_.cols);
+  if (params_.lattice_metric == "euclidean") return std::sqrt(double(dr * dr + dc * dc));
+  return std::max(dr, dc);
+}
+
+void MotorMap::Learn(ConstRef input, double reward, Ref output) {
+  if (mode_ == Mode::kDeploy) {
+    Lookup(input, output);
+    return;
+  }
+  // credit the previous action with the reward change it caused
+  if (has_pending_) {
+    const int s = pending_winner_;
+    const double delta_r = reward - pending_reward_;
+    const bool improved = delta_r > baseline_[s];
+    if (improved) {
+      const int reach = static_cast<int>(std::floor(radius_now_));
+      const int r0 = s / params_.cols, c0 = s % params_.cols;
+      for (int r = std::max(0, r0 - reach); r <= std::min(params_.rows - 1, r0 + reach); ++r) {
+        for (int c = std::max(0, c0 - reach); c <= std::min(params_.cols - 1, c0 + reach); ++c) {
+          const int i = r * params_.cols + c;
+          if (LatticeDistance(i, s) > radius_now_) continue;
+          w_in_.row(i) += eta_in_now_ * (pending_in_.transpose() - w_in_.row(i));
+          RefreshSearch(i);
+          w_out_.row(i) += eta_out_now_ * (pending_out_.transpose() - w_out_.row(i));
+        }
+      }
+      ++updates_;
+    }
+    if (improved || params_.baseline_update == "always") {
+      baseline_[s] += params_.sigma * (delta_r - baseline_[s]);
+    }
+  }
+
+  // schedules advance every K iterations
+  ++iteration_;
+  if (iteration_ % params_.iterations_per_epoch == 0) AdvanceSchedule();
+
+  // act: the winner's output plus its exploration noise
+  const int s = Winner(input);
+  const double floor_gain = mode_ == Mode::kNeverEnding ? params_.floor_gain : params_.gain_min;
+  const double g = gain_[s];
+  for (int k = 0; k < params_.n_out; ++k) {
+    pending_out_[k] = w_out_(s, k) + g * alpha_[k] * normal_(rng_);
+  }
+  gain_[s] = std::max(floor_gain, g - params_.eta_s);
+  pending_in_ = input;
+  pending_winner_ = s;
+  pending_reward_ = reward;
+  has_pending_ = true;
+  output = pending_out_;
+}
+
+void MotorMap::AdvanceSchedule() {
+  ++epoch_;
+  const double p = std::min(1.0, static_cast<double>(epoch_) / params_.epochs);
+  eta_in_now_ = Schedule(params_.schedule, params_.eta_in, params_.eta_in_final, p);
+  eta_out_now_ = Schedule(params_.schedule, params_.eta_out, params_.eta_out_final, p);
+  radius_now_ = Schedule(params_.schedule, params_.radius, params_.radius_final, p);
+  if (mode_ == Mode::kNeverEnding) {
+    eta_in_now_ = std::max(eta_in_now_, params_.floor_eta_in);
+    eta_out_now_ = std::max(eta_out_now_, params_.floor_eta_out);
+    radius_now_ = std::max(radius_now_, params_.floor_radius);
+  }
+}
+
+void MotorMap::Save(const std::string& path) const {
+  Writer w;
+  for (char c : kMagic) w.Put(c);
+  w.Put(kVersion);
+  for (int d : {params_.rows, params_.cols, params_.n_in, params_.n_out}) {
+    w.Put(static_cast<std::uint32_t>(d));
+  }
+  w.PutBytes(YAML::Dump(SaveParams(params_)));
+  w.Put<std::int64_t>(iteration_);
+  w.Put<std::int64_t>(epoch_);
+  w.Put<std::int64_t>(updates_);
+  w.Put(eta_in_now_);
+  w.Put(eta_out_now_);
+  w.Put(radius_now_);
+  w.Put(static_cast<std::uint32_t>(mode_));
+  std::ostringstream rng;
+  rng << rng_;
+  w.PutBytes(rng.str());
+  w.PutDoubles(w_in_.data(), w_in_.size());
+  w.PutDoubles(w_out_.data(), w_out_.size());
+  w.PutDoubles(baseline_.data(), baseline_.size());
+  w.PutDoubles(gain_.data(), gain_.size());
+  w.Put(Fnv1a(w.buffer().data(), w.buffer().size()));
+
+  std::ofstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  f.write(w.buffer().data(), static_cast<std::streamsize>(w.buffer().size()));
+  if (!f) throw std::runtime_error(path + ": write failed");
+}
+
+MotorMap MotorMap::Load(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error(path + ": cannot open motor map file");
+  const std::vector<char> buf((std::istreambuf_iterator<char>(f)), {});
+  Reader r(buf, path);
+
+  char magic[8];
+  for (char& c : magic) c = r.Get<char>("magic");
+  if (std::memcmp(magic, kMagic, sizeof(kMagic)) != 0) r.Fail("not a motor map file (bad magic)");
+  const auto version = r.Get<std::uint32_t>("version");
+  if (version != kVersion) {
+    r.Fail("unsupported format version " + std::to_string(version) + " (this build reads " +
+           std::to_string(kVersion) + ")");
+  }
+  if (buf.size() < sizeof(std::uint64_t)) r.Fail("truncated");
+  const std::size_t body = buf.size() - sizeof(std::uint64_t);
+  std::uint64_t stored;
+  std::memcpy(&stored, buf.data() + body, sizeof(stored));
+  if (stored != Fnv1a(buf.data(), body)) r.Fail("corrupt or truncated (checksum mismatch)");
+
+  std::uint32_t dims[4];
+  for (auto& d : dims) d = r.Get<std::uint32_t>("dimensions");
+  MotorMapParams params;
+  try {
+    params = LoadParams<MotorMapParams>(YAML::Load(r.GetBytes("parameters")), path);
+  } catch (const YAML::Exception& e) {
+    r.Fail(std::string("corrupt parameters: ") + e.what());
+  }
+  if (params.rows != int(dims[0]) || params.cols != int(dims[1]) || params.n_in != int(dims[2]) ||
+      params.n_out != int(dims[3])) {
+    r.Fail("the header's dimensions disagree with its parameters");
+  }
+  MotorMap m(params);
+  m.iteration_ = r.Get<std::int64_t>("iteration");
+  m.epoch_ = r.Get<std::int64_t>("epoch");
+  m.updates_ = r.Get<std::int64_t>("updates");
+  m.eta_in_now_ = r.Get<double>("eta_in_now");
+  m.eta_out_now_ = r.Get<double>("eta_out_now");
+  m.radius_now_ = r.Get<double>("radius_now");
+  const auto mode = r.Get<std::uint32_t>("mode");
+  if (mode > static_cast<std::uint32_t>(Mode::kNeverEnding)) r.Fail("invalid mode");
+  m.mode_ = static_cast<Mode>(mode);
+  std::istringstream rng(r.GetBytes("random state"));
+  rng >> m.rng_;
+  if (!rng) r.Fail("corrupt random state");
+  r.GetDoubles(m.w_in_.data(), m.w_in_.size(), "input weights");
+  for (int i = 0; i < m.size(); ++i) m.RefreshSearch(i);
+  r.GetDoubles(m.w_out_.data(), m.w_out_.size(), "output weights");
+  r.GetDoubles(m.baseline_.data(), m.baseline_.size(), "baselines");
+  r.GetDoubles(m.gain_.data(), m.gain_.size(), "gains");
+  if (r.pos() != body) r.Fail("unexpected bytes after the weights");
+  if (!m.w_in_.allFinite() || !m.w_out_.allFinite() || !m.baseline_.allFinite() ||
+      !m.gain_.allFinite()) {
+    r.Fail("weights contain NaN or infinity");
+  }
+  return m;
+}
+
+void MotorMap::LoadInto(const std::string& path) {
+  MotorMap m = Load(path);
+  if (m.params_.rows != params_.rows || m.params_.cols != params_.cols ||
+      m.params_.n_in != params_.n_in || m.params_.n_out != params_.n_out) {
+    std::ostringstream s;
+    s << path << ": the map is " << m.params_.rows << "x" << m.params_.cols << " with "
+      << m.params_.n_in << " inputs and " << m.params_.n_out << " outputs; expected "
+      << params_.rows << "x" << params_.cols << " with " << params_.n_in << " and "
+      << params_.n_out;
+    throw std::runtime_error(s.str());
+  }
+  *this = std::move(m);
+}
+
+void MotorMap::ExportCsv(const std::string& path) const {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  f.precision(9);
+  f << "neuron,row,col";
+  for (int k = 0; k < params_.n_in; ++k) f << ",in_" << k;
+  for (int k = 0; k < params_.n_out; ++k) f << ",out_" << k;
+  f << ",baseline,gain\n";
+  for (int i = 0; i < size(); ++i) {
+    f << i << "," << i / params_.cols << "," << i % params_.cols;
+    for (int k = 0; k < params_.n_in; ++k) f << "," << w_in_(i, k);
+    for (int k = 0; k < params_.n_out; ++k) f << "," << w_out_(i, k);
+    f << "," << baseline_[i] << "," << gain_[i] << "\n";
+  }
+}
+
+}  // namespace mmc::motormap

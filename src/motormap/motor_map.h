@@ -1,0 +1,207 @@
+// The Motor Map Controller: a Kohonen self-organising map with an output layer
+// learned from reward (Arena et al.; shared/spec/PAPER.md section 2). Robot-agnostic:
+// inputs and outputs are plain vectors.
+//
+// The lattice has rows x cols neurons; neuron i at lattice cell (r_i, c_i) holds
+//   w_in,i  in R^n_in   input weight            (units of the input)
+//   w_out,i in R^n_out  output weight           (units of the output, e.g. N)
+//   b_i                 reward-increase baseline
+//   g_i in [g_min, 1]   exploration gain
+//
+// Winner:  s = argmin_i sum_k ((I_k - w_in,i,k) / scale_k)^2   (Euclidean; scale_k = 1
+//          reproduces the paper's raw-unit distance)
+// Act:     O = w_out,s + g_s * (alpha ⊙ lambda),  lambda_k ~ N(0, 1)
+//          alpha in R^n_out: the exploration amplitude of each output component, given
+//          as a pattern repeated over the outputs (the paper's "(1, 1, 5)" read as
+//          f_x, f_y, f_z of each leg, in N)
+// Learn, one period later, with R the reward of the state then and DeltaR = R - R_prev:
+//   if DeltaR > b_s, for every neuron i with lattice distance d(i, s) <= r:   (zeta = 1)
+//     w_in,i  += eta_in  (I - w_in,i)                                         (eq. 3)
+//     w_out,i += eta_out (O - w_out,i)                                        (eq. 4)
+//   b_s += sigma (DeltaR - b_s)      every iteration, or only on an update     (eq. 5)
+//   g_s  = max(g_min, g_s - eta_s)   each time s wins (a linear decay, slope eta_s)
+// Lattice distance d: Chebyshev max(|dr|, |dc|) (a square neighbourhood) or Euclidean.
+// Schedule: every K iterations (an epoch) eta_in, eta_out and r move from their initial
+// to their final values over `epochs` epochs, linearly or geometrically, then hold.
+// Never-ending learning keeps learning after that with rates, radius and gain held at
+// least at the plasticity floor, so that the map can follow a new disturbance.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "common/config.h"
+
+namespace mmc::motormap {
+
+struct MotorMapParams {
+  int rows = 30;
+  int cols = 30;
+  int n_in = 2;
+  int n_out = 12;
+
+  double eta_in = 1.0;             // initial input learning rate (Table 1)
+  double eta_in_final = 0.05;
+  double eta_out = 0.8;            // initial output learning rate (Table 1)
+  double eta_out_final = 0.05;
+  double radius = 10.0;            // initial neighbourhood radius, lattice cells (Table 1)
+  double radius_final = 1.0;
+  std::string schedule = "exponential";     // linear | exponential (geometric)
+  std::string lattice_metric = "chebyshev"; // chebyshev | euclidean
+  int iterations_per_epoch = 10;   // K: iterations between schedule steps
+  int epochs = 1000;               // Table 1
+
+  std::vector<double> alpha = {1.0, 1.0, 5.0};  // exploration amplitude pattern, output units
+  double eta_s = 0.05;             // exploration gain decrement per win (Table 1)
+  double gain_min = 0.1;           // exploration gain floor
+  double sigma = 0.8;              // baseline rate (Table 1)
+  std::string baseline_update = "always";  // always | on_update
+
+  std::vector<double> input_scale = {1.0};        // per input (or one for all)
+  std::vector<double> input_init_lo = {-1.0};     // initial w_in, uniform, per input
+  std::vector<double> input_init_hi = {1.0};
+  double output_init = 0.0;        // initial w_out uniform in [-this, this]
+
+  // never-ending learning: the least plasticity kept
+  double floor_eta_in = 0.05;
+  double floor_eta_out = 0.2;
+  double floor_radius = 3.0;
+  double floor_gain = 0.5;
+
+  std::uint64_t seed = 1;
+
+  template <class V>
+  void Visit(V& v) {
+    v("rows", rows, Range{1, 1000});
+    v("cols", cols, Range{1, 1000});
+    v("n_in", n_in, Range{1, 64});  // the winner search keeps the input on the stack
+    v("n_out", n_out, Range{1, 256});
+    v("eta_in", eta_in, Range{0.0, 1.0});
+    v("eta_in_final", eta_in_final, Range{0.0, 1.0});
+    v("eta_out", eta_out, Range{0.0, 1.0});
+    v("eta_out_final", eta_out_final, Range{0.0, 1.0});
+    v("radius", radius, Range{0.0, 1000.0});
+    v("radius_final", radius_final, Range{0.0, 1000.0});
+    v("schedule", schedule, Choices{"linear", "exponential"});
+    v("lattice_metric", lattice_metric, Choices{"chebyshev", "euclidean"});
+    v("iterations_per_epoch", iterations_per_epoch, Range{1, 1e6});
+    v("epochs", epochs, Range{1, 1e8});
+    v("alpha", alpha, Range{0.0, 1e6});
+    v("eta_s", eta_s, Range{0.0, 1.0});
+    v("gain_min", gain_min, Range{0.0, 1.0});
+    v("sigma", sigma, Range{0.0, 1.0});
+    v("baseline_update", baseline_update, Choices{"always", "on_update"});
+    v("input_scale", input_scale, Range{1e-9, 1e9});
+    v("input_init_lo", input_init_lo, Range{-1e9, 1e9});
+    v("input_init_hi", input_init_hi, Range{-1e9, 1e9});
+    v("output_init", output_init, Range{0.0, 1e6});
+    v("floor_eta_in", floor_eta_in, Range{0.0, 1.0});
+    v("floor_eta_out", floor_eta_out, Range{0.0, 1.0});
+    v("floor_radius", floor_radius, Range{0.0, 1000.0});
+    v("floor_gain", floor_gain, Range{0.0, 1.0});
+    v("seed", seed);
+  }
+};
+
+// Validates ranges and vector sizes (a per-input vector has n_in entries or one; the
+// alpha pattern's length divides n_out). Throws ConfigError naming the field.
+void ValidateParams(const MotorMapParams& p, const std::string& source);
+
+// The paper's reward (eq. 2), with errors in degrees and degrees per second:
+//   R = -e^2 - beta edot^2 / (e^4 + 1)
+double PaperReward(double e_deg, double edot_deg_s, double beta = 0.001);
+
+enum class Mode { kLearn, kDeploy, kNeverEnding };
+
+class MotorMap {
+ public:
+  using Vector = Eigen::VectorXd;
+  using ConstRef = Eigen::Ref<const Vector>;
+  using Ref = Eigen::Ref<Vector>;
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+  // Allocates everything and draws the initial weights from params.seed.
+  explicit MotorMap(const MotorMapParams& params);
+
+  // Deploy: the winner's output, no noise and no update. Allocates nothing.
+  void Lookup(ConstRef input, Ref output) const;
+
+  // One learning iteration (call once per learning period). `reward` is R of the state
+  // that `input` describes. It first credits the previous action with
+  // DeltaR = reward - R_prev, then picks the winner for `input` and writes the perturbed
+  // output to apply until the next call. Allocates nothing. In kDeploy mode it is Lookup.
+  void Learn(ConstRef input, double reward, Ref output);
+
+  // Forgets the pending action (e.g. after the map was switched off for a while), so
+  // the next Learn credits nothing.
+  void ClearPending() { has_pending_ = false; }
+
+  int Winner(ConstRef input) const;
+
+  void set_mode(Mode m) { mode_ = m; }
+  Mode mode() const { return mode_; }
+
+  const MotorMapParams& params() const { return params_; }
+  int size() const { return params_.rows * params_.cols; }
+  // Row i is neuron i = row * cols + col.
+  const Matrix& input_weights() const { return w_in_; }
+  const Matrix& output_weights() const { return w_out_; }
+  const Vector& baselines() const { return baseline_; }
+  // For warm starts and tests: set one neuron's weights.
+  void SetNeuron(int i, ConstRef w_in, ConstRef w_out);
+  const Vector& gains() const { return gain_; }
+
+  std::int64_t iteration() const { return iteration_; }
+  std::int64_t epoch() const { return epoch_; }
+  std::int64_t updates() const { return updates_; }
+  double eta_in_now() const { return eta_in_now_; }
+  double eta_out_now() const { return eta_out_now_; }
+  double radius_now() const { return radius_now_; }
+
+  // Versioned binary file; see motor_map.cc for the layout. Throws std::runtime_error.
+  void Save(const std::string& path) const;
+  // Reads a file into a new map. Truncated, corrupt (checksum), wrong-magic or
+  // wrong-version files throw std::runtime_error naming the file and the problem.
+  static MotorMap Load(const std::string& path);
+  // Reads a file into this map; a file of other dimensions is an error too. On any
+  // error this map is left untouched.
+  void LoadInto(const std::string& path);
+
+  // One row per neuron: neuron,row,col,in_0..,out_0..,baseline,gain.
+  void ExportCsv(const std::string& path) const;
+
+ private:
+  void AdvanceSchedule();
+  void RefreshSearch(int neuron);
+  double LatticeDistance(int a, int b) const;
+
+  MotorMapParams params_;
+  Mode mode_ = Mode::kLearn;
+  Matrix w_in_;   // size x n_in, neuron-major
+  Matrix w_out_;  // size x n_out, neuron-major
+  Vector baseline_;
+  Vector gain_;
+  Vector alpha_;           // n_out, the pattern expanded
+  Vector inv_scale_;       // n_in, 1 / scale
+  Eigen::MatrixXd search_; // size x n_in, column-major: w_in / scale, for the winner search
+
+  std::int64_t iteration_ = 0;
+  std::int64_t epoch_ = 0;
+  std::int64_t updates_ = 0;
+  double eta_in_now_ = 0, eta_out_now_ = 0, radius_now_ = 0;
+
+  // the action awaiting its reward
+  bool has_pending_ = false;
+  int pending_winner_ = -1;
+  double pending_reward_ = 0;
+  Vector pending_in_, pending_out_;
+
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+};
+
+}  // namespace mmc::motormap
