@@ -33,6 +33,7 @@ add_compile_definitions(MMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_subdirectory(src/common)
 add_subdirectory(src/model)
+add_subdirectory(src/qp)
 add_subdirectory(src/motormap)
 add_subdirectory(src/control)
 add_subdirectory(src/sim)
