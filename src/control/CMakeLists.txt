@@ -1,2 +1,10 @@
-add_library(mmc_control stand_up/stand_up.cc)
-target_link_libraries(mmc_control PUBLIC mmc_model mmc_common)
+add_library(mmc_control
+  stand_up/stand_up.cc
+  gait/gait.cc
+  estimator/ground_plane.cc
+  mpc/convex_mpc.cc
+  swing/swing.cc
+  wbc/wbic.cc
+  leg/leg_controller.cc
+  locomotion/locomotion.cc)
+target_link_libraries(mmc_control PUBLIC mmc_model mmc_qp mmc_common)

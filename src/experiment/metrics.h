@@ -29,7 +29,7 @@ class RunningStat {
 };
 
 struct Metrics {
-  RunningStat pitch_deg, roll_deg, height_m, vx_mps, vy_mps;
+  RunningStat pitch_deg, abs_pitch_deg, roll_deg, height_m, vx_mps, vy_mps;
   Vec3 p_start = Vec3::Zero();
   Vec3 p_end = Vec3::Zero();
   bool started = false;
@@ -40,6 +40,7 @@ struct Metrics {
     started = true;
     p_end = s.p_WB;
     pitch_deg.Add(s.rpy.y() * kDegPerRad);
+    abs_pitch_deg.Add(std::abs(s.rpy.y()) * kDegPerRad);
     roll_deg.Add(s.rpy.x() * kDegPerRad);
     height_m.Add(height_above_ground_m);
     vx_mps.Add(s.v_WB.x());

@@ -73,10 +73,19 @@ RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
   sim::MultiRateLoop loop(s.plant.physics_dt_s);
 
   control::StandUp stand_up(s.stand_up);
+  std::unique_ptr<control::LocomotionController> loco;
+  const std::array<Vec3, kNumLegs> no_force{};
   if (s.controller == "stand_up") {
     stand_up.Reset(state);
     loop.AddTask("stand_up", stand_up.period_s(),
                  [&](double) { plant.SetTorqueCommand(stand_up.Update(state)); });
+  } else if (s.controller == "locomotion") {
+    loco = std::make_unique<control::LocomotionController>(nominal.get(), s.locomotion);
+    loco->Reset(state);
+    loop.AddTask("mpc", loco->mpc_period_s(), [&](double) { loco->UpdateMpc(state); });
+    loop.AddTask("wbic", loco->wbic_period_s(), [&](double) { loco->UpdateWbic(state); });
+    loop.AddTask("leg", s.plant.physics_dt_s,
+                 [&](double) { plant.SetTorqueCommand(loco->LegTorque(state, no_force)); });
   }
   std::vector<double> row;
   if (log) {
@@ -87,6 +96,7 @@ RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
   }
 
   RunResult result;
+  result.initial_state = state;
   const auto steps = static_cast<std::int64_t>(std::llround(s.duration_s / s.plant.physics_dt_s));
   for (std::int64_t i = 0; i < steps; ++i) {
     loop.RunDue();
@@ -105,6 +115,10 @@ RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
   }
   result.end_time_s = state.time_s;
   result.final_state = state;
+  if (loco) {
+    result.mpc_failures = loco->mpc_failures();
+    result.wbic_failures = loco->wbic_failures();
+  }
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
@@ -131,6 +145,7 @@ nlohmann::json SummaryJson(const Scenario& s, const RunResult& r) {
       {"from_s", s.log.metrics_start_s},
       {"samples", m.pitch_deg.count()},
       {"mean_pitch_deg", num(m.pitch_deg.mean())},
+      {"mean_abs_pitch_deg", num(m.abs_pitch_deg.mean())},
       {"std_pitch_deg", num(m.pitch_deg.stddev())},
       {"rms_pitch_deg", num(m.pitch_deg.rms())},
       {"mean_roll_deg", num(m.roll_deg.mean())},
@@ -139,6 +154,11 @@ nlohmann::json SummaryJson(const Scenario& s, const RunResult& r) {
       {"mean_vy_mps", num(m.vy_mps.mean())},
       {"drift_xy_m", num((m.p_end - m.p_start).head<2>().norm())},
   };
+  // over the whole run
+  j["lateral_drift_m"] = std::abs(r.final_state.p_WB.y() - r.initial_state.p_WB.y());
+  j["distance_x_m"] = r.final_state.p_WB.x() - r.initial_state.p_WB.x();
+  j["mpc_failures"] = r.mpc_failures;
+  j["wbic_failures"] = r.wbic_failures;
   return j;
 }
 

@@ -18,7 +18,8 @@ struct RunResult {
   double wall_time_s = 0.0;
   std::int64_t physics_steps = 0;
   Metrics steady;                    // over [log.metrics_start_s, end]
-  RobotState final_state;
+  RobotState initial_state, final_state;
+  int mpc_failures = 0, wbic_failures = 0;
 };
 
 // Runs `s`; with a non-empty out_dir, creates it and writes the run's files there.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/config.h"
+#include "control/locomotion/locomotion.h"
 #include "control/stand_up/stand_up.h"
 #include "model/load.h"
 #include "model/scene.h"
@@ -52,6 +53,7 @@ struct Scenario {
   model::LoadParams load;
   sim::InitialPose initial;
   control::StandUpParams stand_up;
+  control::LocomotionParams locomotion;
   SafetyParams safety;
   LogParams log;
 
@@ -61,13 +63,14 @@ struct Scenario {
     v("seed", seed);
     v("duration_s", duration_s, Range{0.0, 1e5});
     v("model", model);
-    v("controller", controller, Choices{"stand_up", "passive"});
+    v("controller", controller, Choices{"stand_up", "locomotion", "passive"});
     v.Section("plant", plant);
     v.Section("actuator", actuator);
     v.Section("terrain", terrain);
     v.Section("load", load);
     v.Section("initial", initial);
     v.Section("stand_up", stand_up);
+    v.Section("locomotion", locomotion);
     v.Section("safety", safety);
     v.Section("log", log);
   }

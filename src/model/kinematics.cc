@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "model/mujoco_ptr.h"
+#include "model/robot_index.h"
+
 namespace mmc::model {
 
 Vec3 AbadPositionInBody(int leg) {
@@ -20,6 +23,38 @@ Vec3 FootPositionInAbad(int leg, const Vec3& q) {
 
 Vec3 FootPositionInBody(int leg, const Vec3& q) {
   return AbadPositionInBody(leg) + FootPositionInAbad(leg, q);
+}
+
+Mat3 FootJacobianInBody(int leg, const Vec3& q) {
+  using G = LegGeometry;
+  const double s = LegSide(leg);
+  const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
+  const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
+  const double s23 = std::sin(q[1] + q[2]), c23 = std::cos(q[1] + q[2]);
+  const double reach = G::kL2 * c2 + G::kL3 * c23;          // d(reach)/dq2 = -(l2 s2 + l3 s23)
+  const double lateral = (G::kL1 + G::kL4) * s;
+  Mat3 J;
+  J(0, 0) = 0.0;
+  J(0, 1) = G::kL3 * c23 + G::kL2 * c2;
+  J(0, 2) = G::kL3 * c23;
+  J(1, 0) = -lateral * s1 + c1 * reach;
+  J(1, 1) = -s1 * (G::kL2 * s2 + G::kL3 * s23);
+  J(1, 2) = -s1 * G::kL3 * s23;
+  J(2, 0) = lateral * c1 + s1 * reach;
+  J(2, 1) = c1 * (G::kL2 * s2 + G::kL3 * s23);
+  J(2, 2) = c1 * G::kL3 * s23;
+  return J;
+}
+
+Vec3 CenterOfMassInBody(const mjModel* m, const Vec3& leg_q) {
+  const RobotIndex index = RobotIndex::Build(m);
+  DataPtr d = MakeData(m);
+  for (int k = 0; k < kNumJoints; ++k) d->qpos[index.qpos_adr[k]] = leg_q[k % kJointsPerLeg];
+  mj_kinematics(m, d.get());
+  mj_comPos(m, d.get());
+  const Vec3 c_W(d->subtree_com + 3 * index.body_id), p_W(d->xpos + 3 * index.body_id);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WB(d->xmat + 9 * index.body_id);
+  return R_WB.transpose() * (c_W - p_W);
 }
 
 }  // namespace mmc::model

@@ -2,6 +2,8 @@
 // for the MJCF and by controllers that want the analytic leg.
 #pragma once
 
+#include <mujoco/mujoco.h>
+
 #include "common/types.h"
 
 namespace mmc::model {
@@ -28,5 +30,13 @@ Vec3 FootPositionInAbad(int leg, const Vec3& q);
 
 // Foot position in B: AbadPositionInBody + FootPositionInAbad.
 Vec3 FootPositionInBody(int leg, const Vec3& q);
+
+// The leg Jacobian d p_BF / d q (3 x 3) of FootPositionInBody, in B: the foot's velocity
+// relative to the body is J qd, and a force f at the foot (in B) maps to J^T f.
+Mat3 FootJacobianInBody(int leg, const Vec3& q);
+
+// The whole robot's centre of mass in B (relative to the body origin), m, for the pose
+// with every leg at leg_q, computed by MuJoCo on model m.
+Vec3 CenterOfMassInBody(const mjModel* m, const Vec3& leg_q);
 
 }  // namespace mmc::model

@@ -31,6 +31,7 @@ void Plant::Reset(const InitialPose& pose) {
   }
   tau_cmd_.setZero();
   tau_applied_.setZero();
+  steps_ = 0;
   // step1 computes positions, velocities and collisions for the current state
   mj_step1(model_.get(), data_.get());
 }
@@ -42,6 +43,7 @@ void Plant::Step() {
     data_->ctrl[index_.actuator_id[k]] = tau_applied_[k];
   }
   mj_step2(model_.get(), data_.get());
+  ++steps_;
   mj_step1(model_.get(), data_.get());
 }
 
@@ -49,7 +51,7 @@ void Plant::ReadState(RobotState* s) const {
   const mjData* d = data_.get();
   const double* qpos = d->qpos + index_.root_qpos;
   const double* qvel = d->qvel + index_.root_dof;
-  s->time_s = d->time;
+  s->time_s = time();
   s->p_WB = Vec3(qpos[0], qpos[1], qpos[2]);
   s->q_WB = Quat(qpos[3], qpos[4], qpos[5], qpos[6]).normalized();
   s->R_WB = s->q_WB.toRotationMatrix();

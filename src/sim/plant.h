@@ -3,6 +3,8 @@
 // left untouched, for the controller.
 #pragma once
 
+#include <cstdint>
+
 #include "common/robot_state.h"
 #include "model/load.h"
 #include "model/mujoco_ptr.h"
@@ -53,7 +55,8 @@ class Plant {
   // The true state, in the conventions of RobotState.
   void ReadState(RobotState* state) const;
 
-  double time() const { return data_->time; }
+  // Exact simulated time: steps x dt, not MuJoCo's accumulated sum.
+  double time() const { return static_cast<double>(steps_) * params_.physics_dt_s; }
   const Vec12& applied_torque() const { return tau_applied_; }
   const model::RobotIndex& index() const { return index_; }
   const mjModel* model() const { return model_.get(); }
@@ -66,6 +69,7 @@ class Plant {
   model::RobotIndex index_;
   ActuatorModel actuator_;
   PlantParams params_;
+  std::int64_t steps_ = 0;
   Vec12 tau_cmd_ = Vec12::Zero();
   Vec12 tau_applied_ = Vec12::Zero();
 };

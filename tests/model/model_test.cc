@@ -200,3 +200,41 @@ TEST(SceneTest, GroundFrictionIsConfigurable) {
 
 }  // namespace
 }  // namespace mmc::model
+
+namespace mmc::model {
+namespace {
+
+TEST(KinematicsTest, JacobianMatchesFiniteDifferencesAndMujoco) {
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  ModelPtr m = LoadScene(DefaultRobotPath(), TerrainParams{});
+  const RobotIndex index = RobotIndex::Build(m.get());
+  DataPtr d = MakeData(m.get());
+  std::vector<double> jacp(3 * m->nv);
+  for (int trial = 0; trial < 50; ++trial) {
+    for (int k = 0; k < kNumJoints; ++k) d->qpos[index.qpos_adr[k]] = u(rng);
+    mj_kinematics(m.get(), d.get());
+    mj_comPos(m.get(), d.get());
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      Vec3 q;
+      for (int j = 0; j < 3; ++j) q[j] = d->qpos[index.qpos_adr[3 * leg + j]];
+      const Mat3 J = FootJacobianInBody(leg, q);
+      for (int j = 0; j < 3; ++j) {
+        Vec3 dq = Vec3::Zero();
+        dq[j] = 1e-6;
+        const Vec3 fd = (FootPositionInBody(leg, q + dq) - FootPositionInBody(leg, q - dq)) / 2e-6;
+        EXPECT_LT((J.col(j) - fd).norm(), 1e-8);
+      }
+      // MuJoCo's site Jacobian, columns of this leg's joints (the body sits at identity)
+      mj_jacSite(m.get(), d.get(), jacp.data(), nullptr, index.foot_site[leg]);
+      for (int j = 0; j < 3; ++j) {
+        const int dof = index.dof_adr[3 * leg + j];
+        const Vec3 col(jacp[dof], jacp[m->nv + dof], jacp[2 * m->nv + dof]);
+        EXPECT_LT((J.col(j) - col).norm(), 1e-12);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mmc::model

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "qp/friction.h"
 #include "qp/problem.h"
 
 namespace mmc::qp::testing {
@@ -53,17 +54,7 @@ inline QpProblem RandomMpcQp(std::mt19937_64& rng, const MpcShape& shape) {
   p.H.diagonal().array() += 2.0 * shape.alpha;
   p.g = -2.0 * B.transpose() * s.asDiagonal() * ref;
   for (int f = 0; f < static_cast<int>(feet.size()); ++f) {
-    const int x = 3 * f, z = x + 2;
-    for (int axis = 0; axis < 2; ++axis) {
-      p.A(4 * f + 2 * axis, x + axis) = 1.0;   // f_t - mu f_z <= 0
-      p.A(4 * f + 2 * axis, z) = -shape.mu;
-      p.ub[4 * f + 2 * axis] = 0.0;
-      p.A(4 * f + 2 * axis + 1, x + axis) = 1.0;  // f_t + mu f_z >= 0
-      p.A(4 * f + 2 * axis + 1, z) = shape.mu;
-      p.lb[4 * f + 2 * axis + 1] = 0.0;
-    }
-    p.xl[z] = 0.0;
-    p.xu[z] = contact[feet[f]] ? shape.f_max : 0.0;
+    SetFrictionPyramid(&p, 4 * f, 3 * f, shape.mu, contact[feet[f]] ? shape.f_max : 0.0);
   }
   return p;
 }
@@ -85,15 +76,7 @@ inline QpProblem RandomWbicQp(std::mt19937_64& rng, int contacts) {
     }
     p.lb[i] = p.ub[i] = (i == 2 ? -90.0 : 5.0 * normal(rng));
   }
-  for (int c = 0; c < contacts; ++c) {
-    const int x = 6 + 3 * c, z = x + 2;
-    for (int axis = 0; axis < 2; ++axis) {
-      const int r = 6 + 4 * c + 2 * axis;
-      p.A(r, x + axis) = 1.0, p.A(r, z) = -0.4, p.ub[r] = 0.0;
-      p.A(r + 1, x + axis) = 1.0, p.A(r + 1, z) = 0.4, p.lb[r + 1] = 0.0;
-    }
-    p.xl[z] = 0.0, p.xu[z] = 1500.0;
-  }
+  for (int c = 0; c < contacts; ++c) SetFrictionPyramid(&p, 6 + 4 * c, 6 + 3 * c, 0.4, 1500.0);
   return p;
 }
 

@@ -1,0 +1,37 @@
+// The ground under the robot, estimated from where the feet last stood: the
+// least-squares plane z = a + b x + c y through the four latest contact points (the mean
+// height when they are degenerate). The controller knows no terrain otherwise.
+#pragma once
+
+#include <array>
+
+#include "common/robot_state.h"
+
+namespace mmc::control {
+
+class GroundPlane {
+ public:
+  // The ground lies this far below a foot point in contact (a sphere foot's radius).
+  void set_foot_radius(double r_m) { foot_radius_m_ = r_m; }
+
+  // Starts from the feet where they are now.
+  void Reset(const RobotState& s);
+
+  // Records that `leg` stands on the ground at p_WF.
+  void Touchdown(int leg, const Vec3& p_WF);
+
+  double Height(double x, double y) const { return coef_[0] + coef_[1] * x + coef_[2] * y; }
+  // Where a foot point stands on the ground at (x, y).
+  double FootHeight(double x, double y) const { return Height(x, y) + foot_radius_m_; }
+  // Slope along world x (dz/dx) and y.
+  double SlopeX() const { return coef_[1]; }
+  double SlopeY() const { return coef_[2]; }
+
+ private:
+  void Fit();
+  std::array<Vec3, kNumLegs> contacts_{};
+  Vec3 coef_ = Vec3::Zero();
+  double foot_radius_m_ = 0.0;
+};
+
+}  // namespace mmc::control

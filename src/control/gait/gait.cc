@@ -1,0 +1,62 @@
+#include "control/gait/gait.h"
+
+#include <cmath>
+
+namespace mmc::control {
+
+Gait NamedGait(const std::string& name) {
+  Gait g;
+  g.name = name;
+  if (name == "stand") {
+    g.duty = {1.0, 1.0, 1.0, 1.0};
+    g.offset = {0.0, 0.0, 0.0, 0.0};
+  } else if (name == "trot") {
+    g.offset = {0.0, 0.5, 0.5, 0.0};
+  } else if (name == "pace") {
+    g.offset = {0.0, 0.5, 0.0, 0.5};
+  } else if (name == "bound") {
+    g.offset = {0.0, 0.0, 0.5, 0.5};
+  } else {
+    throw ConfigError("gait '" + name + "': unknown, allowed values: stand, trot, pace, bound");
+  }
+  return g;
+}
+
+void ValidateGait(const Gait& g, const std::string& source) {
+  CheckParams(g, source);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (g.offset[leg] >= 1.0) {
+      throw ConfigError(source + ": field 'offset[" + std::to_string(leg) +
+                        "]' must be in [0, 1)");
+    }
+  }
+}
+
+GaitScheduler::GaitScheduler(const Gait& gait) { SetGait(gait, 0.0); }
+
+void GaitScheduler::SetGait(const Gait& gait, double t_s) {
+  ValidateGait(gait, "gait '" + gait.name + "'");
+  gait_ = gait;
+  t0_s_ = t_s;
+}
+
+LegPhase GaitScheduler::Phase(int leg, double t_s) const {
+  const double T = gait_.period_s, duty = gait_.duty[leg];
+  double phi = (t_s - t0_s_) / T + gait_.offset[leg];
+  phi -= std::floor(phi);
+  LegPhase p;
+  p.stance_duration_s = duty * T;
+  p.swing_duration_s = (1.0 - duty) * T;
+  if (phi < duty || duty >= 1.0) {
+    p.stance = true;
+    p.phase = duty >= 1.0 ? phi : phi / duty;
+    p.remaining_s = duty >= 1.0 ? T : (duty - phi) * T;
+  } else {
+    p.stance = false;
+    p.phase = (phi - duty) / (1.0 - duty);
+    p.remaining_s = (1.0 - phi) * T;
+  }
+  return p;
+}
+
+}  // namespace mmc::control

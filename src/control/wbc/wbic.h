@@ -1,0 +1,111 @@
+// Whole-body impulse control (Kim et al. 2019) on the NOMINAL MuJoCo model.
+//
+// Generalised coordinates are MuJoCo's: qd = [v_W (3), w_B (3), joint rates (12)], nv = 18.
+// Tasks, by priority: stance-foot contact (J_c), body orientation, body position, swing
+// feet. With N_0 = I and J_pre,i = J_i N_(i-1):
+//   kinematic pass (pseudo-inverse J^+ = J^T (J J^T)^+), starting from the contact null space:
+//     dq_i  = dq_(i-1) + J_pre,i^+ (e_i - J_i dq_(i-1)),   qd_i = qd_(i-1) + J_pre,i^+ (xd_i - J_i qd_(i-1))
+//   acceleration pass (dynamically consistent J_bar = M^-1 J^T (J M^-1 J^T)^+):
+//     qdd_i = qdd_(i-1) + J_bar_pre,i (xdd_cmd,i - J_i qdd_(i-1)),  xdd_cmd = a + Kp e + Kd (xd_des - xd)
+//   (the J_dot qd terms are zero for the body tasks and neglected for the feet).
+// The QP relaxes the base acceleration and the reaction forces around the MPC's:
+//   min  w_fb |d_fb|^2 + w_f |d_f|^2
+//   s.t. rows 0..5 of  M (qdd + [d_fb; 0]) + h = J_c^T (f_mpc + d_f)
+//        friction pyramid and 0 <= f_z <= f_z_max on f = f_mpc + d_f
+// and the joint torques are the joint rows of M qdd + h - J_c^T f. M, h = C + g and the
+// Jacobians come from MuJoCo, evaluated on the nominal model at the estimated state.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <array>
+
+#include "common/config.h"
+#include "common/robot_state.h"
+#include "control/swing/swing.h"
+#include "model/mujoco_ptr.h"
+#include "model/robot_index.h"
+#include "qp/dual_active_set.h"
+
+namespace mmc::control {
+
+struct WbicParams {
+  double period_s = 0.002;     // 500 Hz
+  double kp_ori = 100.0, kd_ori = 10.0;
+  double kp_pos = 100.0, kd_pos = 10.0;
+  double kp_swing = 500.0, kd_swing = 10.0;
+  double w_base = 0.1;         // QP weight on the base-acceleration relaxation
+  double w_force = 1.0;        // QP weight on the force relaxation
+  double mu = 0.4;
+  double fz_max_n = 1500.0;
+
+  template <class V>
+  void Visit(V& v) {
+    v("period_s", period_s, Range{1e-4, 0.05});
+    v("kp_ori", kp_ori, Range{0.0, 1e4});
+    v("kd_ori", kd_ori, Range{0.0, 1e3});
+    v("kp_pos", kp_pos, Range{0.0, 1e4});
+    v("kd_pos", kd_pos, Range{0.0, 1e3});
+    v("kp_swing", kp_swing, Range{0.0, 1e5});
+    v("kd_swing", kd_swing, Range{0.0, 1e3});
+    v("w_base", w_base, Range{1e-6, 1e6});
+    v("w_force", w_force, Range{1e-6, 1e6});
+    v("mu", mu, Range{0.05, 2.0});
+    v("fz_max_n", fz_max_n, Range{1.0, 1e5});
+  }
+};
+
+struct WbicCommand {
+  Vec3 rpy_des = Vec3::Zero();   // body orientation, rad
+  Vec3 w_des_W = Vec3::Zero();   // body angular velocity, rad/s
+  Vec3 p_des_W = Vec3::Zero();   // body position, m
+  Vec3 v_des_W = Vec3::Zero();   // body velocity, m/s
+  std::array<bool, kNumLegs> stance{};
+  std::array<Vec3, kNumLegs> f_mpc_W{};    // MPC reaction forces on the robot, N
+  std::array<FootTarget, kNumLegs> swing{};  // targets of the swing feet, W
+};
+
+struct WbicOutput {
+  Vec12 tau_ff = Vec12::Zero();   // joint torques, N m
+  Vec12 q_des = Vec12::Zero();    // joint position targets, rad
+  Vec12 qd_des = Vec12::Zero();   // joint velocity targets, rad/s
+  std::array<Vec3, kNumLegs> f_W{};  // reaction forces after the QP, N
+  bool qp_ok = false;
+};
+
+class Wbic {
+ public:
+  // `nominal` is the controller's model: it must outlive the Wbic and is never written.
+  Wbic(const mjModel* nominal, const WbicParams& params);
+
+  void Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out);
+
+  double period_s() const { return params_.period_s; }
+  const qp::QpResult& qp_result() const { return qp_result_; }
+  const qp::QpProblem& qp_problem() const { return qp_; }
+
+ private:
+  using MatX = Eigen::MatrixXd;
+  using VecX = Eigen::VectorXd;
+  void Evaluate(const RobotState& s);
+  // Adds one task to both passes and updates the null-space projectors.
+  void AddTask(const MatX& J, const VecX& e, const VecX& xd_des, const VecX& xdd_cmd);
+  MatX SymPinv(const MatX& A) const;
+
+  const mjModel* model_;
+  model::DataPtr data_;
+  model::RobotIndex index_;
+  WbicParams params_;
+  int nv_;
+  MatX M_, Minv_, Jc_, N_kin_, N_dyn_;
+  VecX h_, dq_, qd_cmd_, qdd_;
+  std::array<MatX, kNumLegs> J_foot_;   // 3 x nv, W
+  MatX J_body_pos_, J_body_ori_;        // 3 x nv, W
+  std::vector<mjtNum> jacp_, jacr_;
+  qp::DualActiveSetSolver solver_;
+  qp::QpProblem qp_;
+  qp::QpResult qp_result_;
+};
+
+}  // namespace mmc::control

@@ -1,0 +1,76 @@
+// Closed-loop acceptance of the MPC-WBIC trot on the full MuJoCo model (issue 4).
+#include <gtest/gtest.h>
+
+#include "experiment/runner.h"
+
+namespace mmc::experiment {
+namespace {
+
+Scenario Load(const std::string& file, const std::vector<std::string>& overrides = {}) {
+  return LoadScenario(std::string(MMC_SOURCE_DIR) + "/experiments/" + file, overrides);
+}
+
+TEST(LocomotionTest, NominalTrotInPlaceFor30s) {
+  const Scenario s = Load("trot_in_place.yaml");
+  ASSERT_EQ(s.duration_s, 30.0);
+  const RunResult r = RunScenario(s, "");
+  ASSERT_EQ(r.status, "completed") << r.fall_reason;
+  EXPECT_LT(r.steady.abs_pitch_deg.mean(), 0.5);
+  EXPECT_NEAR(r.steady.height_m.mean(), 0.29, 0.02);
+  EXPECT_LT((r.final_state.p_WB - r.initial_state.p_WB).head<2>().norm(), 0.3);
+  EXPECT_EQ(r.mpc_failures, 0);
+  EXPECT_EQ(r.wbic_failures, 0);
+}
+
+TEST(LocomotionTest, NominalWalkAtOneMetrePerSecond) {
+  const Scenario s = Load("walk_1mps.yaml");
+  ASSERT_EQ(s.log.metrics_start_s, 4.0);  // the last 8 s of 12
+  const RunResult r = RunScenario(s, "");
+  ASSERT_EQ(r.status, "completed") << r.fall_reason;
+  EXPECT_NEAR(r.steady.vx_mps.mean(), 1.0, 0.1);
+  EXPECT_LT(std::abs(r.final_state.p_WB.y() - r.initial_state.p_WB.y()), 0.5);
+}
+
+TEST(LocomotionTest, FrontLoadLeansTheNoseDownWithoutAFall) {
+  for (const char* file : {"trot_in_place.yaml", "walk_1mps.yaml"}) {
+    const Scenario nominal = Load(file, {"duration_s=10"});
+    const Scenario loaded = Load(file, {"duration_s=10", "load.front_leg_mass_scale=2"});
+    const RunResult rn = RunScenario(nominal, ""), rl = RunScenario(loaded, "");
+    ASSERT_EQ(rl.status, "completed") << file << ": " << rl.fall_reason;
+    // several degrees nose-down, far beyond the nominal robot's lean
+    EXPECT_GT(rl.steady.pitch_deg.mean(), 2.0) << file;
+    EXPECT_GT(rl.steady.pitch_deg.mean() - rn.steady.pitch_deg.mean(), 2.0) << file;
+  }
+}
+
+TEST(LocomotionTest, CrossesAlternatingFourteenDegreeSlopes) {
+  for (const char* v : {"0.5", "1.0"}) {
+    const Scenario s = Load("slopes.yaml", {std::string("locomotion.command.vx_mps=") + v});
+    ASSERT_EQ(s.terrain.slope_deg, 14.0);
+    const RunResult r = RunScenario(s, "");
+    ASSERT_EQ(r.status, "completed") << v << ": " << r.fall_reason;
+    // slope changes crossed: the boundaries between segments, and onto the first
+    int crossed = 0;
+    for (int k = 0; k < s.terrain.slope_count; ++k) {
+      crossed += r.final_state.p_WB.x() > s.terrain.run_in_m + k * s.terrain.slope_length_m;
+    }
+    EXPECT_GE(crossed, 4) << "at " << v << " m/s, x = " << r.final_state.p_WB.x();
+  }
+}
+
+TEST(LocomotionTest, MpcOnlyModeTrotsInPlaceFor30s) {
+  const RunResult r = RunScenario(Load("trot_in_place.yaml", {"locomotion.mode=mpc_only"}), "");
+  ASSERT_EQ(r.status, "completed") << r.fall_reason;
+  EXPECT_EQ(r.mpc_failures, 0);
+}
+
+TEST(LocomotionTest, PaceAndBoundInPlaceWithoutAFall) {
+  for (const char* gait : {"pace", "bound"}) {
+    const RunResult r =
+        RunScenario(Load("trot_in_place.yaml", {"duration_s=10", std::string("locomotion.gait=") + gait}), "");
+    EXPECT_EQ(r.status, "completed") << gait << ": " << r.fall_reason;
+  }
+}
+
+}  // namespace
+}  // namespace mmc::experiment
