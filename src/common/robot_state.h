@@ -25,7 +25,7 @@ struct RobotState {
   Vec12 qd = Vec12::Zero();          // joint velocities, rad/s
   Vec12 tau = Vec12::Zero();         // joint torques applied by the motors, N m
 
-  std::array<Vec3, kNumLegs> p_WF{};  // foot positions in W, m
+  LegVectors p_WF = ZeroLegVectors();  // foot positions in W, m
   std::array<bool, kNumLegs> contact{};  // foot touching the ground
 };
 

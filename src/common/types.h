@@ -18,6 +18,15 @@ inline constexpr int kNumLegs = 4;
 inline constexpr int kJointsPerLeg = 3;
 inline constexpr int kNumJoints = kNumLegs * kJointsPerLeg;
 
+// One 3-vector per leg. Eigen leaves a default-constructed vector uninitialised, so
+// std::array<Vec3, 4>{} is NOT zero: start from ZeroLegVectors().
+using LegVectors = std::array<Eigen::Vector3d, 4>;  // indexed by Leg
+inline LegVectors ZeroLegVectors() {
+  LegVectors v;
+  for (auto& x : v) x.setZero();
+  return v;
+}
+
 // Leg order, as in the MIT controller.
 enum Leg : int { kFR = 0, kFL = 1, kHR = 2, kHL = 3 };
 inline constexpr std::array<const char*, kNumLegs> kLegNames = {"FR", "FL", "HR", "HL"};

@@ -7,10 +7,8 @@
 #include <memory>
 #include <sstream>
 
-#include "control/stand_up/stand_up.h"
+#include "experiment/closed_loop.h"
 #include "sim/csv_log.h"
-#include "sim/plant.h"
-#include "sim/scheduler.h"
 
 namespace mmc::experiment {
 namespace {
@@ -55,55 +53,28 @@ std::string FallReason(const SafetyParams& p, const RobotState& s, double height
 
 RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
   const auto wall_start = std::chrono::steady_clock::now();
-  CheckParams(s, "scenario '" + s.name + "'");
-  // the controller's belief: the model as written, never loaded
-  const model::ModelPtr nominal = model::LoadScene(s.model, s.terrain);
-  sim::Plant plant(nominal.get(), s.load, s.actuator, s.plant);
-  plant.Reset(s.initial);
+  ClosedLoop sim(s);
 
   std::unique_ptr<sim::CsvLog> log;
+  std::vector<double> row;
   if (!out_dir.empty()) {
     std::filesystem::create_directories(out_dir);
     SaveScenario(s, out_dir + "/scenario.resolved.yaml");
     log = std::make_unique<sim::CsvLog>(out_dir + "/log.csv", LogColumns());
-  }
-
-  RobotState state;
-  plant.ReadState(&state);
-  sim::MultiRateLoop loop(s.plant.physics_dt_s);
-
-  control::StandUp stand_up(s.stand_up);
-  std::unique_ptr<control::LocomotionController> loco;
-  const std::array<Vec3, kNumLegs> no_force{};
-  if (s.controller == "stand_up") {
-    stand_up.Reset(state);
-    loop.AddTask("stand_up", stand_up.period_s(),
-                 [&](double) { plant.SetTorqueCommand(stand_up.Update(state)); });
-  } else if (s.controller == "locomotion") {
-    loco = std::make_unique<control::LocomotionController>(nominal.get(), s.locomotion);
-    loco->Reset(state);
-    loop.AddTask("mpc", loco->mpc_period_s(), [&](double) { loco->UpdateMpc(state); });
-    loop.AddTask("wbic", loco->wbic_period_s(), [&](double) { loco->UpdateWbic(state); });
-    loop.AddTask("leg", s.plant.physics_dt_s,
-                 [&](double) { plant.SetTorqueCommand(loco->LegTorque(state, no_force)); });
-  }
-  std::vector<double> row;
-  if (log) {
-    loop.AddTask("log", s.log.period_s, [&](double) {
-      LogRow(state, &row);
+    sim.AddTask("log", s.log.period_s, [&](double) {
+      LogRow(sim.state(), &row);
       log->Write(row);
     });
   }
 
   RunResult result;
-  result.initial_state = state;
+  result.initial_state = sim.state();
   const auto steps = static_cast<std::int64_t>(std::llround(s.duration_s / s.plant.physics_dt_s));
   for (std::int64_t i = 0; i < steps; ++i) {
-    loop.RunDue();
-    plant.Step();
-    plant.ReadState(&state);
+    sim.Step();
     ++result.physics_steps;
-    const double height = state.p_WB.z() - model::TerrainHeight(s.terrain, state.p_WB.x());
+    const RobotState& state = sim.state();
+    const double height = sim.HeightAboveGround();
     if (state.time_s >= s.log.metrics_start_s) result.steady.Add(state, height);
     if (state.time_s >= s.safety.arm_after_s) {
       result.fall_reason = FallReason(s.safety, state, height);
@@ -113,9 +84,9 @@ RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
       }
     }
   }
-  result.end_time_s = state.time_s;
-  result.final_state = state;
-  if (loco) {
+  result.end_time_s = sim.state().time_s;
+  result.final_state = sim.state();
+  if (const auto* loco = sim.locomotion()) {
     result.mpc_failures = loco->mpc_failures();
     result.wbic_failures = loco->wbic_failures();
   }

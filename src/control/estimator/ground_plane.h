@@ -29,7 +29,7 @@ class GroundPlane {
 
  private:
   void Fit();
-  std::array<Vec3, kNumLegs> contacts_{};
+  LegVectors contacts_ = ZeroLegVectors();
   Vec3 coef_ = Vec3::Zero();
   double foot_radius_m_ = 0.0;
 };

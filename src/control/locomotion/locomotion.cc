@@ -119,7 +119,7 @@ void LocomotionController::UpdateWbic(const RobotState& s) {
 }
 
 Vec12 LocomotionController::LegTorque(const RobotState& s,
-                                      const std::array<Vec3, kNumLegs>& extra_f_B) const {
+                                      const LegVectors& extra_f_B) const {
   LegCommands cmd = leg_cmd_;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (stance_[leg]) cmd[leg].f_ff_B += extra_f_B[leg];

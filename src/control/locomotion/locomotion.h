@@ -94,7 +94,7 @@ class LocomotionController {
   void UpdateWbic(const RobotState& s);
   // Joint torque command for this physics step. extra_f_B: a force per leg, in B, in the
   // leg controller's convention (the force the foot applies), added on stance legs only.
-  Vec12 LegTorque(const RobotState& s, const std::array<Vec3, kNumLegs>& extra_f_B) const;
+  Vec12 LegTorque(const RobotState& s, const LegVectors& extra_f_B) const;
 
   // Replaces the scenario's command (the viewer's arrow keys).
   void SetCommand(const VelocityCommand& c) { params_.command = c; }
@@ -103,7 +103,7 @@ class LocomotionController {
   double wbic_period_s() const { return params_.wbic.period_s; }
   const LocomotionParams& params() const { return params_; }
   const std::array<bool, kNumLegs>& stance() const { return stance_; }
-  const std::array<Vec3, kNumLegs>& mpc_forces() const { return mpc_.forces(); }
+  const LegVectors& mpc_forces() const { return mpc_.forces(); }
   const ConvexMpc& mpc() const { return mpc_; }
   const GroundPlane& ground() const { return ground_; }
   const Wbic* wbic() const { return wbic_.get(); }

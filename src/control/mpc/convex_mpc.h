@@ -86,7 +86,7 @@ class ConvexMpc {
 
   // The reference state for step k + 1 (its position is the COM's).
   // Ground-reaction force on the robot at foot i, in W, N, for the current step.
-  const std::array<Vec3, kNumLegs>& forces() const { return f_W_; }
+  const LegVectors& forces() const { return f_W_; }
   double period_s() const { return params_.period_s; }
   const MpcParams& params() const { return params_; }
   const qp::QpProblem& problem() const { return qp_; }
@@ -110,7 +110,7 @@ class ConvexMpc {
   Eigen::MatrixXd Bqp_;          // 13 N x (3 stance feet-steps)
   Eigen::VectorXd err_, s_diag_;
   std::array<int, kMaxHorizon * kNumLegs> column_{};  // variable index of (step, leg), -1 if swing
-  std::array<Vec3, kNumLegs> f_W_{};
+  LegVectors f_W_ = ZeroLegVectors();
   Vec3 p_des_ = Vec3::Zero();    // integrated reference position
   double yaw_des_ = 0.0;
   double pitch_int_ = 0.0, roll_int_ = 0.0;

@@ -58,8 +58,8 @@ class SwingPlanner {
  private:
   SwingParams params_;
   std::array<bool, kNumLegs> swinging_{};
-  std::array<Vec3, kNumLegs> p0_{};
-  std::array<Vec3, kNumLegs> footstep_{};
+  LegVectors p0_ = ZeroLegVectors();
+  LegVectors footstep_ = ZeroLegVectors();
   std::array<FootTarget, kNumLegs> target_{};
 };
 

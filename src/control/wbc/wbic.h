@@ -62,7 +62,7 @@ struct WbicCommand {
   Vec3 p_des_W = Vec3::Zero();   // body position, m
   Vec3 v_des_W = Vec3::Zero();   // body velocity, m/s
   std::array<bool, kNumLegs> stance{};
-  std::array<Vec3, kNumLegs> f_mpc_W{};    // MPC reaction forces on the robot, N
+  LegVectors f_mpc_W = ZeroLegVectors();    // MPC reaction forces on the robot, N
   std::array<FootTarget, kNumLegs> swing{};  // targets of the swing feet, W
 };
 
@@ -70,7 +70,7 @@ struct WbicOutput {
   Vec12 tau_ff = Vec12::Zero();   // joint torques, N m
   Vec12 q_des = Vec12::Zero();    // joint position targets, rad
   Vec12 qd_des = Vec12::Zero();   // joint velocity targets, rad/s
-  std::array<Vec3, kNumLegs> f_W{};  // reaction forces after the QP, N
+  LegVectors f_W = ZeroLegVectors();  // reaction forces after the QP, N
   bool qp_ok = false;
 };
 
