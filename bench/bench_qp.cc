@@ -1,6 +1,7 @@
 // Our QP solver and the ALGLIB reference on the same MPC- and WBIC-shaped problems.
 #include <benchmark/benchmark.h>
 
+#include "../tests/qp/qp_text.h"
 #include "../tests/qp/random_qp.h"
 #include "qp/alglib_solver.h"
 #include "qp/dual_active_set.h"
@@ -24,6 +25,15 @@ std::vector<QpProblem> WbicProblems(int contacts) {
   return v;
 }
 
+// the MPC QPs recorded from real trots (tests/data/trot_qps.txt)
+std::vector<QpProblem> RecordedMpcProblems() {
+  std::vector<QpProblem> v;
+  for (auto& q : testing::ReadQps(std::string(MMC_SOURCE_DIR) + "/tests/data/trot_qps.txt")) {
+    if (q.name.find("_mpc_") != std::string::npos) v.push_back(std::move(q.problem));
+  }
+  return v;
+}
+
 template <class Solver>
 void Run(benchmark::State& st, const std::vector<QpProblem>& problems) {
   Solver solver;
@@ -37,6 +47,8 @@ void Run(benchmark::State& st, const std::vector<QpProblem>& problems) {
   st.counters["rows"] = problems[0].num_rows() + problems[0].num_vars();
 }
 
+void BM_MpcRecorded_Ours(benchmark::State& st) { Run<DualActiveSetSolver>(st, RecordedMpcProblems()); }
+void BM_MpcRecorded_Alglib(benchmark::State& st) { Run<AlglibDenseIpmSolver>(st, RecordedMpcProblems()); }
 void BM_MpcTrot_Ours(benchmark::State& st) { Run<DualActiveSetSolver>(st, MpcProblems(true)); }
 void BM_MpcTrot_Alglib(benchmark::State& st) { Run<AlglibDenseIpmSolver>(st, MpcProblems(true)); }
 void BM_MpcFull_Ours(benchmark::State& st) { Run<DualActiveSetSolver>(st, MpcProblems(false)); }
@@ -46,6 +58,8 @@ void BM_Wbic2_Alglib(benchmark::State& st) { Run<AlglibDenseIpmSolver>(st, WbicP
 void BM_Wbic4_Ours(benchmark::State& st) { Run<DualActiveSetSolver>(st, WbicProblems(4)); }
 void BM_Wbic4_Alglib(benchmark::State& st) { Run<AlglibDenseIpmSolver>(st, WbicProblems(4)); }
 
+BENCHMARK(BM_MpcRecorded_Ours)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MpcRecorded_Alglib)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MpcTrot_Ours)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MpcTrot_Alglib)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MpcFull_Ours)->Unit(benchmark::kMicrosecond);

@@ -26,3 +26,5 @@ endif()
 mmc_test(qp_no_alloc_test SOURCES qp/no_alloc_test.cc LIBS mmc_qp mmc_alloc_counter)
 mmc_test(control_test SOURCES control/gait_test.cc control/swing_test.cc control/mpc_test.cc
          LIBS mmc_control mmc_qp_alglib)
+add_executable(record_qps qp/record_qps.cc)
+target_link_libraries(record_qps PRIVATE mmc_experiment)

@@ -7,6 +7,7 @@
 
 #include "qp/alglib_solver.h"
 #include "qp/dual_active_set.h"
+#include "qp_text.h"
 #include "random_qp.h"
 
 namespace mmc::qp {
@@ -69,6 +70,18 @@ TEST(QpAgreementTest, WbicShapedProblemsMatchTheReference) {
   EXPECT_LT(a.worst_x, 1e-5);
   EXPECT_LE(a.worst_kkt, 1e-8);
   EXPECT_EQ(a.checked_x, 500);
+}
+
+TEST(QpAgreementTest, RecordedTrotProblemsMatchTheReference) {
+  // MPC and WBIC QPs recorded from trots in place and at 1 m/s, nominal and loaded
+  const auto qps = testing::ReadQps(std::string(MMC_SOURCE_DIR) + "/tests/data/trot_qps.txt");
+  ASSERT_EQ(qps.size(), 16u);
+  Agreement a;
+  for (const auto& q : qps) Compare(q.problem, &a, q.name);
+  std::printf("recorded: worst objective rel diff %.2e, worst KKT %.2e\n", a.worst_objective,
+              a.worst_kkt);
+  EXPECT_LT(a.worst_objective, 1e-6);
+  EXPECT_LE(a.worst_kkt, 1e-8);
 }
 
 QpProblem Box2d() {
