@@ -2,6 +2,7 @@ add_library(mmc_control
   stand_up/stand_up.cc
   gait/gait.cc
   estimator/ground_plane.cc
+  estimator/kalman.cc
   mpc/convex_mpc.cc
   swing/swing.cc
   wbc/wbic.cc

@@ -5,12 +5,17 @@ namespace mmc::experiment {
 ClosedLoop::ClosedLoop(const Scenario& s)
     : scenario_(s),
       nominal_(model::LoadScene(s.model, s.terrain)),
-      plant_(nominal_.get(), s.load, s.actuator, s.plant),
+      plant_(nominal_.get(), s.load, s.actuator, s.plant, s.seed),
       loop_(s.plant.physics_dt_s),
       stand_up_(s.stand_up) {
   CheckParams(scenario_, "scenario '" + s.name + "'");
   plant_.Reset(s.initial);
-  plant_.ReadState(&state_);
+  plant_.ReadState(&truth_);
+  state_ = truth_;
+  if (s.estimator.type == "kalman") {
+    kalman_ = std::make_unique<control::KalmanEstimator>(s.estimator.kalman);
+    kalman_->Reset(truth_);
+  }
   if (s.controller == "stand_up") {
     stand_up_.Reset(state_);
     loop_.AddTask("stand_up", stand_up_.period_s(),
@@ -29,11 +34,20 @@ ClosedLoop::ClosedLoop(const Scenario& s)
 void ClosedLoop::Step() {
   loop_.RunDue();
   plant_.Step();
-  plant_.ReadState(&state_);
+  plant_.ReadState(&truth_);
+  if (kalman_) {
+    plant_.ReadSensors(&sensors_);
+    std::array<bool, kNumLegs> stance;
+    stance.fill(true);
+    if (loco_) stance = loco_->SettledStance();
+    kalman_->Update(sensors_, stance, scenario_.plant.physics_dt_s, &state_);
+  } else {
+    state_ = truth_;
+  }
 }
 
 double ClosedLoop::HeightAboveGround() const {
-  return state_.p_WB.z() - model::TerrainHeight(scenario_.terrain, state_.p_WB.x());
+  return truth_.p_WB.z() - model::TerrainHeight(scenario_.terrain, truth_.p_WB.x());
 }
 
 }  // namespace mmc::experiment

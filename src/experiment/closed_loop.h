@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "control/estimator/kalman.h"
 #include "control/locomotion/locomotion.h"
 #include "control/stand_up/stand_up.h"
 #include "experiment/scenario.h"
@@ -25,10 +26,13 @@ class ClosedLoop {
     loop_.AddTask(std::move(name), period_s, std::move(task));
   }
 
-  // One physics step: the tasks due now, then the plant. state() is then the new state.
+  // One physics step: the tasks due now, then the plant, then the estimator.
   void Step();
 
+  // The state the controllers see (estimated, or the truth in cheater mode).
   const RobotState& state() const { return state_; }
+  // The simulator's true state: for metrics, safety and logs.
+  const RobotState& truth() const { return truth_; }
   const Scenario& scenario() const { return scenario_; }
   const mjModel* nominal() const { return nominal_.get(); }
   sim::Plant& plant() { return plant_; }
@@ -49,7 +53,9 @@ class ClosedLoop {
   model::ModelPtr nominal_;
   sim::Plant plant_;
   sim::MultiRateLoop loop_;
-  RobotState state_;
+  RobotState state_, truth_;
+  SensorData sensors_;
+  std::unique_ptr<control::KalmanEstimator> kalman_;
   control::StandUp stand_up_;
   std::unique_ptr<control::LocomotionController> loco_;
   LegVectors extra_f_B_ = ZeroLegVectors();

@@ -62,18 +62,18 @@ RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
     SaveScenario(s, out_dir + "/scenario.resolved.yaml");
     log = std::make_unique<sim::CsvLog>(out_dir + "/log.csv", LogColumns());
     sim.AddTask("log", s.log.period_s, [&](double) {
-      LogRow(sim.state(), &row);
+      LogRow(sim.truth(), &row);
       log->Write(row);
     });
   }
 
   RunResult result;
-  result.initial_state = sim.state();
+  result.initial_state = sim.truth();
   const auto steps = static_cast<std::int64_t>(std::llround(s.duration_s / s.plant.physics_dt_s));
   for (std::int64_t i = 0; i < steps; ++i) {
     sim.Step();
     ++result.physics_steps;
-    const RobotState& state = sim.state();
+    const RobotState& state = sim.truth();
     const double height = sim.HeightAboveGround();
     if (state.time_s >= s.log.metrics_start_s) result.steady.Add(state, height);
     if (state.time_s >= s.safety.arm_after_s) {
@@ -84,8 +84,8 @@ RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
       }
     }
   }
-  result.end_time_s = sim.state().time_s;
-  result.final_state = sim.state();
+  result.end_time_s = sim.truth().time_s;
+  result.final_state = sim.truth();
   if (const auto* loco = sim.locomotion()) {
     result.mpc_failures = loco->mpc_failures();
     result.wbic_failures = loco->wbic_failures();

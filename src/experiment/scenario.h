@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/config.h"
+#include "control/estimator/kalman.h"
 #include "control/locomotion/locomotion.h"
 #include "control/stand_up/stand_up.h"
 #include "model/load.h"
@@ -27,6 +28,19 @@ struct SafetyParams {
     v("max_tilt_deg", max_tilt_deg, Range{1.0, 180.0});
     v("min_height_m", min_height_m, Range{0.0, 1.0});
     v("arm_after_s", arm_after_s, Range{0.0, 1e4});
+  }
+};
+
+// What the controller sees: the simulator's true state ("cheater mode", the default) or
+// the linear Kalman filter on the IMU (plant.*_noise) and leg kinematics.
+struct EstimatorParams {
+  std::string type = "ground_truth";  // ground_truth | kalman
+  control::KalmanParams kalman;
+
+  template <class V>
+  void Visit(V& v) {
+    v("type", type, Choices{"ground_truth", "kalman"});
+    v.Section("kalman", kalman);
   }
 };
 
@@ -54,6 +68,7 @@ struct Scenario {
   sim::InitialPose initial;
   control::StandUpParams stand_up;
   control::LocomotionParams locomotion;
+  EstimatorParams estimator;
   SafetyParams safety;
   LogParams log;
 
@@ -71,6 +86,7 @@ struct Scenario {
     v.Section("initial", initial);
     v.Section("stand_up", stand_up);
     v.Section("locomotion", locomotion);
+    v.Section("estimator", estimator);
     v.Section("safety", safety);
     v.Section("log", log);
   }

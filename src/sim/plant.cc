@@ -5,11 +5,12 @@
 namespace mmc::sim {
 
 Plant::Plant(const mjModel* nominal, const model::LoadParams& load,
-             const ActuatorParams& actuator, const PlantParams& params)
+             const ActuatorParams& actuator, const PlantParams& params, std::uint64_t seed)
     : model_(model::CopyModel(nominal)),
       index_(model::RobotIndex::Build(nominal)),
       actuator_(actuator),
-      params_(params) {
+      params_(params),
+      rng_(seed) {
   CheckParams(params_, "plant");
   model::ApplyLoad(load, index_, model_.get());
   model_->opt.timestep = params_.physics_dt_s;
@@ -69,6 +70,34 @@ void Plant::ReadState(RobotState* s) const {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     s->p_WF[leg] = Vec3(d->site_xpos + 3 * index_.foot_site[leg]);
     s->contact[leg] = d->sensordata[index_.touch_adr[leg]] > params_.contact_threshold_n;
+  }
+}
+
+}  // namespace mmc::sim
+
+namespace mmc::sim {
+
+void Plant::ReadSensors(SensorData* out) {
+  const mjData* d = data_.get();
+  const double* q = d->sensordata + index_.quat_adr;
+  const double* gyro = d->sensordata + index_.gyro_adr;
+  const double* accel = d->sensordata + index_.accel_adr;
+  auto noise = [&](double sigma) {
+    return Vec3(sigma * normal_(rng_), sigma * normal_(rng_), sigma * normal_(rng_));
+  };
+  out->time_s = time();
+  const Vec3 tilt = noise(params_.orientation_noise_rad);
+  const Quat q_true(q[0], q[1], q[2], q[3]);
+  out->q_WB = (q_true * Quat(Eigen::AngleAxisd(tilt.norm(), tilt.norm() > 0 ? Vec3(tilt.normalized()) : Vec3::UnitX()))).normalized();
+  out->gyro_B = Vec3(gyro[0], gyro[1], gyro[2]) + noise(params_.gyro_noise_rad_s);
+  out->accel_B = Vec3(accel[0], accel[1], accel[2]) + noise(params_.accel_noise_mps2);
+  for (int k = 0; k < kNumJoints; ++k) {
+    out->q[k] = d->qpos[index_.qpos_adr[k]];
+    out->qd[k] = d->qvel[index_.dof_adr[k]];
+  }
+  out->tau = tau_applied_;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    out->contact[leg] = d->sensordata[index_.touch_adr[leg]] > params_.contact_threshold_n;
   }
 }
 

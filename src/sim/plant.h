@@ -5,7 +5,10 @@
 
 #include <cstdint>
 
+#include <random>
+
 #include "common/robot_state.h"
+#include "common/sensors.h"
 #include "model/load.h"
 #include "model/mujoco_ptr.h"
 #include "model/robot_index.h"
@@ -16,11 +19,18 @@ namespace mmc::sim {
 struct PlantParams {
   double physics_dt_s = 0.0005;      // MuJoCo step, s
   double contact_threshold_n = 1.0;  // foot touch force above which the foot is in contact
+  // white noise on the IMU readings (standard deviations); the seed is the scenario's
+  double gyro_noise_rad_s = 0.0;
+  double accel_noise_mps2 = 0.0;
+  double orientation_noise_rad = 0.0;
 
   template <class V>
   void Visit(V& v) {
     v("physics_dt_s", physics_dt_s, Range{1e-5, 0.005});
     v("contact_threshold_n", contact_threshold_n, Range{0.0, 100.0});
+    v("gyro_noise_rad_s", gyro_noise_rad_s, Range{0.0, 1.0});
+    v("accel_noise_mps2", accel_noise_mps2, Range{0.0, 10.0});
+    v("orientation_noise_rad", orientation_noise_rad, Range{0.0, 0.2});
   }
 };
 
@@ -41,7 +51,7 @@ struct InitialPose {
 class Plant {
  public:
   Plant(const mjModel* nominal, const model::LoadParams& load, const ActuatorParams& actuator,
-        const PlantParams& params);
+        const PlantParams& params, std::uint64_t seed = 1);
 
   void Reset(const InitialPose& pose);
 
@@ -54,6 +64,9 @@ class Plant {
 
   // The true state, in the conventions of RobotState.
   void ReadState(RobotState* state) const;
+
+  // The sensors: MuJoCo's IMU sensors with the configured noise, encoders, touch.
+  void ReadSensors(SensorData* sensors);
 
   // Exact simulated time: steps x dt, not MuJoCo's accumulated sum.
   double time() const { return static_cast<double>(steps_) * params_.physics_dt_s; }
@@ -72,6 +85,8 @@ class Plant {
   std::int64_t steps_ = 0;
   Vec12 tau_cmd_ = Vec12::Zero();
   Vec12 tau_applied_ = Vec12::Zero();
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
 };
 
 }  // namespace mmc::sim

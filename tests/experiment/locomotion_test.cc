@@ -1,6 +1,7 @@
 // Closed-loop acceptance of the MPC-WBIC trot on the full MuJoCo model (issue 4).
 #include <gtest/gtest.h>
 
+#include "experiment/closed_loop.h"
 #include "experiment/runner.h"
 
 namespace mmc::experiment {
@@ -70,6 +71,24 @@ TEST(LocomotionTest, PaceAndBoundInPlaceWithoutAFall) {
         RunScenario(Load("trot_in_place.yaml", {"duration_s=10", std::string("locomotion.gait=") + gait}), "");
     EXPECT_EQ(r.status, "completed") << gait << ": " << r.fall_reason;
   }
+}
+
+TEST(LocomotionTest, KalmanEstimatorTracksTheTruthWhileWalking) {
+  ClosedLoop sim(Load("walk_1mps.yaml", {"estimator.type=kalman", "duration_s=6",
+                                         "plant.gyro_noise_rad_s=0.01", "plant.accel_noise_mps2=0.1"}));
+  double sq_p = 0, sq_v = 0;
+  int n = 0;
+  while (sim.truth().time_s < 6.0) {
+    sim.Step();
+    if (sim.truth().time_s < 1.0) continue;
+    sq_p += (sim.state().p_WB - sim.truth().p_WB).squaredNorm();
+    sq_v += (sim.state().v_WB - sim.truth().v_WB).squaredNorm();
+    ++n;
+  }
+  // RMS over 5 s of trot; without its measurement update the filter drifts by metres
+  EXPECT_LT(std::sqrt(sq_p / n), 0.06);  // m
+  EXPECT_LT(std::sqrt(sq_v / n), 0.3);   // m/s: touchdown transients dominate
+  EXPECT_NEAR(sim.truth().v_WB.x(), 1.0, 0.2);  // and the robot still walks on it
 }
 
 }  // namespace

@@ -118,6 +118,16 @@ void LocomotionController::UpdateWbic(const RobotState& s) {
   }
 }
 
+std::array<bool, kNumLegs> LocomotionController::SettledStance() const {
+  std::array<bool, kNumLegs> settled;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    // a four-legged stand is settled all along
+    const bool always = phase_[leg].swing_duration_s <= 0.0;
+    settled[leg] = stance_[leg] && (always || (phase_[leg].phase > 0.1 && phase_[leg].phase < 0.9));
+  }
+  return settled;
+}
+
 Vec12 LocomotionController::LegTorque(const RobotState& s,
                                       const LegVectors& extra_f_B) const {
   LegCommands cmd = leg_cmd_;

@@ -103,6 +103,9 @@ class LocomotionController {
   double wbic_period_s() const { return params_.wbic.period_s; }
   const LocomotionParams& params() const { return params_; }
   const std::array<bool, kNumLegs>& stance() const { return stance_; }
+  // Stance feet away from the impacts of touchdown and lift-off (the middle 80% of
+  // stance): the ones a state estimator should trust.
+  std::array<bool, kNumLegs> SettledStance() const;
   const LegVectors& mpc_forces() const { return mpc_.forces(); }
   const ConvexMpc& mpc() const { return mpc_; }
   const GroundPlane& ground() const { return ground_; }
