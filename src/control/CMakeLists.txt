@@ -7,5 +7,6 @@ add_library(mmc_control
   swing/swing.cc
   wbc/wbic.cc
   leg/leg_controller.cc
-  locomotion/locomotion.cc)
-target_link_libraries(mmc_control PUBLIC mmc_model mmc_qp mmc_common)
+  locomotion/locomotion.cc
+  mmc/pitch_motor_map.cc)
+target_link_libraries(mmc_control PUBLIC mmc_model mmc_qp mmc_motormap mmc_common)

@@ -1,5 +1,7 @@
 #include "experiment/closed_loop.h"
 
+#include "model/load.h"
+
 namespace mmc::experiment {
 
 ClosedLoop::ClosedLoop(const Scenario& s)
@@ -9,6 +11,13 @@ ClosedLoop::ClosedLoop(const Scenario& s)
       loop_(s.plant.physics_dt_s),
       stand_up_(s.stand_up) {
   CheckParams(scenario_, "scenario '" + s.name + "'");
+  controller_model_ = model::CopyModel(nominal_.get());
+  control::LocomotionParams loco_params = s.locomotion;
+  if (s.controller_knows_load) {
+    model::ApplyLoad(s.load, model::RobotIndex::Build(nominal_.get()), controller_model_.get());
+    loco_params.mpc.mass_kg +=
+        model::TotalMass(controller_model_.get()) - model::TotalMass(nominal_.get());
+  }
   plant_.Reset(s.initial);
   plant_.ReadState(&truth_);
   state_ = truth_;
@@ -21,10 +30,16 @@ ClosedLoop::ClosedLoop(const Scenario& s)
     loop_.AddTask("stand_up", stand_up_.period_s(),
                   [this](double) { plant_.SetTorqueCommand(stand_up_.Update(state_)); });
   } else if (s.controller == "locomotion") {
-    loco_ = std::make_unique<control::LocomotionController>(nominal_.get(), s.locomotion);
+    loco_ = std::make_unique<control::LocomotionController>(controller_model_.get(), loco_params);
     loco_->Reset(state_);
     loop_.AddTask("mpc", loco_->mpc_period_s(), [this](double) { loco_->UpdateMpc(state_); });
     loop_.AddTask("wbic", loco_->wbic_period_s(), [this](double) { loco_->UpdateWbic(state_); });
+    if (s.motor_map.mode != "off") {
+      // before the leg controller, so that a lookup at the physics rate acts at once
+      mm_ = std::make_unique<control::PitchMotorMap>(s.motor_map);
+      loop_.AddTask("motor_map", mm_->period_s(),
+                    [this](double) { mm_->Update(state_, &extra_f_B_); });
+    }
     loop_.AddTask("leg", s.plant.physics_dt_s, [this](double) {
       plant_.SetTorqueCommand(loco_->LegTorque(state_, extra_f_B_));
     });

@@ -35,11 +35,16 @@ class ClosedLoop {
   const RobotState& truth() const { return truth_; }
   const Scenario& scenario() const { return scenario_; }
   const mjModel* nominal() const { return nominal_.get(); }
+  const mjModel* controller_model() const { return controller_model_.get(); }
   sim::Plant& plant() { return plant_; }
   const sim::Plant& plant() const { return plant_; }
   // The locomotion controller, or null for the other controllers.
   control::LocomotionController* locomotion() { return loco_.get(); }
   const control::LocomotionController* locomotion() const { return loco_.get(); }
+
+  // The motor map, or null when motor_map.mode is off.
+  control::PitchMotorMap* motor_map() { return mm_.get(); }
+  const control::PitchMotorMap* motor_map() const { return mm_.get(); }
 
   // A force per leg in B (the force the foot applies), added on stance legs by the
   // leg controller every physics step: the motor map's channel.
@@ -50,7 +55,8 @@ class ClosedLoop {
 
  private:
   Scenario scenario_;
-  model::ModelPtr nominal_;
+  model::ModelPtr nominal_;      // the MJCF as written: the plant is built from it
+  model::ModelPtr controller_model_;  // what the controllers believe: nominal_, or the oracle's
   sim::Plant plant_;
   sim::MultiRateLoop loop_;
   RobotState state_, truth_;
@@ -58,6 +64,7 @@ class ClosedLoop {
   std::unique_ptr<control::KalmanEstimator> kalman_;
   control::StandUp stand_up_;
   std::unique_ptr<control::LocomotionController> loco_;
+  std::unique_ptr<control::PitchMotorMap> mm_;
   LegVectors extra_f_B_ = ZeroLegVectors();
 };
 

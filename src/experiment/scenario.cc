@@ -15,6 +15,10 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
   } else if (std::filesystem::path(s.model).is_relative()) {
     s.model = (dir / s.model).lexically_normal().string();
   }
+  std::string& map_file = s.motor_map.load_file;
+  if (!map_file.empty() && std::filesystem::path(map_file).is_relative()) {
+    map_file = (dir / map_file).lexically_normal().string();
+  }
   if (!std::filesystem::is_regular_file(s.model)) {
     throw ConfigError(source + ": field 'model': file '" + s.model + "' not found");
   }

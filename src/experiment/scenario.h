@@ -9,6 +9,7 @@
 #include "common/config.h"
 #include "control/estimator/kalman.h"
 #include "control/locomotion/locomotion.h"
+#include "control/mmc/pitch_motor_map.h"
 #include "control/stand_up/stand_up.h"
 #include "model/load.h"
 #include "model/scene.h"
@@ -47,11 +48,13 @@ struct EstimatorParams {
 struct LogParams {
   double period_s = 0.002;        // log.csv row period
   double metrics_start_s = 0.0;   // steady-state metrics average over [this, end]
+  double window_settle_s = 1.0;   // per on/off window of the motor map, skip this much
 
   template <class V>
   void Visit(V& v) {
     v("period_s", period_s, Range{1e-5, 10.0});
     v("metrics_start_s", metrics_start_s, Range{0.0, 1e5});
+    v("window_settle_s", window_settle_s, Range{0.0, 1e5});
   }
 };
 
@@ -61,6 +64,9 @@ struct Scenario {
   double duration_s = 5.0;
   std::string model;               // robot MJCF; relative to the scenario file; empty: shipped
   std::string controller = "stand_up";
+  // The oracle baseline: the controller's model carries the load too (and the MPC's mass
+  // grows by the load's mass). Off, as it must be for every other run.
+  bool controller_knows_load = false;
   sim::PlantParams plant;
   sim::ActuatorParams actuator;
   model::TerrainParams terrain;
@@ -68,6 +74,7 @@ struct Scenario {
   sim::InitialPose initial;
   control::StandUpParams stand_up;
   control::LocomotionParams locomotion;
+  control::PitchMotorMapParams motor_map;
   EstimatorParams estimator;
   SafetyParams safety;
   LogParams log;
@@ -79,6 +86,7 @@ struct Scenario {
     v("duration_s", duration_s, Range{0.0, 1e5});
     v("model", model);
     v("controller", controller, Choices{"stand_up", "locomotion", "passive"});
+    v("controller_knows_load", controller_knows_load);
     v.Section("plant", plant);
     v.Section("actuator", actuator);
     v.Section("terrain", terrain);
@@ -86,6 +94,7 @@ struct Scenario {
     v.Section("initial", initial);
     v.Section("stand_up", stand_up);
     v.Section("locomotion", locomotion);
+    v.Section("motor_map", motor_map);
     v.Section("estimator", estimator);
     v.Section("safety", safety);
     v.Section("log", log);

@@ -55,7 +55,7 @@ TEST(CliTest, RunWritesResolvedScenarioLogAndSummary) {
   std::ifstream log(out + "/log.csv");
   std::string header, line;
   std::getline(log, header);
-  EXPECT_EQ(header.rfind("t,roll,pitch,yaw,x,y,z,vx,vy,vz,q_FR_abad", 0), 0u);
+  EXPECT_EQ(header.rfind("t,roll,pitch,yaw,x,y,z,vx,vy,vz,pitch_rate,q_FR_abad", 0), 0u);
   int rows = 0;
   while (std::getline(log, line)) ++rows;
   EXPECT_EQ(rows, 300);  // 3 s at the 0.01 s log period

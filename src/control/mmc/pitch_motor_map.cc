@@ -1,0 +1,80 @@
+#include "control/mmc/pitch_motor_map.h"
+
+#include <algorithm>
+
+namespace mmc::control {
+namespace {
+
+motormap::MotorMap MakeMap(const PitchMotorMapParams& p) {
+  if (p.map.n_in != 2 || p.map.n_out != 3 * kNumLegs) {
+    throw ConfigError("motor_map.map: the pitch controller needs n_in 2 and n_out 12");
+  }
+  if (p.load_file.empty()) return motormap::MotorMap(p.map);
+  try {
+    motormap::MotorMap m(p.map);
+    m.LoadInto(p.load_file);
+    return m;
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(std::string("motor_map.load_file: ") + e.what());
+  }
+}
+
+motormap::Mode ToMode(const std::string& mode) {
+  if (mode == "learn") return motormap::Mode::kLearn;
+  if (mode == "never_ending") return motormap::Mode::kNeverEnding;
+  return motormap::Mode::kDeploy;
+}
+
+}  // namespace
+
+PitchMotorMap::PitchMotorMap(const PitchMotorMapParams& params)
+    : params_(params), map_(MakeMap(params)), input_(2), output_(12) {
+  CheckParams(params_, "motor_map");
+  for (std::size_t i = 1; i < params_.toggle_times_s.size(); ++i) {
+    if (params_.toggle_times_s[i] <= params_.toggle_times_s[i - 1]) {
+      throw ConfigError("motor_map: field 'toggle_times_s' must be increasing");
+    }
+  }
+  map_.set_mode(ToMode(params_.mode));
+  input_.setZero();
+  output_.setZero();
+}
+
+double PitchMotorMap::period_s() const {
+  return params_.mode == "deploy" ? params_.deploy_period_s : params_.learn_period_s;
+}
+
+bool MotorMapEnabledAt(const PitchMotorMapParams& p, double t_s) {
+  if (p.mode == "off") return false;
+  bool on = p.enabled;
+  for (double t : p.toggle_times_s) {
+    if (t_s >= t) on = !on;
+  }
+  return on;
+}
+
+void PitchMotorMap::Update(const RobotState& s, LegVectors* f_B) {
+  input_ << s.rpy.y() * kDegPerRad - params_.pitch_ref_deg, s.w_B.y() * kDegPerRad;
+  reward_ = motormap::PaperReward(input_[0], input_[1], params_.beta);
+  const bool on = enabled_at(s.time_s);
+  if (!on) {
+    // a pause breaks the reward chain: the next action is not credited with it
+    if (was_enabled_) map_.ClearPending();
+    was_enabled_ = false;
+    for (auto& f : *f_B) f.setZero();
+    return;
+  }
+  was_enabled_ = true;
+  if (params_.mode == "deploy") {
+    map_.Lookup(input_, output_);
+  } else {
+    map_.Learn(input_, reward_, output_);
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    for (int k = 0; k < 3; ++k) {
+      (*f_B)[leg][k] = std::clamp(output_[3 * leg + k], -params_.max_force_n, params_.max_force_n);
+    }
+  }
+}
+
+}  // namespace mmc::control

@@ -1,0 +1,98 @@
+// The Motor Map Controller in the loop: pitch attitude compensation for a quadruped.
+//
+// Inputs (deg, deg/s): the pitch error e = theta - theta_ref and the pitch-rate error
+// edot = w_B,y - 0 (the body's pitch rate). Outputs: 12 forces, (f_x, f_y, f_z) per leg in
+// the body frame B, in the leg controller's convention: the force the foot applies to the
+// ground, so tau_ff,i = J_i^T f_i (J_i = d p_BF / d q). A stance leg gets its force; a
+// swing leg gets none. Reward: the paper's eq. 2, R = -e^2 - beta edot^2 / (e^4 + 1).
+//
+// Modes: off; learn (MotorMap::Learn every learn_period_s, the output held in between);
+// deploy (a static lookup every deploy_period_s, up to every physics step); never_ending
+// (learning that keeps a plasticity floor). `toggle_times_s` switches the map off and on
+// at the given times (it starts `enabled`); while off it outputs zero and does not learn.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "common/config.h"
+#include "common/robot_state.h"
+#include "motormap/motor_map.h"
+
+namespace mmc::control {
+
+struct PitchMotorMapParams {
+  std::string mode = "off";          // off | learn | deploy | never_ending
+  double learn_period_s = 0.01;      // 100 Hz (Table 1)
+  double deploy_period_s = 0.0001;   // 10 kHz; must be a multiple of the physics step
+  double beta = 0.001;               // reward weight of the rate term
+  double pitch_ref_deg = 0.0;
+  double max_force_n = 60.0;         // safety clamp on each output component
+  bool enabled = true;               // at t = 0
+  std::vector<double> toggle_times_s = {};
+  std::string load_file;             // a saved map to start from ("" = fresh)
+  std::string save_file;             // where to save the map at the end ("" = nowhere)
+  motormap::MotorMapParams map = RobotMapDefaults();
+
+  // The library's defaults (Table 1), with the robot's dimensions and two choices
+  // measured on this robot (README): the pitch rate is scaled by 10 deg/s per degree in
+  // the winner search, so that the trot's rate swings do not drown the pitch error, and
+  // the exploration amplitudes are (2, 2, 10) N rather than (1, 1, 5).
+  static motormap::MotorMapParams RobotMapDefaults() {
+    motormap::MotorMapParams p;
+    p.n_in = 2;
+    p.n_out = 12;
+    p.input_scale = {1.0, 10.0};
+    p.input_init_lo = {-10.0, -40.0};
+    p.input_init_hi = {10.0, 40.0};
+    p.alpha = {2.0, 2.0, 10.0};
+    return p;
+  }
+
+  template <class V>
+  void Visit(V& v) {
+    v("mode", mode, Choices{"off", "learn", "deploy", "never_ending"});
+    v("learn_period_s", learn_period_s, Range{1e-4, 1.0});
+    v("deploy_period_s", deploy_period_s, Range{1e-5, 1.0});
+    v("beta", beta, Range{0.0, 100.0});
+    v("pitch_ref_deg", pitch_ref_deg, Range{-45.0, 45.0});
+    v("max_force_n", max_force_n, Range{0.0, 500.0});
+    v("enabled", enabled);
+    v("toggle_times_s", toggle_times_s, Range{0.0, 1e6});
+    v("load_file", load_file);
+    v("save_file", save_file);
+    v.Section("map", map);
+  }
+};
+
+// Whether the map acts at time t_s: a mode other than off, `enabled` at 0, flipped at
+// every toggle time passed.
+bool MotorMapEnabledAt(const PitchMotorMapParams& p, double t_s);
+
+class PitchMotorMap {
+ public:
+  explicit PitchMotorMap(const PitchMotorMapParams& params);
+
+  // The period at which Update must be called: learn_period_s when learning.
+  double period_s() const;
+
+  // One call at period_s: reads the state, learns or looks up, and writes the forces.
+  void Update(const RobotState& s, LegVectors* f_B);
+
+  bool enabled_at(double t_s) const { return MotorMapEnabledAt(params_, t_s); }
+  const motormap::MotorMap& map() const { return map_; }
+  motormap::MotorMap& map() { return map_; }
+  const PitchMotorMapParams& params() const { return params_; }
+  double last_reward() const { return reward_; }
+  // The inputs (deg, deg/s) the map saw last.
+  const motormap::MotorMap::Vector& input() const { return input_; }
+
+ private:
+  PitchMotorMapParams params_;
+  motormap::MotorMap map_;
+  motormap::MotorMap::Vector input_, output_;
+  double reward_ = 0.0;
+  bool was_enabled_ = false;
+};
+
+}  // namespace mmc::control
