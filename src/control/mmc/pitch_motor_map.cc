@@ -75,6 +75,15 @@ void PitchMotorMap::Update(const RobotState& s, LegVectors* f_B) {
       (*f_B)[leg][k] = std::clamp(output_[3 * leg + k], -params_.max_force_n, params_.max_force_n);
     }
   }
+  if (params_.mirror_symmetric) {
+    for (const auto& [right, left] : {std::pair{kFR, kFL}, std::pair{kHR, kHL}}) {
+      Vec3& r = (*f_B)[right];
+      Vec3& l = (*f_B)[left];
+      const Vec3 a(0.5 * (r.x() + l.x()), 0.5 * (l.y() - r.y()), 0.5 * (r.z() + l.z()));
+      l = a;
+      r = Vec3(a.x(), -a.y(), a.z());
+    }
+  }
 }
 
 }  // namespace mmc::control

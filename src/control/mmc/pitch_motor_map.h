@@ -8,7 +8,12 @@
 //
 // Modes: off; learn (MotorMap::Learn every learn_period_s, the output held in between);
 // deploy (a static lookup every deploy_period_s, up to every physics step); never_ending
-// (learning that keeps a plasticity floor). `toggle_times_s` switches the map off and on
+// (learning that keeps a plasticity floor). With mirror_symmetric, the forces applied to
+// a left and a right leg of the same pair are the mirror images of their mean,
+//   f_R = (a_x, -a_y, a_z),  f_L = (a_x, a_y, a_z),  a = ((O_R + O_L)_x, (O_L - O_R)_y, (O_R + O_L)_z) / 2,
+// so the map acts in the sagittal plane only: a pitch-only reward says nothing about roll,
+// and left-right differences would otherwise wander and tip the robot over.
+// `toggle_times_s` switches the map off and on
 // at the given times (it starts `enabled`); while off it outputs zero and does not learn.
 #pragma once
 
@@ -28,6 +33,7 @@ struct PitchMotorMapParams {
   double beta = 0.001;               // reward weight of the rate term
   double pitch_ref_deg = 0.0;
   double max_force_n = 60.0;         // safety clamp on each output component
+  bool mirror_symmetric = true;      // apply left-right mirrored forces (sagittal plane)
   bool enabled = true;               // at t = 0
   std::vector<double> toggle_times_s = {};
   std::string load_file;             // a saved map to start from ("" = fresh)
@@ -37,7 +43,8 @@ struct PitchMotorMapParams {
   // The library's defaults (Table 1), with the robot's dimensions and two choices
   // measured on this robot (README): the pitch rate is scaled by 10 deg/s per degree in
   // the winner search, so that the trot's rate swings do not drown the pitch error, and
-  // the exploration amplitudes are (2, 2, 10) N rather than (1, 1, 5).
+  // the exploration amplitudes are (2, 0, 10) N rather than (1, 1, 5): no lateral force,
+  // which cannot help the pitch.
   static motormap::MotorMapParams RobotMapDefaults() {
     motormap::MotorMapParams p;
     p.n_in = 2;
@@ -45,7 +52,7 @@ struct PitchMotorMapParams {
     p.input_scale = {1.0, 10.0};
     p.input_init_lo = {-10.0, -40.0};
     p.input_init_hi = {10.0, 40.0};
-    p.alpha = {2.0, 2.0, 10.0};
+    p.alpha = {2.0, 0.0, 10.0};
     return p;
   }
 
@@ -57,6 +64,7 @@ struct PitchMotorMapParams {
     v("beta", beta, Range{0.0, 100.0});
     v("pitch_ref_deg", pitch_ref_deg, Range{-45.0, 45.0});
     v("max_force_n", max_force_n, Range{0.0, 500.0});
+    v("mirror_symmetric", mirror_symmetric);
     v("enabled", enabled);
     v("toggle_times_s", toggle_times_s, Range{0.0, 1e6});
     v("load_file", load_file);

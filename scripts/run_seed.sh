@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Every experiment and baseline of the paper for one seed (called by reproduce.sh).
+# usage: run_seed.sh SEED OUT_ROOT
+set -euo pipefail
+seed=$1
+out=$2/seed_$seed
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cli="$root/build/bin/cheetah-mmc"
+exp="$root/experiments/paper"
+mkdir -p "$out"
+run() {  # NAME SCENARIO [--set ...]: a fall is a result, not an error
+  local name=$1 scenario=$2
+  shift 2
+  "$cli" run "$scenario" --set seed="$seed" --set motor_map.map.seed="$seed" "$@" \
+    --out "$out/$name" > "$out/$name.stdout" 2>&1 || [[ $? -eq 1 ]]
+}
+# learning: loaded (the paper's case) and nominal (the map must learn to do nothing)
+run learn "$exp/learn_in_place.yaml"
+run learn_nominal "$exp/learn_in_place.yaml" --set load.front_leg_mass_scale=1
+map=("--set" "motor_map.load_file=$out/learn/map.bin")
+always_on=("--set" "motor_map.enabled=true" "--set" "motor_map.toggle_times_s=[]")
+# in place, 10 kHz: baselines, then the map always on, then the on/off test of Fig. 9
+inplace=("--set" "log.metrics_start_s=5")
+run inplace_mpc "$exp/test_in_place.yaml" "${inplace[@]}" --set motor_map.mode=off
+run inplace_integral "$exp/test_in_place.yaml" "${inplace[@]}" --set motor_map.mode=off \
+  --set locomotion.mpc.attitude_integral=true
+run inplace_oracle "$exp/test_in_place.yaml" "${inplace[@]}" --set motor_map.mode=off \
+  --set controller_knows_load=true
+run inplace_map "$exp/test_in_place.yaml" "${inplace[@]}" "${map[@]}" "${always_on[@]}"
+run inplace_onoff "$exp/test_in_place.yaml" "${map[@]}"
+# no disturbance: the nominal robot with and without the map it learned
+run nominal_mpc "$exp/test_in_place.yaml" "${inplace[@]}" --set load.front_leg_mass_scale=1 \
+  --set motor_map.mode=off
+run nominal_map "$exp/test_in_place.yaml" "${inplace[@]}" --set load.front_leg_mass_scale=1 \
+  --set "motor_map.load_file=$out/learn_nominal/map.bin" "${always_on[@]}"
+# walking at 1 m/s with the map trained in place
+walk=("--set" "log.metrics_start_s=4")
+run walk_mpc "$exp/walk_1mps.yaml" "${walk[@]}" --set motor_map.mode=off
+run walk_integral "$exp/walk_1mps.yaml" "${walk[@]}" --set motor_map.mode=off \
+  --set locomotion.mpc.attitude_integral=true
+run walk_oracle "$exp/walk_1mps.yaml" "${walk[@]}" --set motor_map.mode=off \
+  --set controller_knows_load=true
+run walk_map "$exp/walk_1mps.yaml" "${walk[@]}" "${map[@]}" "${always_on[@]}"
+run walk_onoff "$exp/walk_1mps.yaml" "${map[@]}"
+# slopes, with never-ending learning from the in-place map
+run slopes_mpc "$exp/slopes.yaml" --set motor_map.mode=off
+run slopes_integral "$exp/slopes.yaml" --set motor_map.mode=off \
+  --set locomotion.mpc.attitude_integral=true
+run slopes_oracle "$exp/slopes.yaml" --set motor_map.mode=off --set controller_knows_load=true
+run slopes_map "$exp/slopes.yaml" "${map[@]}"

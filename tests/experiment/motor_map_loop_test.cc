@@ -1,0 +1,101 @@
+// The motor map in the loop on the loaded Mini Cheetah (issue 6), short enough for CI.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "experiment/closed_loop.h"
+#include "experiment/runner.h"
+
+namespace mmc::experiment {
+namespace {
+
+Scenario Load(const std::string& file, std::vector<std::string> overrides) {
+  return LoadScenario(std::string(MMC_SOURCE_DIR) + "/experiments/paper/" + file, overrides);
+}
+
+// Learns for `learn_s` after 2 s of trot with the map off, saves the map, returns its path.
+std::string LearnMap(const std::string& tag, double load, double learn_s) {
+  const std::string dir = ::testing::TempDir() + "/mm_" + tag;
+  std::filesystem::remove_all(dir);
+  const RunResult r = RunScenario(
+      Load("learn_in_place.yaml", {"duration_s=" + std::to_string(2.0 + learn_s),
+                                   "load.front_leg_mass_scale=" + std::to_string(load),
+                                   "log.period_s=1"}),
+      dir);
+  EXPECT_EQ(r.status, "completed") << r.fall_reason;
+  return dir + "/map.bin";
+}
+
+// The deployed map's run at the learning's physics step (0.5 ms), on for [5, 12) s.
+RunResult Deploy(const std::string& map, double load, std::vector<std::string> extra = {}) {
+  std::vector<std::string> o = {"plant.physics_dt_s=0.0005", "motor_map.deploy_period_s=0.0005",
+                                "duration_s=12", "motor_map.toggle_times_s=[5.0]",
+                                "load.front_leg_mass_scale=" + std::to_string(load),
+                                "motor_map.load_file=" + map};
+  o.insert(o.end(), extra.begin(), extra.end());
+  return RunScenario(Load("test_in_place.yaml", o), "");
+}
+
+TEST(MotorMapLoopTest, ShortLearningHalvesTheLoadedPitchError) {
+  const std::string map = LearnMap("loaded", 2.0, 20.0);
+  const RunResult r = Deploy(map, 2.0);
+  ASSERT_EQ(r.status, "completed") << r.fall_reason;
+  ASSERT_EQ(r.windows.size(), 2u);
+  const double off = r.windows[0].pitch_deg.mean(), on = r.windows[1].pitch_deg.mean();
+  EXPECT_GT(off, 2.0);  // the load's lean, map off
+  EXPECT_LT(std::abs(on), 0.5 * std::abs(off)) << "off " << off << " on " << on;
+}
+
+TEST(MotorMapLoopTest, DeployingAtTenKilohertzKeepsTheTrot) {
+  const std::string map = LearnMap("fast", 2.0, 20.0);
+  // physics at 0.1 ms and the map looked up every step, switched on suddenly at 2 s
+  const RunResult r = RunScenario(
+      Load("test_in_place.yaml", {"duration_s=6", "motor_map.toggle_times_s=[2.0]",
+                                  "log.window_settle_s=1.5", "motor_map.load_file=" + map}),
+      "");
+  ASSERT_EQ(r.status, "completed") << r.fall_reason;
+  EXPECT_EQ(r.wbic_failures, 0);
+  EXPECT_EQ(r.mpc_failures, 0);
+  EXPECT_LT(std::abs(r.windows[1].pitch_deg.mean()), std::abs(r.windows[0].pitch_deg.mean()));
+  EXPECT_LT(std::abs(r.steady.roll_deg.mean()), 1.0);
+  EXPECT_LT(std::abs(r.windows[1].vx_mps.mean()), 0.05);  // still trotting in place
+}
+
+TEST(MotorMapLoopTest, OnTheNominalRobotTheMapNeverHurts) {
+  const std::string map = LearnMap("nominal", 1.0, 20.0);
+  const RunResult r = Deploy(map, 1.0);
+  ASSERT_EQ(r.status, "completed") << r.fall_reason;
+  const double off = r.windows[0].pitch_deg.mean(), on = r.windows[1].pitch_deg.mean();
+  // the nominal trot's own lean is 0.3 deg: the map may remove it, never add to it
+  EXPECT_LT(std::abs(on), std::abs(off) + 0.05) << "off " << off << " on " << on;
+  EXPECT_LT(std::abs(on - off), 0.5);
+}
+
+TEST(MotorMapLoopTest, ASavedMapReloadsToIdenticalBehaviour) {
+  const std::string map = LearnMap("reload", 2.0, 5.0);
+  const motormap::MotorMap a = motormap::MotorMap::Load(map);
+  const std::string copy = ::testing::TempDir() + "/mm_reload/copy.bin";
+  a.Save(copy);
+  const RunResult r1 = Deploy(map, 2.0, {"duration_s=7", "log.window_settle_s=0.5"});
+  const RunResult r2 = Deploy(copy, 2.0, {"duration_s=7", "log.window_settle_s=0.5"});
+  ASSERT_EQ(r1.status, "completed");
+  EXPECT_EQ(r1.final_state.p_WB, r2.final_state.p_WB);  // bit-identical runs
+  EXPECT_EQ(r1.final_state.q, r2.final_state.q);
+  EXPECT_EQ(r1.windows[1].pitch_deg.mean(), r2.windows[1].pitch_deg.mean());
+}
+
+TEST(MotorMapLoopTest, BadMapFileIsAClearConfigError) {
+  const std::string bad = ::testing::TempDir() + "/not_a_map.bin";
+  std::ofstream(bad) << "garbage";
+  try {
+    ClosedLoop sim(Load("test_in_place.yaml", {"motor_map.load_file=" + bad}));
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("motor_map.load_file"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not_a_map.bin"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace mmc::experiment
