@@ -45,19 +45,21 @@ def main(root, md_path):
     headline = {}
     for title, key in SETTINGS:
         lines += ["## " + title, "",
-                  "| controller | seeds | mean pitch [deg] | RMS pitch [deg] | mean forward speed [m/s] | falls |",
-                  "|---|---|---|---|---|---|"]
+                  "| controller | seeds | mean pitch [deg] | per-seed abs(mean pitch) [deg] | RMS pitch [deg] | mean forward speed [m/s] | falls |",
+                  "|---|---|---|---|---|---|---|"]
         for ckey, cname in CONTROLLERS:
             runs = load(root, key + "_" + ckey)
             if not runs:
                 continue
             pitch = stats([r["steady"]["mean_pitch_deg"] for r in runs])
+            abs_pitch = stats([abs(r["steady"]["mean_pitch_deg"]) for r in runs])
             rms = stats([r["steady"]["rms_pitch_deg"] for r in runs])
             vx = stats([r["steady"]["mean_vx_mps"] for r in runs])
             falls = sum(r["status"] == "fell" for r in runs)
-            headline[(key, ckey)] = (pitch[0], rms[0], vx[0], falls, len(runs))
-            lines.append("| %s | %d | %.2f +- %.2f | %.2f +- %.2f | %.3f +- %.3f | %d |" % (
-                cname, len(runs), pitch[0], pitch[1], rms[0], rms[1], vx[0], vx[1], falls))
+            headline[(key, ckey)] = (abs_pitch[0], rms[0], vx[0], falls, len(runs), pitch[0])
+            lines.append("| %s | %d | %.2f +- %.2f | %.2f +- %.2f | %.2f +- %.2f | %.3f +- %.3f | %d |" % (
+                cname, len(runs), pitch[0], pitch[1], abs_pitch[0], abs_pitch[1], rms[0], rms[1],
+                vx[0], vx[1], falls))
         lines.append("")
     learn = load(root, "learn")
     if learn:
@@ -71,7 +73,7 @@ def main(root, md_path):
         base, mm = headline.get((key, "mpc")), headline.get((key, "map"))
         if not base or not mm:
             return "n/a"
-        return "%.2f -> %.2f deg: %.0f%%" % (base[0], mm[0], 100.0 * (1.0 - abs(mm[0]) / abs(base[0])))
+        return "%.2f -> %.2f deg (per-seed abs(mean)): %.0f%%" % (base[0], mm[0], 100.0 * (1.0 - mm[0] / base[0]))
 
     lines.append("| in place: |mean pitch| cut >= 90%% (paper 4.5 -> 0.1 deg) | %s |" % cut("inplace"))
     lines.append("| walking 1 m/s: cut >= 80%% (paper 5 -> 0.7 deg) | %s |" % cut("walk"))
@@ -87,7 +89,7 @@ def main(root, md_path):
             headline[("slopes", "map")][1], headline[("slopes", "mpc")][1]))
     if ("nominal", "mpc") in headline and ("nominal", "map") in headline:
         lines.append("| no disturbance: mean pitch changes < 0.2 deg | %.2f -> %.2f deg |" % (
-            headline[("nominal", "mpc")][0], headline[("nominal", "map")][0]))
+            headline[("nominal", "mpc")][5], headline[("nominal", "map")][5]))
     os.makedirs(os.path.dirname(md_path), exist_ok=True)
     with open(md_path, "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -19,13 +19,18 @@ run learn "$exp/learn_in_place.yaml"
 run learn_nominal "$exp/learn_in_place.yaml" --set load.front_leg_mass_scale=1
 map=("--set" "motor_map.load_file=$out/learn/map.bin")
 always_on=("--set" "motor_map.enabled=true" "--set" "motor_map.toggle_times_s=[]")
+baselines() {  # SETTING SCENARIO [--set ...]: MPC-WBIC alone, MIT's integral, the oracle
+  local setting=$1 scenario=$2
+  shift 2
+  run "${setting}_mpc" "$scenario" "$@" --set motor_map.mode=off
+  run "${setting}_integral" "$scenario" "$@" --set motor_map.mode=off \
+    --set locomotion.mpc.attitude_integral=true
+  run "${setting}_oracle" "$scenario" "$@" --set motor_map.mode=off \
+    --set controller_knows_load=true
+}
 # in place, 10 kHz: baselines, then the map always on, then the on/off test of Fig. 9
 inplace=("--set" "log.metrics_start_s=5")
-run inplace_mpc "$exp/test_in_place.yaml" "${inplace[@]}" --set motor_map.mode=off
-run inplace_integral "$exp/test_in_place.yaml" "${inplace[@]}" --set motor_map.mode=off \
-  --set locomotion.mpc.attitude_integral=true
-run inplace_oracle "$exp/test_in_place.yaml" "${inplace[@]}" --set motor_map.mode=off \
-  --set controller_knows_load=true
+baselines inplace "$exp/test_in_place.yaml" "${inplace[@]}"
 run inplace_map "$exp/test_in_place.yaml" "${inplace[@]}" "${map[@]}" "${always_on[@]}"
 run inplace_onoff "$exp/test_in_place.yaml" "${map[@]}"
 # no disturbance: the nominal robot with and without the map it learned
@@ -35,16 +40,9 @@ run nominal_map "$exp/test_in_place.yaml" "${inplace[@]}" --set load.front_leg_m
   --set "motor_map.load_file=$out/learn_nominal/map.bin" "${always_on[@]}"
 # walking at 1 m/s with the map trained in place
 walk=("--set" "log.metrics_start_s=4")
-run walk_mpc "$exp/walk_1mps.yaml" "${walk[@]}" --set motor_map.mode=off
-run walk_integral "$exp/walk_1mps.yaml" "${walk[@]}" --set motor_map.mode=off \
-  --set locomotion.mpc.attitude_integral=true
-run walk_oracle "$exp/walk_1mps.yaml" "${walk[@]}" --set motor_map.mode=off \
-  --set controller_knows_load=true
+baselines walk "$exp/walk_1mps.yaml" "${walk[@]}"
 run walk_map "$exp/walk_1mps.yaml" "${walk[@]}" "${map[@]}" "${always_on[@]}"
 run walk_onoff "$exp/walk_1mps.yaml" "${map[@]}"
 # slopes, with never-ending learning from the in-place map
-run slopes_mpc "$exp/slopes.yaml" --set motor_map.mode=off
-run slopes_integral "$exp/slopes.yaml" --set motor_map.mode=off \
-  --set locomotion.mpc.attitude_integral=true
-run slopes_oracle "$exp/slopes.yaml" --set motor_map.mode=off --set controller_knows_load=true
+baselines slopes "$exp/slopes.yaml"
 run slopes_map "$exp/slopes.yaml" "${map[@]}"

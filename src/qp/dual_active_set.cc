@@ -257,6 +257,7 @@ QpStatus DualActiveSetSolver::Solve(const QpProblem& p, QpResult* res) {
     res->status = QpStatus::kInvalidInput;
     res->message = invalid;
     res->iterations = 0;
+    res->x.setZero(p.g.size());
     return res->status;
   }
   const int n = p.num_vars(), m = p.num_rows();
@@ -276,6 +277,7 @@ QpStatus DualActiveSetSolver::Solve(const QpProblem& p, QpResult* res) {
     if (eig.eigenvalues().minCoeff() < -1e-9 * scale) {
       res->status = QpStatus::kInvalidInput;
       res->message = "H is not positive semidefinite";
+      res->x.setZero();
       return res->status;
     }
     // proximal point: x_{k+1} = argmin f(x) + rho/2 |x - x_k|^2 over the constraints
@@ -311,7 +313,18 @@ QpStatus DualActiveSetSolver::Solve(const QpProblem& p, QpResult* res) {
   }
   res->status = status;
   res->iterations = iterations_;
-  if (status == QpStatus::kOptimal) ComputeResiduals(p, res);
+  if (status == QpStatus::kOptimal) {
+    ComputeResiduals(p, res);
+  } else {
+    // a failed solve still hands back defined numbers: the last iterate, no multipliers
+    if (x_.allFinite()) {
+      res->x = x_;
+    } else {
+      res->x.setZero();
+    }
+    res->y.setZero();
+    res->z.setZero();
+  }
   return status;
 }
 

@@ -42,6 +42,15 @@ void Compare(const QpProblem& p, Agreement* a, const std::string& label) {
   a->worst_kkt = std::max({a->worst_kkt, r_ours.primal_residual, r_ours.dual_residual});
 }
 
+// The bounds: objective within 1e-6 relative, x within 1e-5, KKT <= 1e-8.
+void ExpectAgreement(const Agreement& a, const char* label) {
+  std::printf("%s: worst objective rel diff %.2e, worst |dx| %.2e over %d, worst KKT %.2e\n",
+              label, a.worst_objective, a.worst_x, a.checked_x, a.worst_kkt);
+  EXPECT_LT(a.worst_objective, 1e-6) << label;
+  EXPECT_LT(a.worst_x, 1e-5) << label;
+  EXPECT_LE(a.worst_kkt, 1e-8) << label;
+}
+
 TEST(QpAgreementTest, MpcShapedProblemsMatchTheReference) {
   std::mt19937_64 rng(101);
   Agreement a;
@@ -52,11 +61,7 @@ TEST(QpAgreementTest, MpcShapedProblemsMatchTheReference) {
     shape.alpha = (i % 3 == 0) ? 4e-5 : 0.05;  // MPC-like conditioning, and a well-posed one
     Compare(RandomMpcQp(rng, shape), &a, "mpc " + std::to_string(i));
   }
-  std::printf("mpc: worst objective rel diff %.2e, worst |dx| %.2e over %d, worst KKT %.2e\n",
-              a.worst_objective, a.worst_x, a.checked_x, a.worst_kkt);
-  EXPECT_LT(a.worst_objective, 1e-6);
-  EXPECT_LT(a.worst_x, 1e-5);
-  EXPECT_LE(a.worst_kkt, 1e-8);
+  ExpectAgreement(a, "mpc");
   EXPECT_GT(a.checked_x, 200);
 }
 
@@ -64,11 +69,7 @@ TEST(QpAgreementTest, WbicShapedProblemsMatchTheReference) {
   std::mt19937_64 rng(202);
   Agreement a;
   for (int i = 0; i < 500; ++i) Compare(RandomWbicQp(rng, 1 + i % 4), &a, "wbic " + std::to_string(i));
-  std::printf("wbic: worst objective rel diff %.2e, worst |dx| %.2e over %d, worst KKT %.2e\n",
-              a.worst_objective, a.worst_x, a.checked_x, a.worst_kkt);
-  EXPECT_LT(a.worst_objective, 1e-6);
-  EXPECT_LT(a.worst_x, 1e-5);
-  EXPECT_LE(a.worst_kkt, 1e-8);
+  ExpectAgreement(a, "wbic");
   EXPECT_EQ(a.checked_x, 500);
 }
 
@@ -78,10 +79,7 @@ TEST(QpAgreementTest, RecordedTrotProblemsMatchTheReference) {
   ASSERT_EQ(qps.size(), 16u);
   Agreement a;
   for (const auto& q : qps) Compare(q.problem, &a, q.name);
-  std::printf("recorded: worst objective rel diff %.2e, worst KKT %.2e\n", a.worst_objective,
-              a.worst_kkt);
-  EXPECT_LT(a.worst_objective, 1e-6);
-  EXPECT_LE(a.worst_kkt, 1e-8);
+  ExpectAgreement(a, "recorded");
 }
 
 QpProblem Box2d() {
@@ -133,7 +131,9 @@ TEST(QpContractTest, InfeasibleProblemsReportInfeasible) {
   // crossed bounds, inconsistent equalities
   p = Box2d();
   p.xl[0] = 2.0, p.xu[0] = 1.0;
+  r.x.setConstant(2, std::nan(""));  // whatever the caller left there is overwritten
   EXPECT_EQ(s.Solve(p, &r), QpStatus::kPrimalInfeasible);
+  EXPECT_TRUE(r.x.allFinite());
   p = Box2d();
   p.A.resize(2, 2);
   p.A << 1, 1, 2, 2;
