@@ -33,6 +33,11 @@ inplace=("--set" "log.metrics_start_s=5")
 baselines inplace "$exp/test_in_place.yaml" "${inplace[@]}"
 run inplace_map "$exp/test_in_place.yaml" "${inplace[@]}" "${map[@]}" "${always_on[@]}"
 run inplace_onoff "$exp/test_in_place.yaml" "${map[@]}"
+# the same map looked up at 100 Hz and 500 Hz instead of 10 kHz: the rate comparison
+run inplace_map_100hz "$exp/test_in_place.yaml" "${inplace[@]}" "${map[@]}" "${always_on[@]}" \
+  --set motor_map.deploy_period_s=0.01
+run inplace_map_500hz "$exp/test_in_place.yaml" "${inplace[@]}" "${map[@]}" "${always_on[@]}" \
+  --set motor_map.deploy_period_s=0.002
 # no disturbance: the nominal robot with and without the map it learned
 run nominal_mpc "$exp/test_in_place.yaml" "${inplace[@]}" --set load.front_leg_mass_scale=1 \
   --set motor_map.mode=off

@@ -13,7 +13,7 @@ mmc_test(model_test SOURCES model/model_test.cc LIBS mmc_model)
 mmc_test(sim_test SOURCES sim/actuator_test.cc sim/scheduler_test.cc sim/plant_test.cc LIBS mmc_sim)
 mmc_test(experiment_test SOURCES experiment/stand_up_test.cc experiment/locomotion_test.cc
          experiment/motor_map_loop_test.cc LIBS mmc_experiment)
-mmc_test(app_test SOURCES app/cli_test.cc LIBS nlohmann_json::nlohmann_json)
+mmc_test(app_test SOURCES app/cli_test.cc app/render_test.cc LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE MMC_CLI="$<TARGET_FILE:cheetah-mmc>")
 add_dependencies(app_test cheetah-mmc)
 mmc_test(motormap_test SOURCES motormap/motor_map_test.cc LIBS mmc_motormap)

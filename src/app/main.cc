@@ -1,12 +1,20 @@
 // cheetah-mmc: the command-line front end.
 //   cheetah-mmc info [--set key=value]...
 //   cheetah-mmc run SCENARIO.yaml [--set key=value]... [--out DIR]
-// Exit codes: 0 success, 1 the run failed (e.g. the robot fell), 2 bad input.
+//   cheetah-mmc render SCENARIO.yaml [--video out.mp4] [--snapshot t1,t2,...] [--camera side|track|free]
+// Exit codes: 0 success, 1 the run failed (e.g. the robot fell), 2 bad input,
+// 3 rendering unavailable (no OpenGL context, no ffmpeg).
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <sstream>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/render.h"
+#include "experiment/closed_loop.h"
 #include "experiment/runner.h"
 #include "experiment/scenario.h"
 #include "model/load.h"
@@ -45,6 +53,56 @@ nlohmann::json InfoJson(const Scenario& s) {
   return j;
 }
 
+struct RenderOptions {
+  std::string video;
+  std::vector<double> snapshots;
+  std::string out_dir = "out/render";
+  double fps = 30.0;
+  mmc::app::RenderParams params;
+};
+
+// Runs the scenario, writing a frame every 1/fps s to the video and a PNG at each
+// snapshot time (out_dir/snapshot_<t>s.png).
+int Render(const Scenario& s, const RenderOptions& o) {
+  mmc::experiment::ClosedLoop sim(s);
+  mmc::app::OffscreenRenderer renderer(sim.plant().model(), o.params);
+  std::unique_ptr<mmc::app::FfmpegWriter> video;
+  if (!o.video.empty()) {
+    video = std::make_unique<mmc::app::FfmpegWriter>(o.video, renderer.width(), renderer.height(), o.fps);
+  }
+  std::filesystem::create_directories(o.out_dir);
+  std::vector<double> shots = o.snapshots;
+  std::sort(shots.begin(), shots.end());
+  std::vector<unsigned char> rgb;
+  const double dt = s.plant.physics_dt_s;
+  const auto steps = static_cast<long>(std::llround(s.duration_s / dt));
+  const auto frames = static_cast<long>(std::llround(s.duration_s * o.fps));
+  long frame = 0;
+  std::size_t shot = 0;
+  for (long i = 0; i <= steps; ++i) {
+    const double t = sim.truth().time_s;
+    if (video && frame < frames && t + 0.5 * dt >= frame / o.fps) {
+      renderer.Render(sim.plant().data_for_rendering(), &rgb);
+      video->Write(rgb);
+      ++frame;
+    }
+    while (shot < shots.size() && t + 0.5 * dt >= shots[shot]) {
+      renderer.Render(sim.plant().data_for_rendering(), &rgb);
+      std::ostringstream name;
+      name << o.out_dir << "/snapshot_" << shots[shot] << "s.png";
+      mmc::app::WritePng(name.str(), renderer.width(), renderer.height(), rgb);
+      std::cout << "wrote " << name.str() << "\n";
+      ++shot;
+    }
+    if (i < steps) sim.Step();
+  }
+  if (video) {
+    video->Close();
+    std::cout << "wrote " << o.video << " (" << frame << " frames)\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -63,6 +121,22 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE");
   run->add_option("--out", out_dir, "Output folder (default: out/<scenario name>)");
 
+  RenderOptions render_opt;
+  std::string snapshot_list;
+  auto* render = app.add_subcommand("render", "Render a scenario offscreen to MP4 and PNG snapshots "
+                                              "(no display needed: run under xvfb-run -a)");
+  render->add_option("scenario", scenario_path, "Scenario YAML file")->required();
+  render->add_option("--set", overrides, "Override a scenario field (repeatable)")
+      ->type_name("KEY=VALUE");
+  render->add_option("--video", render_opt.video, "MP4 file to write");
+  render->add_option("--snapshot", snapshot_list, "Times in s for PNG snapshots, e.g. 1,2.5");
+  render->add_option("--camera", render_opt.params.camera, "Camera: side, track or free")
+      ->check(CLI::IsMember({"side", "track", "free"}));
+  render->add_option("--fps", render_opt.fps, "Video frame rate")->check(CLI::Range(1.0, 240.0));
+  render->add_option("--width", render_opt.params.width, "Frame width")->check(CLI::Range(16, 1280));
+  render->add_option("--height", render_opt.params.height, "Frame height")->check(CLI::Range(16, 720));
+  render->add_option("--out", render_opt.out_dir, "Folder for snapshots (default out/render)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -75,6 +149,20 @@ int main(int argc, char** argv) {
       return 0;
     }
     const Scenario s = mmc::experiment::LoadScenario(scenario_path, overrides);
+    if (*render) {
+      std::stringstream list(snapshot_list);
+      for (std::string item; std::getline(list, item, ',');) {
+        try {
+          render_opt.snapshots.push_back(std::stod(item));
+        } catch (const std::exception&) {
+          throw mmc::ConfigError("--snapshot: '" + item + "' is not a time in seconds");
+        }
+      }
+      if (render_opt.video.empty() && render_opt.snapshots.empty()) {
+        throw mmc::ConfigError("render: give --video, --snapshot or both");
+      }
+      return Render(s, render_opt);
+    }
     if (out_dir.empty()) out_dir = "out/" + s.name;
     const auto r = mmc::experiment::RunScenario(s, out_dir);
     const auto summary = mmc::experiment::SummaryJson(s, r);
@@ -84,6 +172,9 @@ int main(int argc, char** argv) {
   } catch (const mmc::ConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const mmc::app::RenderError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

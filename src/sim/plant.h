@@ -74,6 +74,8 @@ class Plant {
   const model::RobotIndex& index() const { return index_; }
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
+  // For MuJoCo's visualiser, which writes scratch fields; never for stepping.
+  mjData* data_for_rendering() { return data_.get(); }
   const PlantParams& params() const { return params_; }
 
  private:

@@ -1,0 +1,113 @@
+#include "app/render.h"
+
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cstring>
+#include <sstream>
+
+namespace mmc::app {
+
+OffscreenRenderer::OffscreenRenderer(const mjModel* m, const RenderParams& params)
+    : model_(m), params_(params) {
+  if (params_.width > m->vis.global.offwidth || params_.height > m->vis.global.offheight) {
+    std::ostringstream s;
+    s << "render size " << params_.width << "x" << params_.height << " exceeds the model's "
+      << m->vis.global.offwidth << "x" << m->vis.global.offheight << " offscreen buffer";
+    throw RenderError(s.str());
+  }
+  if (!glfwInit()) {
+    throw RenderError("no OpenGL context: GLFW could not start (no display). Run under "
+                      "`xvfb-run -a` (packages xvfb, libgl1-mesa-dri)");
+  }
+  glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+  GLFWwindow* w = glfwCreateWindow(params_.width, params_.height, "cheetah-mmc", nullptr, nullptr);
+  if (!w) {
+    glfwTerminate();
+    throw RenderError("no OpenGL context: GLFW could not create a window. Run under "
+                      "`xvfb-run -a` (packages xvfb, libgl1-mesa-dri)");
+  }
+  window_ = w;
+  glfwMakeContextCurrent(w);
+  mjv_defaultScene(&scene_);
+  mjv_defaultCamera(&camera_);
+  mjv_defaultOption(&option_);
+  mjr_defaultContext(&context_);
+  mjv_makeScene(m, &scene_, 2000);
+  mjr_makeContext(m, &context_, mjFONTSCALE_100);
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  if (context_.currentBuffer != mjFB_OFFSCREEN) throw RenderError("no offscreen framebuffer");
+
+  const int body = mj_name2id(m, mjOBJ_BODY, "body");
+  if (params_.camera == "free") {
+    mjv_defaultFreeCamera(m, &camera_);
+  } else {
+    camera_.type = mjCAMERA_TRACKING;
+    camera_.trackbodyid = body;
+    camera_.distance = params_.distance_m;
+    // side: the sagittal plane seen from the robot's right; track: a 3/4 view from ahead
+    camera_.azimuth = params_.camera == "side" ? 90.0 : 135.0;
+    camera_.elevation = params_.camera == "side" ? 0.0 : -20.0;
+  }
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  mjr_freeContext(&context_);
+  mjv_freeScene(&scene_);
+  if (window_) glfwDestroyWindow(static_cast<GLFWwindow*>(window_));
+  glfwTerminate();
+}
+
+void OffscreenRenderer::Render(mjData* d, std::vector<unsigned char>* rgb) {
+  const mjrRect viewport = {0, 0, params_.width, params_.height};
+  mjv_updateScene(model_, d, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  mjr_render(viewport, &scene_, &context_);
+  const std::size_t row = 3 * static_cast<std::size_t>(params_.width);
+  flipped_.resize(row * params_.height);
+  mjr_readPixels(flipped_.data(), nullptr, viewport, &context_);
+  // OpenGL reads bottom-up
+  rgb->resize(flipped_.size());
+  for (int y = 0; y < params_.height; ++y) {
+    std::memcpy(rgb->data() + y * row, flipped_.data() + (params_.height - 1 - y) * row, row);
+  }
+}
+
+FfmpegWriter::FfmpegWriter(const std::string& path, int width, int height, double fps)
+    : path_(path) {
+  std::ostringstream cmd;
+  const bool png = path.size() > 4 && path.substr(path.size() - 4) == ".png";
+  cmd << "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " << width << "x" << height
+      << " -r " << fps << " -i - ";
+  if (png) {
+    cmd << "-frames:v 1 ";
+  } else {
+    cmd << "-c:v libx264 -pix_fmt yuv420p ";
+  }
+  cmd << "'" << path << "'";
+  pipe_ = popen(cmd.str().c_str(), "w");
+  if (!pipe_) throw RenderError(path + ": cannot start ffmpeg (package ffmpeg)");
+}
+
+FfmpegWriter::~FfmpegWriter() {
+  if (pipe_) pclose(pipe_);
+}
+
+void FfmpegWriter::Write(const std::vector<unsigned char>& rgb) {
+  if (std::fwrite(rgb.data(), 1, rgb.size(), pipe_) != rgb.size()) {
+    throw RenderError(path_ + ": ffmpeg stopped taking frames");
+  }
+}
+
+void FfmpegWriter::Close() {
+  const int status = pclose(pipe_);
+  pipe_ = nullptr;
+  if (status != 0) throw RenderError(path_ + ": ffmpeg failed (status " + std::to_string(status) + ")");
+}
+
+void WritePng(const std::string& path, int width, int height, const std::vector<unsigned char>& rgb) {
+  FfmpegWriter w(path, width, height, 1.0);
+  w.Write(rgb);
+  w.Close();
+}
+
+}  // namespace mmc::app
