@@ -28,4 +28,10 @@ off = [w["mean_pitch_deg"] for w in s["windows"] if not w["map_on"]]
 on = [w["mean_pitch_deg"] for w in s["windows"] if w["map_on"]]
 print("the map cuts the mean pitch error from %.2f to %.2f deg" % (sum(off) / len(off), sum(on) / len(on)))
 PY
+if command -v xvfb-run > /dev/null; then
+  echo "demo: rendering the test, side view: snapshots without (4.5 s) and with the map (11.5 s) ..."
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$cli" render "$root/experiments/paper/test_in_place.yaml" \
+    --set motor_map.load_file="$out/learn/map.bin" --set duration_s=12 --camera side \
+    --snapshot 4.5,11.5 --video "$out/test/side.mp4" --out "$out/test" > "$out/render.stdout"
+fi
 echo "figures and runs: $out"

@@ -28,3 +28,4 @@ mmc_test(control_test SOURCES control/gait_test.cc control/swing_test.cc control
          LIBS mmc_control mmc_qp_alglib)
 add_executable(record_qps qp/record_qps.cc)
 target_link_libraries(record_qps PRIVATE mmc_experiment)
+mmc_test(viewer_test SOURCES app/viewer_test.cc LIBS mmc_render)

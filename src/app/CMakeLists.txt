@@ -2,8 +2,8 @@ find_package(glfw3 3.3 REQUIRED)
 find_package(OpenGL REQUIRED)
 
 # MuJoCo's renderer in a GLFW window: the offscreen renderer and the viewer
-add_library(mmc_render render.cc)
-target_link_libraries(mmc_render PUBLIC mmc_mujoco PRIVATE glfw OpenGL::GL)
+add_library(mmc_render render.cc viewer.cc)
+target_link_libraries(mmc_render PUBLIC mmc_experiment mmc_mujoco PRIVATE glfw OpenGL::GL)
 target_include_directories(mmc_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 
 add_executable(cheetah-mmc main.cc)

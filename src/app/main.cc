@@ -1,6 +1,7 @@
 // cheetah-mmc: the command-line front end.
 //   cheetah-mmc info [--set key=value]...
 //   cheetah-mmc run SCENARIO.yaml [--set key=value]... [--out DIR]
+//   cheetah-mmc view SCENARIO.yaml [--set key=value]...
 //   cheetah-mmc render SCENARIO.yaml [--video out.mp4] [--snapshot t1,t2,...] [--camera side|track|free]
 // Exit codes: 0 success, 1 the run failed (e.g. the robot fell), 2 bad input,
 // 3 rendering unavailable (no OpenGL context, no ffmpeg).
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/render.h"
+#include "app/viewer.h"
 #include "experiment/closed_loop.h"
 #include "experiment/runner.h"
 #include "experiment/scenario.h"
@@ -121,6 +123,12 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE");
   run->add_option("--out", out_dir, "Output folder (default: out/<scenario name>)");
 
+  auto* view = app.add_subcommand("view", "Watch a scenario in an interactive window. Keys:\n" +
+                                              mmc::app::ViewerKeyHelp());
+  view->add_option("scenario", scenario_path, "Scenario YAML file")->required();
+  view->add_option("--set", overrides, "Override a scenario field (repeatable)")
+      ->type_name("KEY=VALUE");
+
   RenderOptions render_opt;
   std::string snapshot_list;
   auto* render = app.add_subcommand("render", "Render a scenario offscreen to MP4 and PNG snapshots "
@@ -149,6 +157,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     const Scenario s = mmc::experiment::LoadScenario(scenario_path, overrides);
+    if (*view) return mmc::app::RunViewer(s);
     if (*render) {
       std::stringstream list(snapshot_list);
       for (std::string item; std::getline(list, item, ',');) {

@@ -1,5 +1,7 @@
 #include "sim/plant.h"
 
+#include <algorithm>
+
 #include "common/rotation.h"
 
 namespace mmc::sim {
@@ -7,6 +9,8 @@ namespace mmc::sim {
 Plant::Plant(const mjModel* nominal, const model::LoadParams& load,
              const ActuatorParams& actuator, const PlantParams& params, std::uint64_t seed)
     : model_(model::CopyModel(nominal)),
+      unloaded_(model::CopyModel(nominal)),
+      load_(load),
       index_(model::RobotIndex::Build(nominal)),
       actuator_(actuator),
       params_(params),
@@ -16,6 +20,22 @@ Plant::Plant(const mjModel* nominal, const model::LoadParams& load,
   model_->opt.timestep = params_.physics_dt_s;
   data_ = model::MakeData(model_.get());
   Reset(InitialPose{});
+}
+
+void Plant::SetLoad(const model::LoadParams& load) {
+  // restore every inertial quantity, then load again; the model's layout is unchanged
+  mjModel* m = model_.get();
+  const mjModel* u = unloaded_.get();
+  std::copy(u->body_mass, u->body_mass + m->nbody, m->body_mass);
+  std::copy(u->body_inertia, u->body_inertia + 3 * m->nbody, m->body_inertia);
+  std::copy(u->body_ipos, u->body_ipos + 3 * m->nbody, m->body_ipos);
+  std::copy(u->body_iquat, u->body_iquat + 4 * m->nbody, m->body_iquat);
+  std::copy(u->body_sameframe, u->body_sameframe + m->nbody, m->body_sameframe);
+  std::copy(u->geom_sameframe, u->geom_sameframe + m->ngeom, m->geom_sameframe);
+  std::copy(u->site_sameframe, u->site_sameframe + m->nsite, m->site_sameframe);
+  model::ApplyLoad(load, index_, m);
+  m->opt.timestep = params_.physics_dt_s;
+  load_ = load;
 }
 
 void Plant::Reset(const InitialPose& pose) {

@@ -55,6 +55,11 @@ class Plant {
 
   void Reset(const InitialPose& pose);
 
+  // Changes the load at run time (the viewer's key): the plant's masses go back to the
+  // nominal model's and the new load is applied; the state is kept.
+  void SetLoad(const model::LoadParams& load);
+  const model::LoadParams& load() const { return load_; }
+
   // Joint torques to request from the motors until the next command, N m.
   void SetTorqueCommand(const Vec12& tau_cmd) { tau_cmd_ = tau_cmd; }
 
@@ -80,6 +85,8 @@ class Plant {
 
  private:
   model::ModelPtr model_;
+  model::ModelPtr unloaded_;  // the nominal masses, to start each load from
+  model::LoadParams load_;
   model::DataPtr data_;
   model::RobotIndex index_;
   ActuatorModel actuator_;

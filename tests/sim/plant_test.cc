@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "model/kinematics.h"
+#include "model/load.h"
 #include "model/scene.h"
 
 namespace mmc::sim {
@@ -62,6 +63,33 @@ TEST_F(PlantTest, PhysicsStepIsConfigurable) {
   EXPECT_DOUBLE_EQ(nominal_->opt.timestep, 0.0005);  // the nominal model is untouched
   pp.physics_dt_s = 0.1;
   EXPECT_THROW(Plant(nominal_.get(), {}, {}, pp), ConfigError);
+}
+
+}  // namespace
+}  // namespace mmc::sim
+
+namespace mmc::sim {
+namespace {
+
+TEST_F(PlantTest, LoadChangesAtRunTimeAndComesBack) {
+  Plant plant(nominal_.get(), {}, {}, PlantParams{});
+  const model::RobotIndex& idx = plant.index();
+  for (int i = 0; i < 100; ++i) plant.Step();
+  const double z = plant.data()->qpos[2];
+  model::LoadParams load;
+  load.front_leg_mass_scale = 2.0;
+  load.payload_kg = 1.0;
+  plant.SetLoad(load);
+  EXPECT_NEAR(model::LegLinkMass(plant.model(), idx, kFL), 2.476, 1e-12);
+  EXPECT_NEAR(model::TotalMass(plant.model()), 8.912 + 1.238 * 2 + 1.0, 1e-12);
+  EXPECT_EQ(plant.data()->qpos[2], z);  // the state is kept
+  plant.SetLoad(model::LoadParams{});
+  EXPECT_NEAR(model::TotalMass(plant.model()), 8.912, 1e-12);
+  for (int b = 0; b < nominal_->nbody; ++b) {
+    EXPECT_EQ(plant.model()->body_mass[b], nominal_->body_mass[b]);
+    EXPECT_EQ(plant.model()->body_ipos[3 * b], nominal_->body_ipos[3 * b]);
+  }
+  EXPECT_NEAR(model::TotalMass(nominal_.get()), 8.912, 1e-12);  // never touched
 }
 
 }  // namespace

@@ -56,7 +56,7 @@ bool MotorMapEnabledAt(const PitchMotorMapParams& p, double t_s) {
 void PitchMotorMap::Update(const RobotState& s, LegVectors* f_B) {
   input_ << s.rpy.y() * kDegPerRad - params_.pitch_ref_deg, s.w_B.y() * kDegPerRad;
   reward_ = motormap::PaperReward(input_[0], input_[1], params_.beta);
-  const bool on = enabled_at(s.time_s);
+  const bool on = params_.mode != "off" && enabled_at(s.time_s);
   if (!on) {
     // a pause breaks the reward chain: the next action is not credited with it
     if (was_enabled_) map_.ClearPending();

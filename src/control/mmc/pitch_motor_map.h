@@ -17,6 +17,7 @@
 // at the given times (it starts `enabled`); while off it outputs zero and does not learn.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,7 +88,11 @@ class PitchMotorMap {
   // One call at period_s: reads the state, learns or looks up, and writes the forces.
   void Update(const RobotState& s, LegVectors* f_B);
 
-  bool enabled_at(double t_s) const { return MotorMapEnabledAt(params_, t_s); }
+  bool enabled_at(double t_s) const {
+    return override_ ? *override_ : MotorMapEnabledAt(params_, t_s);
+  }
+  // Switches the map on or off from now on, whatever the toggle times say (the viewer).
+  void SetEnabled(bool on) { override_ = on; }
   const motormap::MotorMap& map() const { return map_; }
   motormap::MotorMap& map() { return map_; }
   const PitchMotorMapParams& params() const { return params_; }
@@ -101,6 +106,7 @@ class PitchMotorMap {
   motormap::MotorMap::Vector input_, output_;
   double reward_ = 0.0;
   bool was_enabled_ = false;
+  std::optional<bool> override_;
 };
 
 }  // namespace mmc::control

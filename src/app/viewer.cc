@@ -1,0 +1,241 @@
+#include "app/viewer.h"
+
+#include <GLFW/glfw3.h>
+#include <mujoco/mujoco.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "app/render.h"
+#include "experiment/closed_loop.h"
+
+namespace mmc::app {
+namespace {
+
+struct KeyBinding {
+  int key;
+  int mods;
+  ViewerAction action;
+  const char* help;
+};
+
+constexpr KeyBinding kBindings[] = {
+    {GLFW_KEY_M, 0, ViewerAction::kToggleMap, "M          motor map on / off"},
+    {GLFW_KEY_L, 0, ViewerAction::kToggleLoad, "L          front legs' mass x2 on / off (the plant only)"},
+    {GLFW_KEY_UP, 0, ViewerAction::kFaster, "Up / Down  forward speed command +- 0.1 m/s"},
+    {GLFW_KEY_DOWN, 0, ViewerAction::kSlower, ""},
+    {GLFW_KEY_LEFT, 0, ViewerAction::kLeft, "Left/Right lateral speed command +- 0.1 m/s"},
+    {GLFW_KEY_RIGHT, 0, ViewerAction::kRight, ""},
+    {GLFW_KEY_LEFT, GLFW_MOD_SHIFT, ViewerAction::kTurnLeft, "Shift+Left/Right  yaw rate command +- 0.2 rad/s"},
+    {GLFW_KEY_RIGHT, GLFW_MOD_SHIFT, ViewerAction::kTurnRight, ""},
+    {GLFW_KEY_S, 0, ViewerAction::kStop, "S          zero velocity command"},
+    {GLFW_KEY_SPACE, 0, ViewerAction::kPause, "Space      pause / run"},
+    {GLFW_KEY_N, 0, ViewerAction::kStep, "N          one control period (2 ms) while paused"},
+    {GLFW_KEY_BACKSPACE, 0, ViewerAction::kReset, "Backspace  reset the scenario"},
+    {GLFW_KEY_C, 0, ViewerAction::kCamera, "C          camera: track, side, free"},
+    {GLFW_KEY_F, 0, ViewerAction::kMpcForces, "F          MPC forces as arrows on / off"},
+    {GLFW_KEY_ESCAPE, 0, ViewerAction::kQuit, "Esc        quit"},
+};
+
+struct ViewerState {
+  std::unique_ptr<experiment::ClosedLoop> sim;
+  experiment::Scenario scenario;
+  control::VelocityCommand command;
+  bool paused = false, step_once = false, map_on = true, load_on = false, mpc_arrows = true;
+  int camera = 0;
+  std::vector<ViewerAction> pending;
+};
+
+void OnKey(GLFWwindow* w, int key, int, int act, int mods) {
+  if (act == GLFW_RELEASE) return;
+  auto* v = static_cast<ViewerState*>(glfwGetWindowUserPointer(w));
+  const ViewerAction a = ActionForKey(key, mods);
+  if (a != ViewerAction::kNone) v->pending.push_back(a);
+}
+
+void Apply(ViewerState* v, ViewerAction a, GLFWwindow* w) {
+  auto* loco = v->sim->locomotion();
+  switch (a) {
+    case ViewerAction::kToggleMap:
+      v->map_on = !v->map_on;
+      if (v->sim->motor_map()) v->sim->motor_map()->SetEnabled(v->map_on);
+      break;
+    case ViewerAction::kToggleLoad: {
+      v->load_on = !v->load_on;
+      model::LoadParams load = v->scenario.load;
+      load.front_leg_mass_scale = v->load_on ? 2.0 : 1.0;
+      v->sim->plant().SetLoad(load);
+      break;
+    }
+    case ViewerAction::kFaster: v->command.vx_mps += 0.1; break;
+    case ViewerAction::kSlower: v->command.vx_mps -= 0.1; break;
+    case ViewerAction::kLeft: v->command.vy_mps += 0.1; break;
+    case ViewerAction::kRight: v->command.vy_mps -= 0.1; break;
+    case ViewerAction::kTurnLeft: v->command.yaw_rate += 0.2; break;
+    case ViewerAction::kTurnRight: v->command.yaw_rate -= 0.2; break;
+    case ViewerAction::kStop: v->command = control::VelocityCommand{}; break;
+    case ViewerAction::kPause: v->paused = !v->paused; break;
+    case ViewerAction::kStep: v->step_once = true; break;
+    case ViewerAction::kReset:
+      v->sim = std::make_unique<experiment::ClosedLoop>(v->scenario);
+      v->command = v->scenario.locomotion.command;
+      v->load_on = v->scenario.load.front_leg_mass_scale != 1.0;
+      v->map_on = true;
+      return;
+    case ViewerAction::kCamera: v->camera = (v->camera + 1) % 3; break;
+    case ViewerAction::kMpcForces: v->mpc_arrows = !v->mpc_arrows; break;
+    case ViewerAction::kQuit: glfwSetWindowShouldClose(w, 1); break;
+    case ViewerAction::kNone: break;
+  }
+  if (loco) {
+    control::VelocityCommand c = v->command;
+    c.start_s = 0.0;
+    c.ramp_s = 0.0;
+    loco->SetCommand(c);
+  }
+}
+
+// An arrow for force f (N) at p (m), 1 cm per 10 N.
+void AddArrow(mjvScene* scn, const Vec3& p, const Vec3& f, const float rgba[4]) {
+  if (scn->ngeom >= scn->maxgeom || f.norm() < 1e-3) return;
+  mjvGeom* g = scn->geoms + scn->ngeom++;
+  const mjtNum size[3] = {0.01, 0.01, 0.01};
+  mjv_initGeom(g, mjGEOM_ARROW, size, nullptr, nullptr, rgba);
+  const Vec3 q = p + 0.001 * f;
+  mjv_makeConnector(g, mjGEOM_ARROW, 0.006, p.x(), p.y(), p.z(), q.x(), q.y(), q.z());
+}
+
+}  // namespace
+
+ViewerAction ActionForKey(int key, int mods) {
+  const bool shift = mods & GLFW_MOD_SHIFT;
+  for (const KeyBinding& b : kBindings) {
+    if (b.key == key && (b.mods == GLFW_MOD_SHIFT) == shift) return b.action;
+  }
+  // keys without a shifted meaning work with shift held too
+  for (const KeyBinding& b : kBindings) {
+    if (b.key == key && b.mods == 0) return b.action;
+  }
+  return ViewerAction::kNone;
+}
+
+std::string ViewerKeyHelp() {
+  std::string s;
+  for (const KeyBinding& b : kBindings) {
+    if (*b.help) s += std::string("  ") + b.help + "\n";
+  }
+  return s;
+}
+
+int RunViewer(const experiment::Scenario& scenario) {
+  if (!glfwInit()) {
+    throw RenderError("no display: the viewer needs a window (use `render` for offscreen output)");
+  }
+  GLFWwindow* w = glfwCreateWindow(1200, 800, "cheetah-mmc", nullptr, nullptr);
+  if (!w) {
+    glfwTerminate();
+    throw RenderError("no OpenGL context: GLFW could not open a window");
+  }
+  glfwMakeContextCurrent(w);
+  glfwSwapInterval(1);
+
+  ViewerState v;
+  v.scenario = scenario;
+  v.sim = std::make_unique<experiment::ClosedLoop>(scenario);
+  v.command = scenario.locomotion.command;
+  v.load_on = scenario.load.front_leg_mass_scale != 1.0;
+  glfwSetWindowUserPointer(w, &v);
+  glfwSetKeyCallback(w, OnKey);
+
+  const mjModel* m = v.sim->plant().model();
+  mjvScene scn;
+  mjvCamera cam;
+  mjvOption opt;
+  mjrContext con;
+  mjvFigure fig;
+  mjv_defaultScene(&scn);
+  mjv_defaultCamera(&cam);
+  mjv_defaultOption(&opt);
+  mjr_defaultContext(&con);
+  mjv_defaultFigure(&fig);
+  mjv_makeScene(m, &scn, 4000);
+  mjr_makeContext(m, &con, mjFONTSCALE_150);
+  opt.flags[mjVIS_CONTACTFORCE] = 1;
+  std::snprintf(fig.title, sizeof(fig.title), "pitch [deg]");
+  fig.linepnt[0] = 0;
+  fig.flg_extend = 1;
+  const int history = 300;
+
+  const double dt = scenario.plant.physics_dt_s;
+  auto last = std::chrono::steady_clock::now();
+  int frame = 0;
+  while (!glfwWindowShouldClose(w)) {
+    for (ViewerAction a : v.pending) Apply(&v, a, w);
+    v.pending.clear();
+    // advance in real time (at most 50 ms a frame), or one control period on request
+    const auto now = std::chrono::steady_clock::now();
+    double wall = std::min(0.05, std::chrono::duration<double>(now - last).count());
+    last = now;
+    if (v.paused) wall = v.step_once ? 0.002 : 0.0;
+    v.step_once = false;
+    for (int i = 0; i < static_cast<int>(wall / dt); ++i) v.sim->Step();
+
+    const RobotState& s = v.sim->truth();
+    const int body = mj_name2id(m, mjOBJ_BODY, "body");
+    cam.type = v.camera == 2 ? mjCAMERA_FREE : mjCAMERA_TRACKING;
+    cam.trackbodyid = body;
+    if (v.camera != 2) {
+      cam.distance = 1.5;
+      cam.azimuth = v.camera == 0 ? 135.0 : 90.0;
+      cam.elevation = v.camera == 0 ? -20.0 : 0.0;
+    }
+    mjv_updateScene(m, v.sim->plant().data_for_rendering(), &opt, nullptr, &cam, mjCAT_ALL, &scn);
+    if (v.mpc_arrows && v.sim->locomotion()) {
+      const float blue[4] = {0.2f, 0.4f, 1.0f, 1.0f};
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        AddArrow(&scn, s.p_WF[leg], v.sim->locomotion()->mpc_forces()[leg], blue);
+      }
+    }
+    int width, height;
+    glfwGetFramebufferSize(w, &width, &height);
+    const mjrRect view = {0, 0, width, height};
+    mjr_render(view, &scn, &con);
+
+    // overlay: time, attitude, speed, the map's state, the load
+    const auto* mm = v.sim->motor_map();
+    const char* map_state = !mm || !mm->enabled_at(s.time_s) ? "off"
+                            : mm->params().mode == "deploy" ? "deployed" : "learning";
+    char labels[512], values[512];
+    std::snprintf(labels, sizeof(labels), "time\npitch\nroll\nspeed\ncommand\nmotor map\nfront legs\n%s",
+                  v.paused ? "PAUSED" : "");
+    std::snprintf(values, sizeof(values), "%.2f s\n%+.2f deg\n%+.2f deg\n%.2f m/s\n%.1f m/s\n%s\nx%.0f\n",
+                  s.time_s, s.rpy.y() * kDegPerRad, s.rpy.x() * kDegPerRad, s.v_WB.x(),
+                  v.command.vx_mps, map_state, v.sim->plant().load().front_leg_mass_scale);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, view, labels, values, &con);
+
+    // live pitch plot
+    if (frame++ % 2 == 0) {
+      int& n = fig.linepnt[0];
+      if (n == history) {
+        for (int i = 0; i < history - 1; ++i) fig.linedata[0][2 * i + 1] = fig.linedata[0][2 * i + 3];
+        --n;
+      }
+      fig.linedata[0][2 * n] = static_cast<float>(n);
+      fig.linedata[0][2 * n + 1] = static_cast<float>(s.rpy.y() * kDegPerRad);
+      ++n;
+    }
+    const mjrRect plot = {width - width / 3, 0, width / 3, height / 4};
+    mjr_figure(plot, &fig, &con);
+    glfwSwapBuffers(w);
+    glfwPollEvents();
+  }
+  mjr_freeContext(&con);
+  mjv_freeScene(&scn);
+  glfwDestroyWindow(w);
+  glfwTerminate();
+  return 0;
+}
+
+}  // namespace mmc::app
