@@ -8,7 +8,7 @@ packages=(
   libmujoco-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   googletest libgtest-dev libbenchmark-dev libalglib-dev
   python3-matplotlib python3-numpy
-  libglfw3-dev xvfb xauth libgl1-mesa-dri ffmpeg
+  libglfw3-dev libgl-dev xvfb xauth libgl1-mesa-dri ffmpeg
 )
 
 missing=()

@@ -11,6 +11,10 @@ ClosedLoop::ClosedLoop(const Scenario& s)
       loop_(s.plant.physics_dt_s),
       stand_up_(s.stand_up) {
   CheckParams(scenario_, "scenario '" + s.name + "'");
+  if (s.motor_map.mode != "off" && s.controller != "locomotion") {
+    throw ConfigError("scenario '" + s.name + "': field 'motor_map.mode' is '" + s.motor_map.mode +
+                      "', which needs controller: locomotion (it is '" + s.controller + "')");
+  }
   controller_model_ = model::CopyModel(nominal_.get());
   control::LocomotionParams loco_params = s.locomotion;
   if (s.controller_knows_load) {

@@ -39,7 +39,6 @@ void LocomotionController::Reset(const RobotState& s) {
   stance_.fill(true);
   v_cmd_filtered_.setZero();
   v_des_W_.setZero();
-  yaw_des_ = s.rpy.z();
   for (int leg = 0; leg < kNumLegs; ++leg) phase_[leg] = gait_.Phase(leg, s.time_s);
   mpc_failures_ = wbic_failures_ = 0;
 }

@@ -129,7 +129,6 @@ class LocomotionController {
   WbicOutput wbic_out_;
   Vec3 v_cmd_filtered_ = Vec3::Zero();  // (vx, vy, yaw rate), yaw frame
   Vec3 v_des_W_ = Vec3::Zero();
-  double yaw_des_ = 0.0;
   int mpc_failures_ = 0, wbic_failures_ = 0;
 };
 
