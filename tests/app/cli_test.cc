@@ -77,7 +77,7 @@ TEST(CliTest, BadInputIsExitCodeTwoWithAClearMessage) {
 }
 
 TEST(CliTest, EverySubcommandHasHelp) {
-  for (const char* sub : {"", "info", "run"}) {
+  for (const char* sub : {"", "info", "run", "view", "render"}) {
     const Output o = RunCli(std::string(sub) + " --help");
     EXPECT_EQ(o.code, 0) << sub;
     EXPECT_NE(o.text.find("Usage"), std::string::npos) << o.text;
