@@ -159,6 +159,8 @@ class ParamChecker {
 };
 
 // Validates a Params struct; `source` names the component in the error.
+// Visit is one non-const member template so that a single field list also serves loading;
+// the checker and the writer only read through it.
 template <class P>
 void CheckParams(const P& p, const std::string& source) {
   ParamChecker checker(source);

@@ -49,6 +49,7 @@ class ClosedLoop {
   // A force per leg in B (the force the foot applies), added on stance legs by the
   // leg controller every physics step: the motor map's channel.
   LegVectors& extra_force_B() { return extra_f_B_; }
+  const LegVectors& extra_force_B() const { return extra_f_B_; }
 
   // Torso height above the true terrain: for metrics and safety, never the controller.
   double HeightAboveGround() const;

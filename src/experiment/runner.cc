@@ -46,7 +46,7 @@ void LogRow(const RobotState& s, const ClosedLoop& sim, std::vector<double>* row
   row->push_back(mm && mm->enabled_at(s.time_s) ? 1.0 : 0.0);
   row->push_back(mm ? mm->last_reward() : 0.0);
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Vec3& f = const_cast<ClosedLoop&>(sim).extra_force_B()[leg];
+    const Vec3& f = sim.extra_force_B()[leg];
     row->push_back(f.x());
     row->push_back(f.z());
   }
