@@ -16,6 +16,7 @@ mmc_test(experiment_test SOURCES experiment/stand_up_test.cc experiment/locomoti
 # the render tests each start an X server through xvfb-run: one at a time
 mmc_test(app_test SOURCES app/cli_test.cc app/render_test.cc LIBS nlohmann_json::nlohmann_json
          PROPERTIES RESOURCE_LOCK xvfb)
+target_include_directories(app_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(app_test PRIVATE MMC_CLI="$<TARGET_FILE:cheetah-mmc>")
 add_dependencies(app_test cheetah-mmc)
 mmc_test(motormap_test SOURCES motormap/motor_map_test.cc LIBS mmc_motormap)

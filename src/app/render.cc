@@ -8,6 +8,32 @@
 
 namespace mmc::app {
 
+void* OpenGlWindow(int width, int height, bool visible, const std::string& hint) {
+  if (!glfwInit()) {
+    throw RenderError("no OpenGL context: GLFW could not start (no display). " + hint);
+  }
+  glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
+  GLFWwindow* w = glfwCreateWindow(width, height, "cheetah-mmc", nullptr, nullptr);
+  if (!w) {
+    glfwTerminate();
+    throw RenderError("no OpenGL context: GLFW could not create a window. " + hint);
+  }
+  glfwMakeContextCurrent(w);
+  return w;
+}
+
+void AimCamera(const mjModel* m, const std::string& kind, double distance_m, mjvCamera* cam) {
+  if (kind == "free") {
+    mjv_defaultFreeCamera(m, cam);
+    return;
+  }
+  cam->type = mjCAMERA_TRACKING;
+  cam->trackbodyid = mj_name2id(m, mjOBJ_BODY, "body");
+  cam->distance = distance_m;
+  cam->azimuth = kind == "side" ? 90.0 : 135.0;
+  cam->elevation = kind == "side" ? 0.0 : -20.0;
+}
+
 OffscreenRenderer::OffscreenRenderer(const mjModel* m, const RenderParams& params)
     : model_(m), params_(params) {
   if (params_.width > m->vis.global.offwidth || params_.height > m->vis.global.offheight) {
@@ -16,19 +42,8 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, const RenderParams& param
       << m->vis.global.offwidth << "x" << m->vis.global.offheight << " offscreen buffer";
     throw RenderError(s.str());
   }
-  if (!glfwInit()) {
-    throw RenderError("no OpenGL context: GLFW could not start (no display). Run under "
-                      "`xvfb-run -a` (packages xvfb, libgl1-mesa-dri)");
-  }
-  glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-  GLFWwindow* w = glfwCreateWindow(params_.width, params_.height, "cheetah-mmc", nullptr, nullptr);
-  if (!w) {
-    glfwTerminate();
-    throw RenderError("no OpenGL context: GLFW could not create a window. Run under "
-                      "`xvfb-run -a` (packages xvfb, libgl1-mesa-dri)");
-  }
-  window_ = w;
-  glfwMakeContextCurrent(w);
+  window_ = OpenGlWindow(params_.width, params_.height, false,
+                         "Run under `xvfb-run -a` (packages xvfb, libgl1-mesa-dri)");
   mjv_defaultScene(&scene_);
   mjv_defaultCamera(&camera_);
   mjv_defaultOption(&option_);
@@ -38,17 +53,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, const RenderParams& param
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN) throw RenderError("no offscreen framebuffer");
 
-  const int body = mj_name2id(m, mjOBJ_BODY, "body");
-  if (params_.camera == "free") {
-    mjv_defaultFreeCamera(m, &camera_);
-  } else {
-    camera_.type = mjCAMERA_TRACKING;
-    camera_.trackbodyid = body;
-    camera_.distance = params_.distance_m;
-    // side: the sagittal plane seen from the robot's right; track: a 3/4 view from ahead
-    camera_.azimuth = params_.camera == "side" ? 90.0 : 135.0;
-    camera_.elevation = params_.camera == "side" ? 0.0 : -20.0;
-  }
+  AimCamera(m, params_.camera, params_.distance_m, &camera_);
 }
 
 OffscreenRenderer::~OffscreenRenderer() {

@@ -17,6 +17,14 @@ class RenderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Opens a GLFW window (hidden for offscreen work) and makes its OpenGL context current.
+// Without a display or a context it throws a RenderError that ends with `hint`.
+void* OpenGlWindow(int width, int height, bool visible, const std::string& hint);
+
+// Aims cam at the robot: "track" (tracking, a 3/4 view from ahead), "side" (tracking, the
+// sagittal plane from the robot's right) or "free" (MuJoCo's default free camera).
+void AimCamera(const mjModel* m, const std::string& kind, double distance_m, mjvCamera* cam);
+
 struct RenderParams {
   int width = 640;
   int height = 480;

@@ -130,15 +130,8 @@ std::string ViewerKeyHelp() {
 }
 
 int RunViewer(const experiment::Scenario& scenario) {
-  if (!glfwInit()) {
-    throw RenderError("no display: the viewer needs a window (use `render` for offscreen output)");
-  }
-  GLFWwindow* w = glfwCreateWindow(1200, 800, "cheetah-mmc", nullptr, nullptr);
-  if (!w) {
-    glfwTerminate();
-    throw RenderError("no OpenGL context: GLFW could not open a window");
-  }
-  glfwMakeContextCurrent(w);
+  auto* w = static_cast<GLFWwindow*>(OpenGlWindow(
+      1200, 800, true, "The viewer needs a display; `render` works offscreen under `xvfb-run -a`"));
   glfwSwapInterval(1);
 
   ViewerState v;
@@ -149,7 +142,7 @@ int RunViewer(const experiment::Scenario& scenario) {
   glfwSetWindowUserPointer(w, &v);
   glfwSetKeyCallback(w, OnKey);
 
-  const mjModel* m = v.sim->plant().model();
+  const mjModel* m = v.sim->plant().model();  // a reset rebuilds the same model
   mjvScene scn;
   mjvCamera cam;
   mjvOption opt;
@@ -167,6 +160,8 @@ int RunViewer(const experiment::Scenario& scenario) {
   fig.linepnt[0] = 0;
   fig.flg_extend = 1;
   const int history = 300;
+  const char* kCameras[] = {"track", "side", "free"};
+  int aimed = -1;
 
   const double dt = scenario.plant.physics_dt_s;
   auto last = std::chrono::steady_clock::now();
@@ -183,13 +178,10 @@ int RunViewer(const experiment::Scenario& scenario) {
     for (int i = 0; i < static_cast<int>(wall / dt); ++i) v.sim->Step();
 
     const RobotState& s = v.sim->truth();
-    const int body = mj_name2id(m, mjOBJ_BODY, "body");
-    cam.type = v.camera == 2 ? mjCAMERA_FREE : mjCAMERA_TRACKING;
-    cam.trackbodyid = body;
-    if (v.camera != 2) {
-      cam.distance = 1.5;
-      cam.azimuth = v.camera == 0 ? 135.0 : 90.0;
-      cam.elevation = v.camera == 0 ? -20.0 : 0.0;
+    m = v.sim->plant().model();
+    if (v.camera != aimed) {
+      AimCamera(m, kCameras[v.camera], 1.5, &cam);
+      aimed = v.camera;
     }
     mjv_updateScene(m, v.sim->plant().data_for_rendering(), &opt, nullptr, &cam, mjCAT_ALL, &scn);
     if (v.mpc_arrows && v.sim->locomotion()) {

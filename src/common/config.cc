@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <type_traits>
 
 namespace mmc {
 
@@ -33,58 +34,43 @@ bool YamlReader::Take(const char* key) {
   return node_.IsMap() && node_[key].IsDefined();
 }
 
-double YamlReader::ReadNumber(const YAML::Node& n, const std::string& field) const {
-  if (!n.IsScalar()) throw ConfigError(source_ + ": field '" + field + "' must be a number");
-  try {
-    return n.as<double>();
-  } catch (const YAML::Exception&) {
-    throw ConfigError(source_ + ": field '" + field + "' must be a number, got '" +
-                      n.Scalar() + "'");
+template <class T>
+T YamlReader::ReadScalar(const YAML::Node& n, const std::string& field,
+                         const std::string& expected) const {
+  // a negative number must not wrap around into an unsigned field
+  const bool sign_ok = !(std::is_unsigned_v<T> && n.IsScalar() && n.Scalar().starts_with("-"));
+  if (n.IsScalar() && sign_ok) {
+    try {
+      return n.as<T>();
+    } catch (const YAML::Exception&) {
+    }
   }
+  throw ConfigError(source_ + ": field '" + field + "' must be " + expected +
+                    (n.IsScalar() ? ", got '" + n.Scalar() + "'" : ""));
 }
 
 void YamlReader::operator()(const char* key, double& x, Range r) {
   if (!Take(key)) return;
-  const double v = ReadNumber(node_[key], Path(key));
+  const double v = ReadScalar<double>(node_[key], Path(key), "a number");
   CheckValue(source_, Path(key), v, r);
   x = v;
 }
 
 void YamlReader::operator()(const char* key, int& x, Range r) {
   if (!Take(key)) return;
-  const YAML::Node n = node_[key];
-  int v = 0;
-  try {
-    if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
-    v = n.as<int>();
-  } catch (const YAML::Exception&) {
-    throw ConfigError(source_ + ": field '" + Path(key) + "' must be an integer in " +
-                      FormatRange(r));
-  }
+  const int v = ReadScalar<int>(node_[key], Path(key), "an integer in " + FormatRange(r));
   CheckValue(source_, Path(key), v, r);
   x = v;
 }
 
 void YamlReader::operator()(const char* key, std::uint64_t& x) {
   if (!Take(key)) return;
-  const YAML::Node n = node_[key];
-  try {
-    if (!n.IsScalar() || n.Scalar().starts_with("-")) throw YAML::Exception(YAML::Mark(), "");
-    x = n.as<std::uint64_t>();
-  } catch (const YAML::Exception&) {
-    throw ConfigError(source_ + ": field '" + Path(key) + "' must be a non-negative integer");
-  }
+  x = ReadScalar<std::uint64_t>(node_[key], Path(key), "a non-negative integer");
 }
 
 void YamlReader::operator()(const char* key, bool& x) {
   if (!Take(key)) return;
-  const YAML::Node n = node_[key];
-  try {
-    if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
-    x = n.as<bool>();
-  } catch (const YAML::Exception&) {
-    throw ConfigError(source_ + ": field '" + Path(key) + "' must be true or false");
-  }
+  x = ReadScalar<bool>(node_[key], Path(key), "true or false");
 }
 
 void YamlReader::operator()(const char* key, std::string& x, const Choices& choices) {
@@ -111,7 +97,7 @@ void YamlReader::ReadVector(const char* key, std::vector<double>& x, Range r, st
   std::vector<double> v;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string fi = field + "[" + std::to_string(i) + "]";
-    v.push_back(ReadNumber(n[i], fi));
+    v.push_back(ReadScalar<double>(n[i], fi, "a number"));
     CheckValue(source_, fi, v.back(), r);
   }
   x = std::move(v);

@@ -86,7 +86,9 @@ class YamlReader {
   bool Take(const char* key);
   std::string Path(const char* key) const { return prefix_ + key; }
   void ReadVector(const char* key, std::vector<double>& x, Range r, std::size_t size);
-  double ReadNumber(const YAML::Node& n, const std::string& field) const;
+  // n as a T, or a ConfigError saying that `field` must be `expected`.
+  template <class T>
+  T ReadScalar(const YAML::Node& n, const std::string& field, const std::string& expected) const;
 
   YAML::Node node_;
   std::string source_;

@@ -73,12 +73,16 @@ std::vector<Window> MakeWindows(const Scenario& s) {
 
 // Empty when the state is safe, otherwise the reason.
 std::string FallReason(const SafetyParams& p, const RobotState& s, double height_m) {
-  std::ostringstream r;
   const double roll = std::abs(s.rpy.x()) * kDegPerRad;
   const double pitch = std::abs(s.rpy.y()) * kDegPerRad;
+  // checked every physics step: format only on a fall
+  if (!(roll > p.max_tilt_deg) && !(pitch > p.max_tilt_deg) && !(height_m < p.min_height_m)) {
+    return "";
+  }
+  std::ostringstream r;
   if (roll > p.max_tilt_deg) r << "|roll| " << roll << " deg > " << p.max_tilt_deg;
   else if (pitch > p.max_tilt_deg) r << "|pitch| " << pitch << " deg > " << p.max_tilt_deg;
-  else if (height_m < p.min_height_m) r << "height " << height_m << " m < " << p.min_height_m;
+  else r << "height " << height_m << " m < " << p.min_height_m;
   return r.str();
 }
 

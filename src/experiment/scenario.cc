@@ -6,19 +6,20 @@
 namespace mmc::experiment {
 namespace {
 
+// A relative path names a file beside the scenario file.
+void ResolveBeside(const std::filesystem::path& dir, std::string* path) {
+  if (!path->empty() && std::filesystem::path(*path).is_relative()) {
+    *path = (dir / *path).lexically_normal().string();
+  }
+}
+
 Scenario FromYaml(YAML::Node root, const std::string& source,
                   const std::vector<std::string>& overrides, const std::filesystem::path& dir) {
   ApplyOverrides(root, overrides);
   Scenario s = LoadParams<Scenario>(root, source);
-  if (s.model.empty()) {
-    s.model = model::DefaultRobotPath();
-  } else if (std::filesystem::path(s.model).is_relative()) {
-    s.model = (dir / s.model).lexically_normal().string();
-  }
-  std::string& map_file = s.motor_map.load_file;
-  if (!map_file.empty() && std::filesystem::path(map_file).is_relative()) {
-    map_file = (dir / map_file).lexically_normal().string();
-  }
+  if (s.model.empty()) s.model = model::DefaultRobotPath();
+  ResolveBeside(dir, &s.model);
+  ResolveBeside(dir, &s.motor_map.load_file);
   if (!std::filesystem::is_regular_file(s.model)) {
     throw ConfigError(source + ": field 'model': file '" + s.model + "' not found");
   }

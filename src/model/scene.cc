@@ -15,17 +15,12 @@ struct Segment {
   double x0, z0, x1, z1;
 };
 
-std::vector<Segment> SlopeSegments(const TerrainParams& t) {
-  std::vector<Segment> s;
+// Segment i of the slopes: even ones climb from 0, odd ones descend back to 0.
+Segment SlopeSegment(const TerrainParams& t, int i) {
   const double rise = t.slope_length_m * std::tan(t.slope_deg / 180.0 * M_PI);
-  double x = t.run_in_m;
-  for (int i = 0; i < t.slope_count; ++i) {
-    const double z0 = (i % 2 == 0) ? 0.0 : rise;
-    const double z1 = (i % 2 == 0) ? rise : 0.0;
-    s.push_back({x, z0, x + t.slope_length_m, z1});
-    x += t.slope_length_m;
-  }
-  return s;
+  const double x0 = t.run_in_m + i * t.slope_length_m;
+  return i % 2 == 0 ? Segment{x0, 0.0, x0 + t.slope_length_m, rise}
+                    : Segment{x0, rise, x0 + t.slope_length_m, 0.0};
 }
 
 }  // namespace
@@ -53,8 +48,8 @@ std::string BuildSceneXml(const TerrainParams& t, const std::string& robot_file)
     << "    <geom name=\"floor\" class=\"ground\" type=\"plane\" size=\"0 0 0.05\" "
        "material=\"grid\"/>\n";
   if (t.type == "slopes") {
-    int i = 0;
-    for (const Segment& s : SlopeSegments(t)) {
+    for (int i = 0; i < t.slope_count; ++i) {
+      const Segment s = SlopeSegment(t, i);
       // a box whose top face is the segment: rotate about y, then sink it by half its
       // thickness along the face normal
       const double dx = s.x1 - s.x0, dz = s.z1 - s.z0;
@@ -64,7 +59,7 @@ std::string BuildSceneXml(const TerrainParams& t, const std::string& robot_file)
       const double nx = -std::sin(angle), nz = std::cos(angle);
       const double cx = 0.5 * (s.x0 + s.x1) - nx * 0.5 * kSlopeThickness;
       const double cz = 0.5 * (s.z0 + s.z1) - nz * 0.5 * kSlopeThickness;
-      x << "    <geom name=\"slope" << i++ << "\" class=\"ground\" type=\"box\" material=\"slope\" "
+      x << "    <geom name=\"slope" << i << "\" class=\"ground\" type=\"box\" material=\"slope\" "
         << "size=\"" << 0.5 * len << " 2 " << 0.5 * kSlopeThickness << "\" pos=\"" << cx
         << " 0 " << cz << "\" axisangle=\"0 1 0 " << -angle << "\"/>\n";
     }
@@ -74,11 +69,12 @@ std::string BuildSceneXml(const TerrainParams& t, const std::string& robot_file)
 }
 
 double TerrainHeight(const TerrainParams& t, double x) {
-  if (t.type != "slopes") return 0.0;
-  for (const Segment& s : SlopeSegments(t)) {
-    if (x >= s.x0 && x <= s.x1) return s.z0 + (x - s.x0) / (s.x1 - s.x0) * (s.z1 - s.z0);
-  }
-  return 0.0;
+  if (t.type != "slopes" || x < t.run_in_m) return 0.0;
+  // called every physics step for metrics and safety: find the segment, build nothing
+  const int i = static_cast<int>(std::floor((x - t.run_in_m) / t.slope_length_m));
+  if (i >= t.slope_count) return 0.0;
+  const Segment s = SlopeSegment(t, i);
+  return s.z0 + (x - s.x0) / (s.x1 - s.x0) * (s.z1 - s.z0);
 }
 
 ModelPtr LoadScene(const std::string& robot_xml_path, const TerrainParams& terrain) {

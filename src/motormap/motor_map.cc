@@ -150,6 +150,8 @@ double PaperReward(double e_deg, double edot_deg_s, double beta) {
 
 MotorMap::MotorMap(const MotorMapParams& params) : params_(params), rng_(params.seed) {
   ValidateParams(params_, "motor_map");
+  euclidean_ = params_.lattice_metric == "euclidean";
+  baseline_always_ = params_.baseline_update == "always";
   const int n = size();
   w_in_.resize(n, params_.n_in);
   w_out_.resize(n, params_.n_out);
@@ -228,7 +230,7 @@ void MotorMap::Lookup(ConstRef input, Ref output) const {
 double MotorMap::LatticeDistance(int a, int b) const {
   const int dr = std::abs(a / params_.cols - b / params_.cols);
   const int dc = std::abs(a % params_.cols - b % params_.cols);
-  if (params_.lattice_metric == "euclidean") return std::sqrt(double(dr * dr + dc * dc));
+  if (euclidean_) return std::sqrt(double(dr * dr + dc * dc));
   return std::max(dr, dc);
 }
 
@@ -256,7 +258,7 @@ void MotorMap::Learn(ConstRef input, double reward, Ref output) {
       }
       ++updates_;
     }
-    if (improved || params_.baseline_update == "always") {
+    if (improved || baseline_always_) {
       baseline_[s] += params_.sigma * (delta_r - baseline_[s]);
     }
   }

@@ -180,6 +180,9 @@ class MotorMap {
   double LatticeDistance(int a, int b) const;
 
   MotorMapParams params_;
+  // the string choices of params_, decided once rather than per neighbour
+  bool euclidean_ = false;
+  bool baseline_always_ = true;
   Mode mode_ = Mode::kLearn;
   Matrix w_in_;   // size x n_in, neuron-major
   Matrix w_out_;  // size x n_out, neuron-major

@@ -1,28 +1,17 @@
 // The built binary, run as a user would: output files, JSON, exit codes, messages.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "support/shell.h"
+
 namespace {
 
-struct Output {
-  int code;
-  std::string text;  // stdout and stderr
-};
+using Output = mmc::testing::ShellOutput;
 
-Output RunCli(const std::string& args) {
-  const std::string cmd = std::string(MMC_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string text;
-  std::array<char, 4096> buf;
-  while (fgets(buf.data(), buf.size(), p)) text += buf.data();
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), text};
-}
+Output RunCli(const std::string& args) { return mmc::testing::RunShell(std::string(MMC_CLI) + " " + args); }
 
 const std::string kStandUp = std::string(MMC_SOURCE_DIR) + "/experiments/stand_up.yaml";
 

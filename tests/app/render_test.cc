@@ -1,26 +1,15 @@
 // Offscreen rendering through the CLI under xvfb-run: a frame, a video, the no-display error.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "support/shell.h"
+
 namespace {
 
-struct Output {
-  int code;
-  std::string text;
-};
-
-Output Shell(const std::string& cmd) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::string text;
-  std::array<char, 4096> buf;
-  while (fgets(buf.data(), buf.size(), p)) text += buf.data();
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), text};
-}
+using Output = mmc::testing::ShellOutput;
+using mmc::testing::RunShell;
 
 const std::string kCli = MMC_CLI;
 const std::string kXvfb = "xvfb-run -a -s '-screen 0 1280x1024x24' ";
@@ -29,7 +18,7 @@ const std::string kScenario = std::string(MMC_SOURCE_DIR) + "/experiments/trot_i
 // The PNG decoded to raw RGB by ffmpeg.
 std::vector<unsigned char> DecodePng(const std::string& png, int w, int h) {
   const std::string raw = png + ".rgb";
-  Shell("ffmpeg -loglevel error -y -i '" + png + "' -f rawvideo -pix_fmt rgb24 '" + raw + "'");
+  RunShell("ffmpeg -loglevel error -y -i '" + png + "' -f rawvideo -pix_fmt rgb24 '" + raw + "'");
   std::ifstream f(raw, std::ios::binary);
   std::vector<unsigned char> rgb((std::istreambuf_iterator<char>(f)), {});
   EXPECT_EQ(rgb.size(), static_cast<std::size_t>(3 * w * h));
@@ -48,7 +37,7 @@ int BrightPixels(const std::vector<unsigned char>& rgb, int level) {
 TEST(RenderTest, SnapshotShowsTheStandingRobot) {
   const std::string dir = testing::TempDir() + "/render_snap";
   std::filesystem::remove_all(dir);
-  const Output o = Shell(kXvfb + kCli + " render " + kScenario +
+  const Output o = RunShell(kXvfb + kCli + " render " + kScenario +
                          " --set locomotion.gait=stand --set duration_s=1 --snapshot 0.8 --out " + dir);
   ASSERT_EQ(o.code, 0) << o.text;
   const std::string png = dir + "/snapshot_0.8s.png";
@@ -64,15 +53,15 @@ TEST(RenderTest, SnapshotShowsTheStandingRobot) {
 TEST(RenderTest, TwoSecondVideoHasSixtyFrames) {
   const std::string video = testing::TempDir() + "/render_video.mp4";
   std::filesystem::remove(video);
-  const Output o = Shell(kXvfb + kCli + " render " + kScenario + " --set duration_s=2 --fps 30 --video " + video);
+  const Output o = RunShell(kXvfb + kCli + " render " + kScenario + " --set duration_s=2 --fps 30 --video " + video);
   ASSERT_EQ(o.code, 0) << o.text;
-  const Output probe = Shell("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+  const Output probe = RunShell("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
                              "stream=nb_read_frames -of csv=p=0 " + video);
   EXPECT_EQ(std::stoi(probe.text), 60) << probe.text;
 }
 
 TEST(RenderTest, WithoutADisplayItSaysSoAndExitsNonZero) {
-  const Output o = Shell("env -u DISPLAY -u WAYLAND_DISPLAY " + kCli + " render " + kScenario +
+  const Output o = RunShell("env -u DISPLAY -u WAYLAND_DISPLAY " + kCli + " render " + kScenario +
                          " --set duration_s=0.1 --snapshot 0 --out " + testing::TempDir());
   EXPECT_EQ(o.code, 3) << o.text;
   EXPECT_NE(o.text.find("no OpenGL context"), std::string::npos) << o.text;

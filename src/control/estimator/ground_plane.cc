@@ -9,9 +9,14 @@ void GroundPlane::Reset(const RobotState& s) {
   Fit();
 }
 
-void GroundPlane::Touchdown(int leg, const Vec3& p_WF) {
-  contacts_[leg] = p_WF;
-  Fit();
+void GroundPlane::Observe(const std::array<bool, kNumLegs>& standing, const LegVectors& p_WF) {
+  bool any = false;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!standing[leg]) continue;
+    contacts_[leg] = p_WF[leg];
+    any = true;
+  }
+  if (any) Fit();
 }
 
 void GroundPlane::Fit() {

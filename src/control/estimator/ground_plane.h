@@ -17,8 +17,8 @@ class GroundPlane {
   // Starts from the feet where they are now.
   void Reset(const RobotState& s);
 
-  // Records that `leg` stands on the ground at p_WF.
-  void Touchdown(int leg, const Vec3& p_WF);
+  // Records where the feet marked `standing` are (on the ground), then refits once.
+  void Observe(const std::array<bool, kNumLegs>& standing, const LegVectors& p_WF);
 
   double Height(double x, double y) const { return coef_[0] + coef_[1] * x + coef_[2] * y; }
   // Where a foot point stands on the ground at (x, y).

@@ -67,11 +67,13 @@ void LocomotionController::UpdateWbic(const RobotState& s) {
   v_des_W_ = Rz * Vec3(v_cmd_filtered_.x(), v_cmd_filtered_.y(), 0.0);
 
   // gait phase; a stance foot that senses contact tells us where the ground is
+  std::array<bool, kNumLegs> standing;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     phase_[leg] = gait_.Phase(leg, s.time_s);
     stance_[leg] = phase_[leg].stance;
-    if (stance_[leg] && s.contact[leg]) ground_.Touchdown(leg, s.p_WF[leg]);
+    standing[leg] = stance_[leg] && s.contact[leg];
   }
+  ground_.Observe(standing, s.p_WF);
   swing_.Update(s, phase_, v_des_W_, v_cmd_filtered_.z(), ground_);
 
   const LegGains& g = params_.leg;
