@@ -33,9 +33,6 @@ class ClosedLoop {
   const RobotState& state() const { return state_; }
   // The simulator's true state: for metrics, safety and logs.
   const RobotState& truth() const { return truth_; }
-  const Scenario& scenario() const { return scenario_; }
-  const mjModel* nominal() const { return nominal_.get(); }
-  const mjModel* controller_model() const { return controller_model_.get(); }
   sim::Plant& plant() { return plant_; }
   const sim::Plant& plant() const { return plant_; }
   // The locomotion controller, or null for the other controllers.

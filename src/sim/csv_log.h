@@ -15,8 +15,6 @@ class CsvLog {
   // Writes one row; its size must match the header.
   void Write(const std::vector<double>& row);
 
-  std::size_t columns() const { return columns_.size(); }
-
  private:
   std::ofstream out_;
   std::vector<std::string> columns_;

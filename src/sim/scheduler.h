@@ -24,10 +24,7 @@ class MultiRateLoop {
   // Runs the tasks due at the current tick, then advances the tick.
   void RunDue();
 
-  std::int64_t tick() const { return tick_; }
   double time_s() const { return static_cast<double>(tick_) * dt_s_; }
-  double dt_s() const { return dt_s_; }
-  void Reset() { tick_ = 0; }
 
  private:
   struct Entry {

@@ -23,9 +23,6 @@ class GroundPlane {
   double Height(double x, double y) const { return coef_[0] + coef_[1] * x + coef_[2] * y; }
   // Where a foot point stands on the ground at (x, y).
   double FootHeight(double x, double y) const { return Height(x, y) + foot_radius_m_; }
-  // Slope along world x (dz/dx) and y.
-  double SlopeX() const { return coef_[1]; }
-  double SlopeY() const { return coef_[2]; }
 
  private:
   void Fit();

@@ -112,7 +112,6 @@ class LocomotionController {
   const Wbic* wbic() const { return wbic_.get(); }
   int mpc_failures() const { return mpc_failures_; }
   int wbic_failures() const { return wbic_failures_; }
-  Vec3 velocity_target_W() const { return v_des_W_; }
 
  private:
   Vec3 CommandNow(double t_s) const;

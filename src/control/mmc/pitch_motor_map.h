@@ -97,8 +97,6 @@ class PitchMotorMap {
   motormap::MotorMap& map() { return map_; }
   const PitchMotorMapParams& params() const { return params_; }
   double last_reward() const { return reward_; }
-  // The inputs (deg, deg/s) the map saw last.
-  const motormap::MotorMap::Vector& input() const { return input_; }
 
  private:
   PitchMotorMapParams params_;

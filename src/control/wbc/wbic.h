@@ -82,7 +82,6 @@ class Wbic {
   void Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out);
 
   double period_s() const { return params_.period_s; }
-  const qp::QpResult& qp_result() const { return qp_result_; }
   const qp::QpProblem& qp_problem() const { return qp_; }
 
  private:
