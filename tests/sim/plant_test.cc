@@ -43,16 +43,19 @@ TEST_F(PlantTest, FeetReportContactWhenStanding) {
   pose.p_WB_m = {0, 0, 0.31};
   plant.Reset(pose);
   RobotState s;
+  Vec12 tau;
   for (int i = 0; i < 600; ++i) {
     plant.ReadState(&s);
-    Vec12 tau;
     for (int k = 0; k < kNumJoints; ++k) tau[k] = 80 * (pose.leg_q_rad[k % 3] - s.q[k]) - s.qd[k];
     plant.SetTorqueCommand(tau);
     plant.Step();
   }
   plant.ReadState(&s);
   for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(s.contact[leg]) << kLegNames[leg];
-  EXPECT_LT((s.tau - plant.applied_torque()).norm(), 1e-15);
+  // standing still, the motors are far from their limits: the plant applied the command
+  EXPECT_LT(tau.cwiseAbs().maxCoeff(), 17.0);
+  EXPECT_LT((plant.applied_torque() - tau).norm(), 1e-9);
+  EXPECT_EQ(s.tau, plant.applied_torque());
 }
 
 TEST_F(PlantTest, PhysicsStepIsConfigurable) {
