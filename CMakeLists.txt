@@ -11,6 +11,8 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(MMC_WITH_ALGLIB "Build the GPL ALGLIB reference QP adapter (tests and benchmarks only)" ON)
+include(CTest)  # BUILD_TESTING: the tests and the benchmarks
+include(GNUInstallDirs)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -25,11 +27,25 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
 
-# the repository root, so that tools find models/ and experiments/ from any directory
-add_compile_definitions(MMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# One folder of src/ is one layer and one target. A layer's headers are reachable only
+# through its own include folder, which holds nothing but a link to that layer: a target
+# can include "model/..." only if it links mmc_model, so an upward include fails to build.
+function(mmc_layer target layer)
+  set(dir ${CMAKE_BINARY_DIR}/include/${layer})
+  file(MAKE_DIRECTORY ${dir})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${layer} ${dir}/${layer} SYMBOLIC)
+  target_include_directories(${target} PUBLIC ${dir})
+endfunction()
+
+# The shipped data, found at run time beside the binaries: bin/../share/cheetah-mmc, in
+# the build tree as in an install
+set(MMC_DATA_DIR ${CMAKE_BINARY_DIR}/share/cheetah-mmc)
+file(MAKE_DIRECTORY ${MMC_DATA_DIR})
+foreach(d models experiments)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${d} ${MMC_DATA_DIR}/${d} SYMBOLIC)
+endforeach()
+install(DIRECTORY models experiments DESTINATION ${CMAKE_INSTALL_DATADIR}/cheetah-mmc)
 
 add_subdirectory(src/common)
 add_subdirectory(src/model)
@@ -40,6 +56,9 @@ add_subdirectory(src/sim)
 add_subdirectory(src/experiment)
 add_subdirectory(src/app)
 
-enable_testing()
-add_subdirectory(tests)
-add_subdirectory(bench)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()

@@ -2,7 +2,7 @@
 function(mmc_bench name)
   cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${B_SOURCES})
-  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE ${B_LIBS} mmc_test_support benchmark::benchmark)
 endfunction()
 
 mmc_bench(bench_sim SOURCES bench_sim.cc LIBS mmc_sim)

@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "common/resources.h"
 #include "experiment/closed_loop.h"
 
 namespace mmc::experiment {
@@ -11,24 +12,38 @@ namespace {
 
 // A loaded robot trotting at 1 m/s, run for 3 s so that every component is warm.
 std::unique_ptr<ClosedLoop> TrottingRobot() {
-  Scenario s = LoadScenario(std::string(MMC_SOURCE_DIR) + "/experiments/walk_1mps.yaml",
+  Scenario s = LoadScenario(DataPath("experiments/walk_1mps.yaml"),
                             {"load.front_leg_mass_scale=2"});
   auto sim = std::make_unique<ClosedLoop>(s);
   for (int i = 0; i < 6000; ++i) sim->Step();
   return sim;
 }
 
+// a copy of the running MPC, solving the trot's problem at the current state
 void BM_MpcBuildAndSolve(benchmark::State& st) {
   auto sim = TrottingRobot();
-  for (auto _ : st) sim->locomotion()->UpdateMpc(sim->state());
-  st.counters["qp_vars"] = sim->locomotion()->mpc().problem().num_vars();
+  const control::LocomotionController& loco = *sim->locomotion();
+  control::ConvexMpc mpc = loco.mpc();
+  control::GaitScheduler gait(control::NamedGait("trot"));
+  control::ContactPlan plan;
+  gait.ContactSchedule<control::kMaxHorizon>(sim->time_s(), mpc.period_s(), mpc.params().horizon, &plan);
+  control::MpcCommand cmd;
+  cmd.v_des.x() = 1.0;
+  for (auto _ : st) mpc.Update(sim->estimate(), plan, cmd);
+  st.counters["qp_vars"] = mpc.problem().num_vars();
 }
 BENCHMARK(BM_MpcBuildAndSolve)->Unit(benchmark::kMicrosecond);
 
-// gait, footsteps, WBIC (dynamics on the nominal model, task passes, QP) and leg commands
+// one control tick without the MPC, on a clone of the running controller: gait,
+// footsteps, WBIC (dynamics on the nominal model, task passes, QP), leg commands and torques
 void BM_WbicTick(benchmark::State& st) {
   auto sim = TrottingRobot();
-  for (auto _ : st) sim->locomotion()->UpdateWbic(sim->state());
+  auto controller = sim->locomotion()->Clone();
+  // a tick on the 500 Hz grid that is not an MPC tick
+  Tick now = sim->now();
+  while (now.index % 4 != 0 || now.index % 52 == 0) ++now.index;
+  now.time_s = now.index * sim->scenario().plant.physics_dt_s;
+  for (auto _ : st) benchmark::DoNotOptimize(controller->Update(now, sim->estimate()));
 }
 BENCHMARK(BM_WbicTick)->Unit(benchmark::kMicrosecond);
 

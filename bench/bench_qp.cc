@@ -1,8 +1,8 @@
 // Our QP solver and the ALGLIB reference on the same MPC- and WBIC-shaped problems.
 #include <benchmark/benchmark.h>
 
-#include "../tests/qp/qp_text.h"
-#include "../tests/qp/random_qp.h"
+#include "support/qp_text.h"
+#include "support/random_qp.h"
 #include "qp/alglib_solver.h"
 #include "qp/dual_active_set.h"
 
@@ -28,7 +28,7 @@ std::vector<QpProblem> WbicProblems(int contacts) {
 // the MPC QPs recorded from real trots (tests/data/trot_qps.txt)
 std::vector<QpProblem> RecordedMpcProblems() {
   std::vector<QpProblem> v;
-  for (auto& q : testing::ReadQps(std::string(MMC_SOURCE_DIR) + "/tests/data/trot_qps.txt")) {
+  for (auto& q : testing::ReadQps(std::string(MMC_TEST_DATA_DIR) + "/trot_qps.txt")) {
     if (q.name.find("_mpc_") != std::string::npos) v.push_back(std::move(q.problem));
   }
   return v;

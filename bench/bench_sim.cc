@@ -1,16 +1,19 @@
 // Physics throughput of the standing robot, and what the harness adds per step.
 #include <benchmark/benchmark.h>
 
+#include "common/clock.h"
+#include "model/robot_description.h"
 #include "model/scene.h"
 #include "sim/plant.h"
-#include "sim/scheduler.h"
 
 namespace mmc {
 namespace {
 
 struct Standing {
-  model::ModelPtr nominal = model::LoadScene(model::DefaultRobotPath(), {});
-  sim::Plant plant{nominal.get(), {}, {}, sim::PlantParams{}};
+  model::RobotParams params = model::LoadRobotParams(model::DefaultRobotPath());
+  model::ModelPtr nominal = model::LoadScene(params.mjcf, {});
+  model::RobotDescription robot = model::RobotDescription::Build(nominal.get(), params, "robot");
+  sim::Plant plant{nominal.get(), robot, {}, {}, sim::PlantParams{}};
   Standing() {
     sim::InitialPose pose;
     pose.p_WB_m = {0, 0, 0.3};
@@ -44,15 +47,16 @@ void BM_RawMujocoStep(benchmark::State& st) {
 }
 BENCHMARK(BM_RawMujocoStep);
 
-// The harness: scheduler, state extraction, PD at 500 Hz, motor model, step1/step2.
+// The harness: clock, state extraction, PD at 500 Hz, motor model, step1/step2.
 void BM_HarnessStep(benchmark::State& st) {
   Standing w;
-  sim::MultiRateLoop loop(w.plant.params().physics_dt_s);
+  Clock clock(w.plant.params().physics_dt_s);
+  const Rate pd("pd", 0.002, clock.step_s());
   RobotState s;
-  loop.AddTask("pd", 0.002, [&](double) { w.plant.SetTorqueCommand(StandTorque(s)); });
   for (auto _ : st) {
-    loop.RunDue();
+    if (clock.Now().Due(pd)) w.plant.SetTorqueCommand(StandTorque(s));
     w.plant.Step();
+    clock.Advance();
     w.plant.ReadState(&s);
   }
   st.counters["steps_per_s"] = benchmark::Counter(st.iterations(), benchmark::Counter::kIsRate);

@@ -16,11 +16,10 @@
 
 #include "app/render.h"
 #include "app/viewer.h"
-#include "experiment/closed_loop.h"
 #include "experiment/runner.h"
 #include "experiment/scenario.h"
 #include "model/load.h"
-#include "model/robot_index.h"
+#include "model/robot_description.h"
 #include "model/scene.h"
 
 namespace {
@@ -28,13 +27,16 @@ namespace {
 using mmc::experiment::Scenario;
 
 nlohmann::json InfoJson(const Scenario& s) {
-  const mmc::model::ModelPtr nominal = mmc::model::LoadScene(s.model, s.terrain);
-  const auto index = mmc::model::RobotIndex::Build(nominal.get());
+  const mmc::model::RobotParams robot_params = mmc::model::LoadRobotParams(s.robot);
+  const mmc::model::ModelPtr nominal = mmc::model::LoadScene(robot_params.mjcf, s.terrain);
+  const auto robot = mmc::model::RobotDescription::Build(nominal.get(), robot_params, s.robot);
+  const auto& index = robot.index;
   mmc::model::ModelPtr plant = mmc::model::CopyModel(nominal.get());
-  mmc::model::ApplyLoad(s.load, index, plant.get());
+  mmc::model::ApplyLoad(s.load, robot, plant.get());
 
   nlohmann::json j;
-  j["model"] = s.model;
+  j["robot"] = s.robot;
+  j["model"] = robot_params.mjcf;
   j["bodies"] = nlohmann::json::array();
   for (int b = 1; b < nominal->nbody; ++b) {
     nlohmann::json e = {{"name", mj_id2name(nominal.get(), mjOBJ_BODY, b)},
@@ -43,7 +45,7 @@ nlohmann::json InfoJson(const Scenario& s) {
     j["bodies"].push_back(e);
   }
   for (int leg = 0; leg < mmc::kNumLegs; ++leg) {
-    j["leg_link_mass_kg"][mmc::kLegNames[leg]] = {
+    j["leg_link_mass_kg"][robot_params.leg_names[leg]] = {
         {"nominal", mmc::model::LegLinkMass(nominal.get(), index, leg)},
         {"plant", mmc::model::LegLinkMass(plant.get(), index, leg)}};
   }
@@ -63,46 +65,66 @@ struct RenderOptions {
   mmc::app::RenderParams params;
 };
 
-// Runs the scenario, writing a frame every 1/fps s to the video and a PNG at each
-// snapshot time (out_dir/snapshot_<t>s.png).
-int Render(const Scenario& s, const RenderOptions& o) {
-  mmc::experiment::ClosedLoop sim(s);
-  mmc::app::OffscreenRenderer renderer(sim.plant().model(), o.params);
-  std::unique_ptr<mmc::app::FfmpegWriter> video;
-  if (!o.video.empty()) {
-    video = std::make_unique<mmc::app::FfmpegWriter>(o.video, renderer.width(), renderer.height(), o.fps);
+// Writes a frame every 1/fps s to the video and a PNG at each snapshot time
+// (out_dir/snapshot_<t>s.png), as an observer of the run.
+class RenderObserver final : public mmc::experiment::Observer {
+ public:
+  RenderObserver(const mmc::experiment::ClosedLoop& sim, const RenderOptions& o)
+      : o_(o), renderer_(sim.plant().model(), o.params), shots_(o.snapshots) {
+    if (!o.video.empty()) {
+      video_ = std::make_unique<mmc::app::FfmpegWriter>(o.video, renderer_.width(), renderer_.height(), o.fps);
+    }
+    std::filesystem::create_directories(o.out_dir);
+    std::sort(shots_.begin(), shots_.end());
+    frames_ = std::llround(sim.scenario().duration_s * o.fps);
+    dt_ = sim.scenario().plant.physics_dt_s;
   }
-  std::filesystem::create_directories(o.out_dir);
-  std::vector<double> shots = o.snapshots;
-  std::sort(shots.begin(), shots.end());
-  std::vector<unsigned char> rgb;
-  const double dt = s.plant.physics_dt_s;
-  const auto steps = static_cast<long>(std::llround(s.duration_s / dt));
-  const auto frames = static_cast<long>(std::llround(s.duration_s * o.fps));
-  long frame = 0;
-  std::size_t shot = 0;
-  for (long i = 0; i <= steps; ++i) {
+
+  void OnStart(const mmc::experiment::ClosedLoop& sim) override { Draw(sim); }
+  void OnStep(const mmc::experiment::ClosedLoop& sim, const mmc::experiment::RunResult&) override { Draw(sim); }
+  void OnEnd(const mmc::experiment::ClosedLoop&, const mmc::experiment::RunResult&) override {
+    if (!video_) return;
+    video_->Close();
+    std::cout << "wrote " << o_.video << " (" << frame_ << " frames)\n";
+  }
+
+ private:
+  void Draw(const mmc::experiment::ClosedLoop& sim) {
+    // MuJoCo's visualiser writes scratch fields of the data it draws
+    mjData* d = const_cast<mmc::sim::Plant&>(sim.plant()).data_for_rendering();
     const double t = sim.truth().time_s;
-    if (video && frame < frames && t + 0.5 * dt >= frame / o.fps) {
-      renderer.Render(sim.plant().data_for_rendering(), &rgb);
-      video->Write(rgb);
-      ++frame;
+    if (video_ && frame_ < frames_ && t + 0.5 * dt_ >= frame_ / o_.fps) {
+      renderer_.Render(d, &rgb_);
+      video_->Write(rgb_);
+      ++frame_;
     }
-    while (shot < shots.size() && t + 0.5 * dt >= shots[shot]) {
-      renderer.Render(sim.plant().data_for_rendering(), &rgb);
+    while (shot_ < shots_.size() && t + 0.5 * dt_ >= shots_[shot_]) {
+      renderer_.Render(d, &rgb_);
       std::ostringstream name;
-      name << o.out_dir << "/snapshot_" << shots[shot] << "s.png";
-      mmc::app::WritePng(name.str(), renderer.width(), renderer.height(), rgb);
+      name << o_.out_dir << "/snapshot_" << shots_[shot_] << "s.png";
+      mmc::app::WritePng(name.str(), renderer_.width(), renderer_.height(), rgb_);
       std::cout << "wrote " << name.str() << "\n";
-      ++shot;
+      ++shot_;
     }
-    if (i < steps) sim.Step();
   }
-  if (video) {
-    video->Close();
-    std::cout << "wrote " << o.video << " (" << frame << " frames)\n";
-  }
-  return 0;
+
+  RenderOptions o_;
+  mmc::app::OffscreenRenderer renderer_;
+  std::unique_ptr<mmc::app::FfmpegWriter> video_;
+  std::vector<double> shots_;
+  std::vector<unsigned char> rgb_;
+  long frames_ = 0, frame_ = 0;
+  std::size_t shot_ = 0;
+  double dt_ = 0.0;
+};
+
+int Render(const Scenario& s, const RenderOptions& o) {
+  mmc::experiment::RunDriver driver(s);
+  RenderObserver render(driver.sim(), o);
+  driver.AddObserver(&render);
+  const auto r = driver.Run();
+  if (r.status != "completed") std::cerr << "the robot fell: " << r.fall_reason << "\n";
+  return r.status == "completed" ? 0 : 1;
 }
 
 }  // namespace

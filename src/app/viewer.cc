@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "app/render.h"
-#include "experiment/closed_loop.h"
+#include "experiment/runner.h"
 
 namespace mmc::app {
 namespace {
@@ -40,7 +40,7 @@ constexpr KeyBinding kBindings[] = {
 };
 
 struct ViewerState {
-  std::unique_ptr<experiment::ClosedLoop> sim;
+  std::unique_ptr<experiment::RunDriver> driver;  // safety and metrics on, as in `run`
   experiment::Scenario scenario;
   control::VelocityCommand command;
   bool paused = false, step_once = false, map_on = true, load_on = false, mpc_arrows = true;
@@ -56,17 +56,17 @@ void OnKey(GLFWwindow* w, int key, int, int act, int mods) {
 }
 
 void Apply(ViewerState* v, ViewerAction a, GLFWwindow* w) {
-  auto* loco = v->sim->locomotion();
+  auto* loco = v->driver->sim().locomotion();
   switch (a) {
     case ViewerAction::kToggleMap:
       v->map_on = !v->map_on;
-      if (v->sim->motor_map()) v->sim->motor_map()->SetEnabled(v->map_on);
+      if (auto* mm = v->driver->sim().motor_map()) mm->SetEnabled(v->map_on);
       break;
     case ViewerAction::kToggleLoad: {
       v->load_on = !v->load_on;
       model::LoadParams load = v->scenario.load;
       load.front_leg_mass_scale = v->load_on ? 2.0 : 1.0;
-      v->sim->plant().SetLoad(load);
+      v->driver->sim().plant().SetLoad(load);
       break;
     }
     case ViewerAction::kFaster: v->command.vx_mps += 0.1; break;
@@ -79,7 +79,7 @@ void Apply(ViewerState* v, ViewerAction a, GLFWwindow* w) {
     case ViewerAction::kPause: v->paused = !v->paused; break;
     case ViewerAction::kStep: v->step_once = true; break;
     case ViewerAction::kReset:
-      v->sim = std::make_unique<experiment::ClosedLoop>(v->scenario);
+      v->driver = std::make_unique<experiment::RunDriver>(v->scenario);
       v->command = v->scenario.locomotion.command;
       v->load_on = v->scenario.load.front_leg_mass_scale != 1.0;
       v->map_on = true;
@@ -136,13 +136,13 @@ int RunViewer(const experiment::Scenario& scenario) {
 
   ViewerState v;
   v.scenario = scenario;
-  v.sim = std::make_unique<experiment::ClosedLoop>(scenario);
+  v.driver = std::make_unique<experiment::RunDriver>(scenario);
   v.command = scenario.locomotion.command;
   v.load_on = scenario.load.front_leg_mass_scale != 1.0;
   glfwSetWindowUserPointer(w, &v);
   glfwSetKeyCallback(w, OnKey);
 
-  const mjModel* m = v.sim->plant().model();  // a reset rebuilds the same model
+  const mjModel* m = v.driver->sim().plant().model();  // a reset rebuilds the same model
   mjvScene scn;
   mjvCamera cam;
   mjvOption opt;
@@ -175,19 +175,20 @@ int RunViewer(const experiment::Scenario& scenario) {
     last = now;
     if (v.paused) wall = v.step_once ? 0.002 : 0.0;
     v.step_once = false;
-    for (int i = 0; i < static_cast<int>(wall / dt); ++i) v.sim->Step();
-
-    const RobotState& s = v.sim->truth();
-    m = v.sim->plant().model();
+    for (int i = 0; i < static_cast<int>(wall / dt) && v.driver->Step(); ++i) {
+    }
+    const experiment::ClosedLoop& sim = v.driver->sim();
+    const RobotState& s = sim.truth();
+    m = sim.plant().model();
     if (v.camera != aimed) {
       AimCamera(m, kCameras[v.camera], 1.5, &cam);
       aimed = v.camera;
     }
-    mjv_updateScene(m, v.sim->plant().data_for_rendering(), &opt, nullptr, &cam, mjCAT_ALL, &scn);
-    if (v.mpc_arrows && v.sim->locomotion()) {
+    mjv_updateScene(m, v.driver->sim().plant().data_for_rendering(), &opt, nullptr, &cam, mjCAT_ALL, &scn);
+    if (v.mpc_arrows && sim.locomotion()) {
       const float blue[4] = {0.2f, 0.4f, 1.0f, 1.0f};
       for (int leg = 0; leg < kNumLegs; ++leg) {
-        AddArrow(&scn, s.p_WF[leg], v.sim->locomotion()->mpc_forces()[leg], blue);
+        AddArrow(&scn, s.p_WF[leg], sim.locomotion()->mpc_forces()[leg], blue);
       }
     }
     int width, height;
@@ -196,15 +197,20 @@ int RunViewer(const experiment::Scenario& scenario) {
     mjr_render(view, &scn, &con);
 
     // overlay: time, attitude, speed, the map's state, the load
-    const auto* mm = v.sim->motor_map();
+    const auto* mm = sim.motor_map();
     const char* map_state = !mm || !mm->enabled_at(s.time_s) ? "off"
                             : mm->params().mode == "deploy" ? "deployed" : "learning";
+    const experiment::RunResult& run = v.driver->result();
+    const std::string status = run.status == "fell" ? "FELL: " + run.fall_reason + " (Backspace resets)"
+                               : v.driver->ended() ? "ENDED (Backspace resets)"
+                               : v.paused          ? "PAUSED"
+                                                   : "";
     char labels[512], values[512];
     std::snprintf(labels, sizeof(labels), "time\npitch\nroll\nspeed\ncommand\nmotor map\nfront legs\n%s",
-                  v.paused ? "PAUSED" : "");
+                  status.c_str());
     std::snprintf(values, sizeof(values), "%.2f s\n%+.2f deg\n%+.2f deg\n%.2f m/s\n%.1f m/s\n%s\nx%.0f\n",
                   s.time_s, s.rpy.y() * kDegPerRad, s.rpy.x() * kDegPerRad, s.v_WB.x(),
-                  v.command.vx_mps, map_state, v.sim->plant().load().front_leg_mass_scale);
+                  v.command.vx_mps, map_state, sim.plant().load().front_leg_mass_scale);
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, view, labels, values, &con);
 
     // live pitch plot

@@ -1,3 +1,3 @@
-add_library(mmc_common config.cc rotation.cc)
-target_include_directories(mmc_common PUBLIC ${PROJECT_SOURCE_DIR}/src)
+add_library(mmc_common clock.cc config.cc resources.cc rotation.cc)
+mmc_layer(mmc_common common)
 target_link_libraries(mmc_common PUBLIC Eigen3::Eigen yaml-cpp)

@@ -86,6 +86,21 @@ void YamlReader::operator()(const char* key, std::vector<double>& x, Range r) {
   ReadVector(key, x, r, 0);
 }
 
+void YamlReader::operator()(const char* key, std::vector<std::string>& x) {
+  if (!Take(key)) return;
+  const YAML::Node n = node_[key];
+  if (!n.IsSequence()) throw ConfigError(source_ + ": field '" + Path(key) + "' must be a list of names");
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) {
+      throw ConfigError(source_ + ": field '" + Path(key) + "[" + std::to_string(i) + "]' must be a name");
+    }
+    v.push_back(n[i].Scalar());
+  }
+  ParamChecker(source_, prefix_)(key, v);
+  x = std::move(v);
+}
+
 void YamlReader::ReadVector(const char* key, std::vector<double>& x, Range r, std::size_t size) {
   const YAML::Node n = node_[key];
   const std::string field = Path(key);
@@ -125,6 +140,16 @@ void ParamChecker::operator()(const char* key, const std::string& x, const Choic
   for (const auto& c : choices) allowed += (allowed.empty() ? "" : ", ") + c;
   throw ConfigError(source_ + ": field '" + prefix_ + key + "' is '" + x +
                     "', allowed values: " + allowed);
+}
+
+void ParamChecker::operator()(const char* key, const std::vector<std::string>& x) {
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const std::string field = prefix_ + key + "[" + std::to_string(i) + "]";
+    if (x[i].empty()) throw ConfigError(source_ + ": field '" + field + "' is empty");
+    for (std::size_t j = 0; j < i; ++j) {
+      if (x[j] == x[i]) throw ConfigError(source_ + ": field '" + field + "' repeats '" + x[i] + "'");
+    }
+  }
 }
 
 void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& overrides) {

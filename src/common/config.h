@@ -59,6 +59,8 @@ class YamlReader {
   void operator()(const char* key, bool& x);
   void operator()(const char* key, std::string& x, const Choices& choices = {});
   void operator()(const char* key, std::vector<double>& x, Range r);
+  // A list of names: each non-empty, none twice.
+  void operator()(const char* key, std::vector<std::string>& x);
   template <std::size_t N>
   void operator()(const char* key, std::array<double, N>& x, Range r) {
     std::vector<double> v(x.begin(), x.end());
@@ -110,8 +112,8 @@ class YamlWriter {
     node_[key] = std::vector<double>(x.begin(), x.end());
     node_[key].SetStyle(YAML::EmitterStyle::Flow);
   }
-  template <class... Rest>
-  void operator()(const char* key, const std::vector<double>& x, Rest&&...) {
+  template <class T, class... Rest>
+  void operator()(const char* key, const std::vector<T>& x, Rest&&...) {
     node_[key] = x;
     node_[key].SetStyle(YAML::EmitterStyle::Flow);
   }
@@ -145,6 +147,7 @@ class ParamChecker {
   void operator()(const char* key, const std::vector<double>& x, Range r) {
     for (double e : x) CheckValue(source_, prefix_ + key, e, r);
   }
+  void operator()(const char* key, const std::vector<std::string>& x);
   template <std::size_t N>
   void operator()(const char* key, const std::array<double, N>& x, Range r) {
     for (double e : x) CheckValue(source_, prefix_ + key, e, r);

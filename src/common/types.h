@@ -27,15 +27,9 @@ inline LegVectors ZeroLegVectors() {
   return v;
 }
 
-// Leg order, as in the MIT controller.
+// The controller's leg order, as in the MIT controller: right front, left front, right
+// hind, left hind. A robot's description lists its legs in this order.
 enum Leg : int { kFR = 0, kFL = 1, kHR = 2, kHL = 3 };
-inline constexpr std::array<const char*, kNumLegs> kLegNames = {"FR", "FL", "HR", "HL"};
-inline constexpr std::array<const char*, kJointsPerLeg> kJointNames = {"abad", "hip", "knee"};
-
-// -1 for right legs, +1 for left legs (body y is to the left).
-inline constexpr double LegSide(int leg) { return (leg == kFR || leg == kHR) ? -1.0 : 1.0; }
-// +1 for front legs, -1 for hind legs.
-inline constexpr double LegFront(int leg) { return leg <= kFL ? 1.0 : -1.0; }
 
 inline constexpr double kDegPerRad = 57.29577951308232;
 inline constexpr double kGravity = 9.81;  // m/s^2, the controller's belief

@@ -8,5 +8,8 @@ add_library(mmc_control
   wbc/wbic.cc
   leg/leg_controller.cc
   locomotion/locomotion.cc
-  mmc/pitch_motor_map.cc)
+  mmc/pitch_motor_map.cc
+  compensators/mit_integral.cc
+  compensators/registry.cc)
+mmc_layer(mmc_control control)
 target_link_libraries(mmc_control PUBLIC mmc_model mmc_qp mmc_motormap mmc_common)

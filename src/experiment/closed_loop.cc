@@ -1,72 +1,81 @@
 #include "experiment/closed_loop.h"
 
+#include "control/stand_up/stand_up.h"
 #include "model/load.h"
 
 namespace mmc::experiment {
+namespace {
+
+model::RobotDescription Describe(const mjModel* m, const std::string& robot_yaml) {
+  return model::RobotDescription::Build(m, model::LoadRobotParams(robot_yaml), robot_yaml);
+}
+
+}  // namespace
 
 ClosedLoop::ClosedLoop(const Scenario& s)
     : scenario_(s),
-      nominal_(model::LoadScene(s.model, s.terrain)),
-      plant_(nominal_.get(), s.load, s.actuator, s.plant, s.seed),
-      loop_(s.plant.physics_dt_s),
-      stand_up_(s.stand_up) {
+      nominal_(model::LoadScene(model::LoadRobotParams(s.robot).mjcf, s.terrain)),
+      robot_(Describe(nominal_.get(), s.robot)),
+      controller_model_(model::CopyModel(nominal_.get())),
+      terrain_(s.terrain),
+      plant_(nominal_.get(), robot_, s.load, s.actuator, s.plant, s.seed),
+      clock_(s.plant.physics_dt_s) {
   CheckParams(scenario_, "scenario '" + s.name + "'");
-  if (s.motor_map.mode != "off" && s.controller != "locomotion") {
-    throw ConfigError("scenario '" + s.name + "': field 'motor_map.mode' is '" + s.motor_map.mode +
-                      "', which needs controller: locomotion (it is '" + s.controller + "')");
-  }
-  controller_model_ = model::CopyModel(nominal_.get());
-  control::LocomotionParams loco_params = s.locomotion;
-  if (s.controller_knows_load) {
-    model::ApplyLoad(s.load, model::RobotIndex::Build(nominal_.get()), controller_model_.get());
-    loco_params.mpc.mass_kg +=
-        model::TotalMass(controller_model_.get()) - model::TotalMass(nominal_.get());
+  if (s.compensators.motor_map.mode != "off" && s.controller != "locomotion") {
+    throw ConfigError("scenario '" + s.name + "': field 'motor_map.mode' is '" +
+                      s.compensators.motor_map.mode + "', which needs controller: locomotion (it is '" +
+                      s.controller + "')");
   }
   plant_.Reset(s.initial);
   plant_.ReadState(&truth_);
-  state_ = truth_;
+  estimate_ = truth_;
   if (s.estimator.type == "kalman") {
-    kalman_ = std::make_unique<control::KalmanEstimator>(s.estimator.kalman);
+    kalman_ = std::make_unique<control::KalmanEstimator>(s.estimator.kalman, robot_);
     kalman_->Reset(truth_);
   }
+  const double dt = s.plant.physics_dt_s;
   if (s.controller == "stand_up") {
-    stand_up_.Reset(state_);
-    loop_.AddTask("stand_up", stand_up_.period_s(),
-                  [this](double) { plant_.SetTorqueCommand(stand_up_.Update(state_)); });
+    controller_ = std::make_unique<control::StandUp>(s.stand_up, robot_, dt);
   } else if (s.controller == "locomotion") {
-    loco_ = std::make_unique<control::LocomotionController>(controller_model_.get(), loco_params);
-    loco_->Reset(state_);
-    loop_.AddTask("mpc", loco_->mpc_period_s(), [this](double) { loco_->UpdateMpc(state_); });
-    loop_.AddTask("wbic", loco_->wbic_period_s(), [this](double) { loco_->UpdateWbic(state_); });
-    if (s.motor_map.mode != "off") {
-      // before the leg controller, so that a lookup at the physics rate acts at once
-      mm_ = std::make_unique<control::PitchMotorMap>(s.motor_map);
-      loop_.AddTask("motor_map", mm_->period_s(),
-                    [this](double) { mm_->Update(state_, &extra_f_B_); });
+    control::MpcBody body = control::MpcBodyFor(robot_, s.locomotion.friction_mu);
+    if (s.controller_knows_load) {
+      // the oracle: the controller's model carries the load, the MPC its mass and COM
+      model::ApplyLoad(s.load, robot_, controller_model_.get());
+      body.mass_kg += model::TotalMass(controller_model_.get()) - model::TotalMass(nominal_.get());
+      Mat3 inertia;
+      model::WholeBodyInertia(controller_model_.get(), robot_.index, robot_.StandPose(), &body.com_B, &inertia);
     }
-    loop_.AddTask("leg", s.plant.physics_dt_s, [this](double) {
-      plant_.SetTorqueCommand(loco_->LegTorque(state_, extra_f_B_));
-    });
+    auto loco = std::make_unique<control::LocomotionController>(
+        controller_model_.get(), robot_, s.locomotion, body,
+        control::MakeCompensators(s.compensators), dt);
+    loco_ = loco.get();
+    controller_ = std::move(loco);
   }
+  if (controller_) controller_->Reset(estimate_);
 }
 
 void ClosedLoop::Step() {
-  loop_.RunDue();
+  const Tick now = clock_.Now();
+  // what the controller believes: the estimate from the last sensor reading
+  Estimate();
+  // the controller's tick: every stage whose rate is due now
+  plant_.SetTorqueCommand(controller_ ? controller_->Update(now, estimate_) : Vec12::Zero());
+  // the plant: motor model and physics
   plant_.Step();
+  clock_.Advance();
   plant_.ReadState(&truth_);
-  if (kalman_) {
-    plant_.ReadSensors(&sensors_);
-    std::array<bool, kNumLegs> stance;
-    stance.fill(true);
-    if (loco_) stance = loco_->SettledStance();
-    kalman_->Update(sensors_, stance, scenario_.plant.physics_dt_s, &state_);
-  } else {
-    state_ = truth_;
-  }
 }
 
-double ClosedLoop::HeightAboveGround() const {
-  return truth_.p_WB.z() - model::TerrainHeight(scenario_.terrain, truth_.p_WB.x());
+void ClosedLoop::Estimate() {
+  if (!kalman_) {
+    estimate_ = truth_;
+    return;
+  }
+  // the filter starts at the initial state, then follows each step's sensors
+  if (clock_.Now().index == 0) return;
+  plant_.ReadSensors(&sensors_);
+  const auto trusted = controller_ ? controller_->TrustedFeet() : std::array<bool, kNumLegs>{true, true, true, true};
+  kalman_->Update(sensors_, trusted, scenario_.plant.physics_dt_s, &estimate_);
 }
 
 }  // namespace mmc::experiment

@@ -4,60 +4,24 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <sstream>
 
-#include "experiment/closed_loop.h"
-#include "sim/csv_log.h"
+#include "experiment/signals.h"
 
 namespace mmc::experiment {
 namespace {
 
-std::vector<std::string> LogColumns() {
-  std::vector<std::string> c = {"t", "roll", "pitch", "yaw", "x", "y", "z", "vx", "vy", "vz", "pitch_rate"};
-  for (const char* kind : {"q", "qd", "tau"}) {
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      for (int j = 0; j < kJointsPerLeg; ++j) {
-        c.push_back(std::string(kind) + "_" + kLegNames[leg] + "_" + kJointNames[j]);
-      }
-    }
-  }
-  for (int leg = 0; leg < kNumLegs; ++leg) c.push_back(std::string("contact_") + kLegNames[leg]);
-  c.push_back("mm_on");
-  c.push_back("mm_reward");
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    for (const char* axis : {"x", "z"}) c.push_back(std::string("mm_f") + axis + "_" + kLegNames[leg]);
-  }
-  return c;
-}
-
-void LogRow(const RobotState& s, const ClosedLoop& sim, std::vector<double>* row) {
-  row->clear();
-  row->push_back(s.time_s);
-  for (int k = 0; k < 3; ++k) row->push_back(s.rpy[k]);
-  for (int k = 0; k < 3; ++k) row->push_back(s.p_WB[k]);
-  for (int k = 0; k < 3; ++k) row->push_back(s.v_WB[k]);
-  row->push_back(s.w_B.y());
-  for (const Vec12* v : {&s.q, &s.qd, &s.tau}) {
-    for (int k = 0; k < kNumJoints; ++k) row->push_back((*v)[k]);
-  }
-  for (int leg = 0; leg < kNumLegs; ++leg) row->push_back(s.contact[leg] ? 1.0 : 0.0);
-  const auto* mm = sim.motor_map();
-  row->push_back(mm && mm->enabled_at(s.time_s) ? 1.0 : 0.0);
-  row->push_back(mm ? mm->last_reward() : 0.0);
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Vec3& f = sim.extra_force_B()[leg];
-    row->push_back(f.x());
-    row->push_back(f.z());
-  }
+double WallSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 // The windows between the motor map's toggles.
 std::vector<Window> MakeWindows(const Scenario& s) {
+  const control::PitchMotorMapParams& mm = s.compensators.motor_map;
   std::vector<Window> w;
-  if (s.motor_map.mode == "off") return w;
+  if (mm.mode == "off") return w;
   std::vector<double> edges = {0.0};
-  for (double t : s.motor_map.toggle_times_s) {
+  for (double t : mm.toggle_times_s) {
     if (t < s.duration_s) edges.push_back(t);
   }
   edges.push_back(s.duration_s);
@@ -65,7 +29,7 @@ std::vector<Window> MakeWindows(const Scenario& s) {
     Window win;
     win.from_s = edges[i];
     win.to_s = edges[i + 1];
-    win.map_on = control::MotorMapEnabledAt(s.motor_map, 0.5 * (edges[i] + edges[i + 1]));
+    win.map_on = control::MotorMapEnabledAt(mm, 0.5 * (edges[i] + edges[i + 1]));
     w.push_back(win);
   }
   return w;
@@ -88,60 +52,82 @@ std::string FallReason(const SafetyParams& p, const RobotState& s, double height
 
 }  // namespace
 
-RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  ClosedLoop sim(s);
+RunDriver::RunDriver(const Scenario& s)
+    : scenario_(s),
+      sim_(std::make_unique<ClosedLoop>(s)),
+      steps_(std::llround(s.duration_s / s.plant.physics_dt_s)),
+      wall_start_s_(WallSeconds()) {
+  result_.initial_state = sim_->truth();
+  result_.windows = MakeWindows(s);
+}
 
-  std::unique_ptr<sim::CsvLog> log;
-  std::vector<double> row;
+bool RunDriver::Step() {
+  if (ended_) return false;
+  if (!started_) {
+    started_ = true;
+    for (Observer* o : observers_) o->OnStart(*sim_);
+  }
+  sim_->Step();
+  ++result_.physics_steps;
+  const RobotState& state = sim_->truth();
+  const double height = sim_->HeightAboveGround();
+  // metrics
+  const LogParams& log = scenario_.log;
+  if (state.time_s >= log.metrics_start_s) {
+    result_.steady.Add(state, height);
+    if (const auto* mm = sim_->motor_map()) result_.reward.Add(mm->last_reward());
+  }
+  for (Window& w : result_.windows) {
+    if (state.time_s >= w.from_s + log.window_settle_s && state.time_s < w.to_s) {
+      w.pitch_deg.Add(state.rpy.y() * kDegPerRad);
+      w.vx_mps.Add(state.v_WB.x());
+    }
+  }
+  // safety
+  if (state.time_s >= scenario_.safety.arm_after_s) {
+    result_.fall_reason = FallReason(scenario_.safety, state, height);
+    if (!result_.fall_reason.empty()) result_.status = "fell";
+  }
+  for (Observer* o : observers_) o->OnStep(*sim_, result_);
+  ended_ = result_.status != "completed" || result_.physics_steps >= steps_;
+  return true;
+}
+
+const RunResult& RunDriver::Finish() {
+  if (finished_) return result_;
+  finished_ = ended_ = true;
+  result_.end_time_s = sim_->truth().time_s;
+  result_.final_state = sim_->truth();
+  if (const auto* loco = sim_->locomotion()) {
+    result_.mpc_failures = loco->mpc_failures();
+    result_.wbic_failures = loco->wbic_failures();
+  }
+  result_.wall_time_s = WallSeconds() - wall_start_s_;
+  for (Observer* o : observers_) o->OnEnd(*sim_, result_);
+  return result_;
+}
+
+RunResult RunDriver::Run() {
+  while (Step()) {
+  }
+  return Finish();
+}
+
+RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
+  RunDriver driver(s);
+  std::unique_ptr<LogObserver> log;
   if (!out_dir.empty()) {
     std::filesystem::create_directories(out_dir);
     SaveScenario(s, out_dir + "/scenario.resolved.yaml");
-    log = std::make_unique<sim::CsvLog>(out_dir + "/log.csv", LogColumns());
-    sim.AddTask("log", s.log.period_s, [&](double) {
-      LogRow(sim.truth(), sim, &row);
-      log->Write(row);
-    });
+    SaveRobot(driver.sim().robot().params, out_dir + "/robot.resolved.yaml");
+    log = std::make_unique<LogObserver>(out_dir, StandardSignals(driver.sim().robot()),
+                                        s.log.period_s, s.plant.physics_dt_s);
+    driver.AddObserver(log.get());
   }
+  const RunResult result = driver.Run();
 
-  RunResult result;
-  result.initial_state = sim.truth();
-  result.windows = MakeWindows(s);
-  const auto steps = static_cast<std::int64_t>(std::llround(s.duration_s / s.plant.physics_dt_s));
-  for (std::int64_t i = 0; i < steps; ++i) {
-    sim.Step();
-    ++result.physics_steps;
-    const RobotState& state = sim.truth();
-    const double height = sim.HeightAboveGround();
-    if (state.time_s >= s.log.metrics_start_s) {
-      result.steady.Add(state, height);
-      if (sim.motor_map()) result.reward.Add(sim.motor_map()->last_reward());
-    }
-    for (Window& w : result.windows) {
-      if (state.time_s >= w.from_s + s.log.window_settle_s && state.time_s < w.to_s) {
-        w.pitch_deg.Add(state.rpy.y() * kDegPerRad);
-        w.vx_mps.Add(state.v_WB.x());
-      }
-    }
-    if (state.time_s >= s.safety.arm_after_s) {
-      result.fall_reason = FallReason(s.safety, state, height);
-      if (!result.fall_reason.empty()) {
-        result.status = "fell";
-        break;
-      }
-    }
-  }
-  result.end_time_s = sim.truth().time_s;
-  result.final_state = sim.truth();
-  if (const auto* loco = sim.locomotion()) {
-    result.mpc_failures = loco->mpc_failures();
-    result.wbic_failures = loco->wbic_failures();
-  }
-  result.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-
-  if (const auto* mm = sim.motor_map()) {
-    std::string save = s.motor_map.save_file;
+  if (const auto* mm = driver.sim().motor_map()) {
+    std::string save = s.compensators.motor_map.save_file;
     if (!save.empty() && std::filesystem::path(save).is_relative() && !out_dir.empty()) {
       save = out_dir + "/" + save;
     }
@@ -185,7 +171,7 @@ nlohmann::json SummaryJson(const Scenario& s, const RunResult& r) {
   j["distance_x_m"] = r.final_state.p_WB.x() - r.initial_state.p_WB.x();
   j["mpc_failures"] = r.mpc_failures;
   if (!r.windows.empty()) {
-    j["motor_map"] = {{"mode", s.motor_map.mode}, {"mean_reward", num(r.reward.mean())}};
+    j["motor_map"] = {{"mode", s.compensators.motor_map.mode}, {"mean_reward", num(r.reward.mean())}};
     for (const Window& w : r.windows) {
       j["windows"].push_back({{"from_s", w.from_s},
                               {"to_s", w.to_s},

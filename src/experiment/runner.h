@@ -1,12 +1,15 @@
-// Runs one scenario: builds the nominal model and the loaded plant, wires the
-// components into the multi-rate loop, checks safety every physics step, and writes
-// scenario.resolved.yaml, log.csv and summary.json.
+// The one run driver: it owns a ClosedLoop, steps it, and tells its observers after
+// every physics step. Safety (the fall check) and the metrics are always on; a log, a
+// renderer or a viewer are observers added by whoever runs it (`run`, `render`, `view`,
+// the benchmarks, the tests).
 #pragma once
 
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "experiment/closed_loop.h"
 #include "experiment/metrics.h"
 #include "experiment/scenario.h"
 
@@ -32,7 +35,51 @@ struct RunResult {
   RunningStat reward;                // the map's reward, over the steady window
 };
 
-// Runs `s`; with a non-empty out_dir, creates it and writes the run's files there.
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  // Once, before the first step.
+  virtual void OnStart(const ClosedLoop&) {}
+  // After every physics step, with the run's result so far.
+  virtual void OnStep(const ClosedLoop& sim, const RunResult& result) = 0;
+  // Once, when the run has ended.
+  virtual void OnEnd(const ClosedLoop&, const RunResult&) {}
+};
+
+class RunDriver {
+ public:
+  explicit RunDriver(const Scenario& s);
+
+  // Observers are not owned; they must outlive the driver's run.
+  void AddObserver(Observer* o) { observers_.push_back(o); }
+
+  // One physics step, then the safety check, the metrics and the observers. Returns false
+  // (and does nothing) once the run has ended: its duration reached, or a fall.
+  bool Step();
+  // Steps until the end, then finishes.
+  RunResult Run();
+  // Ends the run now: final state, counters, wall time, the observers' OnEnd.
+  const RunResult& Finish();
+
+  bool ended() const { return ended_; }
+  const RunResult& result() const { return result_; }
+  ClosedLoop& sim() { return *sim_; }
+  const ClosedLoop& sim() const { return *sim_; }
+  const Scenario& scenario() const { return scenario_; }
+
+ private:
+  Scenario scenario_;
+  std::unique_ptr<ClosedLoop> sim_;
+  std::vector<Observer*> observers_;
+  RunResult result_;
+  std::int64_t steps_;
+  bool started_ = false, ended_ = false, finished_ = false;
+  double wall_start_s_;
+};
+
+// Runs `s`; with a non-empty out_dir, creates it and writes scenario.resolved.yaml,
+// robot.resolved.yaml, log.csv (and log.units.json), summary.json and, with a motor map,
+// map_weights.csv and the saved map.
 RunResult RunScenario(const Scenario& s, const std::string& out_dir);
 
 nlohmann::json SummaryJson(const Scenario& s, const RunResult& r);

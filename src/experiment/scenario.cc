@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "model/robot_description.h"
+
 namespace mmc::experiment {
 namespace {
 
@@ -17,11 +19,11 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
                   const std::vector<std::string>& overrides, const std::filesystem::path& dir) {
   ApplyOverrides(root, overrides);
   Scenario s = LoadParams<Scenario>(root, source);
-  if (s.model.empty()) s.model = model::DefaultRobotPath();
-  ResolveBeside(dir, &s.model);
-  ResolveBeside(dir, &s.motor_map.load_file);
-  if (!std::filesystem::is_regular_file(s.model)) {
-    throw ConfigError(source + ": field 'model': file '" + s.model + "' not found");
+  if (s.robot.empty()) s.robot = model::DefaultRobotPath();
+  ResolveBeside(dir, &s.robot);
+  ResolveBeside(dir, &s.compensators.motor_map.load_file);
+  if (!std::filesystem::is_regular_file(s.robot)) {
+    throw ConfigError(source + ": field 'robot': file '" + s.robot + "' not found");
   }
   return s;
 }
@@ -39,12 +41,24 @@ Scenario DefaultScenario(const std::vector<std::string>& overrides) {
                   std::filesystem::current_path());
 }
 
-void SaveScenario(const Scenario& s, const std::string& path) {
+namespace {
+
+void SaveYaml(const YAML::Node& node, const std::string& path, const std::string& comment) {
   YAML::Emitter out;
-  out << SaveParams(s);
+  out << node;
   std::ofstream f(path);
   if (!f) throw std::runtime_error(path + ": cannot open for writing");
-  f << "# fully resolved scenario, as run\n" << out.c_str() << "\n";
+  f << "# " << comment << "\n" << out.c_str() << "\n";
+}
+
+}  // namespace
+
+void SaveScenario(const Scenario& s, const std::string& path) {
+  SaveYaml(SaveParams(s), path, "fully resolved scenario, as run");
+}
+
+void SaveRobot(const model::RobotParams& r, const std::string& path) {
+  SaveYaml(SaveParams(r), path, "the robot description's parameters, as run");
 }
 
 }  // namespace mmc::experiment

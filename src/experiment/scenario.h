@@ -7,11 +7,12 @@
 #include <vector>
 
 #include "common/config.h"
+#include "control/compensators/registry.h"
 #include "control/estimator/kalman.h"
 #include "control/locomotion/locomotion.h"
-#include "control/mmc/pitch_motor_map.h"
 #include "control/stand_up/stand_up.h"
 #include "model/load.h"
+#include "model/robot_description.h"
 #include "model/scene.h"
 #include "sim/actuator.h"
 #include "sim/plant.h"
@@ -62,7 +63,7 @@ struct Scenario {
   std::string name = "unnamed";
   std::uint64_t seed = 1;
   double duration_s = 5.0;
-  std::string model;               // robot MJCF; relative to the scenario file; empty: shipped
+  std::string robot;               // robot YAML; relative to the scenario file; empty: shipped
   std::string controller = "stand_up";
   // The oracle baseline: the controller's model carries the load too (and the MPC's mass
   // grows by the load's mass). Off, as it must be for every other run.
@@ -74,7 +75,7 @@ struct Scenario {
   sim::InitialPose initial;
   control::StandUpParams stand_up;
   control::LocomotionParams locomotion;
-  control::PitchMotorMapParams motor_map;
+  control::CompensatorParams compensators;  // their sections sit at the top level
   EstimatorParams estimator;
   SafetyParams safety;
   LogParams log;
@@ -84,7 +85,7 @@ struct Scenario {
     v("name", name);
     v("seed", seed);
     v("duration_s", duration_s, Range{0.0, 1e5});
-    v("model", model);
+    v("robot", robot);
     v("controller", controller, Choices{"stand_up", "locomotion", "passive"});
     v("controller_knows_load", controller_knows_load);
     v.Section("plant", plant);
@@ -94,7 +95,7 @@ struct Scenario {
     v.Section("initial", initial);
     v.Section("stand_up", stand_up);
     v.Section("locomotion", locomotion);
-    v.Section("motor_map", motor_map);
+    compensators.Visit(v);
     v.Section("estimator", estimator);
     v.Section("safety", safety);
     v.Section("log", log);
@@ -110,5 +111,8 @@ Scenario DefaultScenario(const std::vector<std::string>& overrides);
 
 // Writes the fully resolved scenario.
 void SaveScenario(const Scenario& s, const std::string& path);
+
+// Writes the robot's parameters as resolved (its MJCF path absolute).
+void SaveRobot(const model::RobotParams& r, const std::string& path);
 
 }  // namespace mmc::experiment

@@ -56,10 +56,11 @@ void AddPointMass(mjModel* m, int body, double mass, const Vec3& p_B) {
 
 }  // namespace
 
-void ApplyLoad(const LoadParams& load, const RobotIndex& index, mjModel* plant) {
+void ApplyLoad(const LoadParams& load, const RobotDescription& robot, mjModel* plant) {
   CheckParams(load, "load");
+  const RobotIndex& index = robot.index;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const double scale = LegFront(leg) > 0 ? load.front_leg_mass_scale : load.rear_leg_mass_scale;
+    const double scale = robot.front[leg] > 0 ? load.front_leg_mass_scale : load.rear_leg_mass_scale;
     for (int body : index.link_body[leg]) ScaleBody(plant, body, scale);
   }
   if (load.payload_kg > 0) {

@@ -6,7 +6,7 @@
 
 #include "common/config.h"
 #include "model/mujoco_ptr.h"
-#include "model/robot_index.h"
+#include "model/robot_description.h"
 
 namespace mmc::model {
 
@@ -30,7 +30,7 @@ struct LoadParams {
 // Scales leg links and merges the payload into the torso's mass, COM and inertia
 // (parallel-axis theorem, re-diagonalised into body_iquat), then recomputes MuJoCo's
 // derived constants. Validates `load` first.
-void ApplyLoad(const LoadParams& load, const RobotIndex& index, mjModel* plant);
+void ApplyLoad(const LoadParams& load, const RobotDescription& robot, mjModel* plant);
 
 // Mass in kg of one leg's three links (ab/ad, hip, knee), rotors excluded.
 double LegLinkMass(const mjModel* m, const RobotIndex& index, int leg);

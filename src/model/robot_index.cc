@@ -14,16 +14,23 @@ int Id(const mjModel* m, mjtObj type, const std::string& name) {
 
 }  // namespace
 
-RobotIndex RobotIndex::Build(const mjModel* m) {
+RobotIndex RobotIndex::Build(const mjModel* m, const std::string& torso_body,
+                             const std::string& root_joint, const std::vector<std::string>& legs,
+                             const std::vector<std::string>& joints) {
+  if (legs.size() != kNumLegs || joints.size() != kJointsPerLeg) {
+    throw std::runtime_error("a robot has " + std::to_string(kNumLegs) + " legs of " +
+                             std::to_string(kJointsPerLeg) + " joints");
+  }
   RobotIndex r;
-  r.body_id = Id(m, mjOBJ_BODY, "body");
-  const int root = Id(m, mjOBJ_JOINT, "root");
+  r.body_id = Id(m, mjOBJ_BODY, torso_body);
+  const int root = Id(m, mjOBJ_JOINT, root_joint);
+  if (m->jnt_type[root] != mjJNT_FREE) throw std::runtime_error("joint '" + root_joint + "' is not free");
   r.root_qpos = m->jnt_qposadr[root];
   r.root_dof = m->jnt_dofadr[root];
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const std::string l = kLegNames[leg];
+    const std::string& l = legs[leg];
     for (int j = 0; j < kJointsPerLeg; ++j) {
-      const std::string name = l + "_" + kJointNames[j];
+      const std::string name = l + "_" + joints[j];
       const int k = leg * kJointsPerLeg + j;
       r.joint_id[k] = Id(m, mjOBJ_JOINT, name);
       r.qpos_adr[k] = m->jnt_qposadr[r.joint_id[k]];

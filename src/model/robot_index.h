@@ -1,9 +1,12 @@
-// Names to indices in a Mini Cheetah model: the one place that knows the MJCF's names.
+// Names to indices in a robot's MJCF, by the naming convention of RobotParams
+// (model/robot_description.h): the one place that looks names up.
 #pragma once
 
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <string>
+#include <vector>
 
 #include "common/types.h"
 
@@ -24,7 +27,9 @@ struct RobotIndex {
   int gyro_adr = -1, accel_adr = -1, quat_adr = -1;
 
   // Resolves every name; throws std::runtime_error naming the first one missing.
-  static RobotIndex Build(const mjModel* m);
+  static RobotIndex Build(const mjModel* m, const std::string& torso_body,
+                          const std::string& root_joint, const std::vector<std::string>& legs,
+                          const std::vector<std::string>& joints);
 };
 
 }  // namespace mmc::model

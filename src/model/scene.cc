@@ -25,7 +25,6 @@ Segment SlopeSegment(const TerrainParams& t, int i) {
 
 }  // namespace
 
-std::string DefaultRobotPath() { return std::string(MMC_SOURCE_DIR) + "/models/mini_cheetah/mini_cheetah.xml"; }
 
 std::string BuildSceneXml(const TerrainParams& t, const std::string& robot_file) {
   std::ostringstream x;
@@ -68,8 +67,11 @@ std::string BuildSceneXml(const TerrainParams& t, const std::string& robot_file)
   return x.str();
 }
 
-double TerrainHeight(const TerrainParams& t, double x) {
-  if (t.type != "slopes" || x < t.run_in_m) return 0.0;
+TerrainProfile::TerrainProfile(const TerrainParams& t) : t_(t), slopes_(t.type == "slopes") {}
+
+double TerrainProfile::Height(double x) const {
+  const TerrainParams& t = t_;
+  if (!slopes_ || x < t.run_in_m) return 0.0;
   // called every physics step for metrics and safety: find the segment, build nothing
   const int i = static_cast<int>(std::floor((x - t.run_in_m) / t.slope_length_m));
   if (i >= t.slope_count) return 0.0;

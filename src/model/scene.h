@@ -38,11 +38,17 @@ std::string BuildSceneXml(const TerrainParams& terrain, const std::string& robot
 // malformed model is a ConfigError naming the file and MuJoCo's message.
 ModelPtr LoadScene(const std::string& robot_xml_path, const TerrainParams& terrain);
 
-// Ground height in m at horizontal position x for this terrain (the surface formula the
-// scene realises; tests hold the compiled scene against it with ray casts).
-double TerrainHeight(const TerrainParams& terrain, double x);
+// The ground height of a terrain: the surface formula the scene realises (tests hold the
+// compiled scene against it with ray casts). For metrics and safety, never the controller.
+class TerrainProfile {
+ public:
+  explicit TerrainProfile(const TerrainParams& terrain);
+  // Ground height in m at horizontal position x.
+  double Height(double x) const;
 
-// The default robot model shipped in models/.
-std::string DefaultRobotPath();
+ private:
+  TerrainParams t_;
+  bool slopes_;  // t_.type, decided once
+};
 
 }  // namespace mmc::model

@@ -1,6 +1,6 @@
 add_library(mmc_qp problem.cc dual_active_set.cc)
+mmc_layer(mmc_qp qp)
 target_link_libraries(mmc_qp PUBLIC Eigen3::Eigen)
-target_include_directories(mmc_qp PUBLIC ${PROJECT_SOURCE_DIR}/src)
 
 # The reference solver. ALGLIB is GPL: it lives in its own target, linked only by tests
 # and benchmarks, so that the libraries above stay permissively licensable.

@@ -6,17 +6,19 @@
 
 namespace mmc::sim {
 
-Plant::Plant(const mjModel* nominal, const model::LoadParams& load,
-             const ActuatorParams& actuator, const PlantParams& params, std::uint64_t seed)
-    : model_(model::CopyModel(nominal)),
+Plant::Plant(const mjModel* nominal, const model::RobotDescription& robot,
+             const model::LoadParams& load, const ActuatorParams& actuator,
+             const PlantParams& params, std::uint64_t seed)
+    : robot_(&robot),
+      model_(model::CopyModel(nominal)),
       unloaded_(model::CopyModel(nominal)),
       load_(load),
-      index_(model::RobotIndex::Build(nominal)),
+      index_(robot.index),
       actuator_(actuator),
       params_(params),
       rng_(seed) {
   CheckParams(params_, "plant");
-  model::ApplyLoad(load, index_, model_.get());
+  model::ApplyLoad(load, robot, model_.get());
   model_->opt.timestep = params_.physics_dt_s;
   data_ = model::MakeData(model_.get());
   Reset(InitialPose{});
@@ -33,12 +35,19 @@ void Plant::SetLoad(const model::LoadParams& load) {
   std::copy(u->body_sameframe, u->body_sameframe + m->nbody, m->body_sameframe);
   std::copy(u->geom_sameframe, u->geom_sameframe + m->ngeom, m->geom_sameframe);
   std::copy(u->site_sameframe, u->site_sameframe + m->nsite, m->site_sameframe);
-  model::ApplyLoad(load, index_, m);
+  model::ApplyLoad(load, *robot_, m);
   m->opt.timestep = params_.physics_dt_s;
   load_ = load;
 }
 
 void Plant::Reset(const InitialPose& pose) {
+  if (!pose.leg_q_rad.empty() && pose.leg_q_rad.size() != kJointsPerLeg) {
+    throw ConfigError("initial: field 'leg_q_rad' must list " + std::to_string(kJointsPerLeg) +
+                      " angles (one per joint of a leg), or none for the stand pose");
+  }
+  const Vec3 leg_q = pose.leg_q_rad.empty()
+                         ? robot_->StandPose()
+                         : Vec3(pose.leg_q_rad[0], pose.leg_q_rad[1], pose.leg_q_rad[2]);
   mj_resetData(model_.get(), data_.get());
   double* qpos = data_->qpos + index_.root_qpos;
   for (int k = 0; k < 3; ++k) qpos[k] = pose.p_WB_m[k];
@@ -48,7 +57,7 @@ void Plant::Reset(const InitialPose& pose) {
   qpos[5] = q.y();
   qpos[6] = q.z();
   for (int k = 0; k < kNumJoints; ++k) {
-    data_->qpos[index_.qpos_adr[k]] = pose.leg_q_rad[k % kJointsPerLeg];
+    data_->qpos[index_.qpos_adr[k]] = leg_q[k % kJointsPerLeg];
   }
   tau_cmd_.setZero();
   tau_applied_.setZero();

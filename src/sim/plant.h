@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include <random>
+#include <vector>
 
 #include "common/robot_state.h"
 #include "common/sensors.h"
@@ -38,21 +39,24 @@ struct PlantParams {
 struct InitialPose {
   std::array<double, 3> p_WB_m = {0.0, 0.0, 0.3};
   std::array<double, 3> rpy_rad = {0.0, 0.0, 0.0};
-  std::array<double, 3> leg_q_rad = {0.0, -0.8, 1.6};  // every leg: ab/ad, hip, knee
+  // every leg, in joint order; empty: the robot's stand pose
+  std::vector<double> leg_q_rad = {};
 
   template <class V>
   void Visit(V& v) {
     v("p_WB_m", p_WB_m, Range{-100.0, 100.0});
     v("rpy_rad", rpy_rad, Range{-3.2, 3.2});
-    v("leg_q_rad", leg_q_rad, Range{-3.0, 3.0});
+    v("leg_q_rad", leg_q_rad, Range{-3.2, 3.2});
   }
 };
 
 class Plant {
  public:
-  Plant(const mjModel* nominal, const model::LoadParams& load, const ActuatorParams& actuator,
-        const PlantParams& params, std::uint64_t seed = 1);
+  // `robot` describes `nominal` and must outlive the plant.
+  Plant(const mjModel* nominal, const model::RobotDescription& robot, const model::LoadParams& load,
+        const ActuatorParams& actuator, const PlantParams& params, std::uint64_t seed = 1);
 
+  // Throws ConfigError unless leg_q_rad is empty or has one angle per joint of a leg.
   void Reset(const InitialPose& pose);
 
   // Changes the load at run time (the viewer's key): the plant's masses go back to the
@@ -84,6 +88,7 @@ class Plant {
   const PlantParams& params() const { return params_; }
 
  private:
+  const model::RobotDescription* robot_;
   model::ModelPtr model_;
   model::ModelPtr unloaded_;  // the nominal masses, to start each load from
   model::LoadParams load_;

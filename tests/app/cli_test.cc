@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "common/resources.h"
 #include "support/shell.h"
 
 namespace {
@@ -13,7 +14,7 @@ using Output = mmc::testing::ShellOutput;
 
 Output RunCli(const std::string& args) { return mmc::testing::RunShell(std::string(MMC_CLI) + " " + args); }
 
-const std::string kStandUp = std::string(MMC_SOURCE_DIR) + "/experiments/stand_up.yaml";
+const std::string kStandUp = mmc::DataPath("experiments/stand_up.yaml");
 
 TEST(CliTest, InfoReportsNominalAndPlantMasses) {
   const Output o = RunCli("info --set load.front_leg_mass_scale=2");
@@ -47,7 +48,7 @@ TEST(CliTest, RunWritesResolvedScenarioLogAndSummary) {
   EXPECT_EQ(header.rfind("t,roll,pitch,yaw,x,y,z,vx,vy,vz,pitch_rate,q_FR_abad", 0), 0u);
   int rows = 0;
   while (std::getline(log, line)) ++rows;
-  EXPECT_EQ(rows, 300);  // 3 s at the 0.01 s log period
+  EXPECT_EQ(rows, 301);  // 0 s to 3 s inclusive at the 0.01 s log period
 }
 
 TEST(CliTest, BadInputIsExitCodeTwoWithAClearMessage) {
@@ -57,9 +58,9 @@ TEST(CliTest, BadInputIsExitCodeTwoWithAClearMessage) {
   o = RunCli("run " + kStandUp + " --set load.bogus=1");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.text.find("unknown key 'load.bogus'"), std::string::npos) << o.text;
-  o = RunCli("run " + kStandUp + " --set model=/no/robot.xml");
+  o = RunCli("run " + kStandUp + " --set robot=/no/robot.yaml");
   EXPECT_EQ(o.code, 2);
-  EXPECT_NE(o.text.find("/no/robot.xml"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("/no/robot.yaml"), std::string::npos) << o.text;
   o = RunCli("info --set load.payload_kg=-3");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.text.find("'load.payload_kg' is -3, allowed range [0, 20]"), std::string::npos) << o.text;

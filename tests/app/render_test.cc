@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/resources.h"
 #include "support/shell.h"
 
 namespace {
@@ -13,7 +14,7 @@ using mmc::testing::RunShell;
 
 const std::string kCli = MMC_CLI;
 const std::string kXvfb = "xvfb-run -a -s '-screen 0 1280x1024x24' ";
-const std::string kScenario = std::string(MMC_SOURCE_DIR) + "/experiments/trot_in_place.yaml";
+const std::string kScenario = mmc::DataPath("experiments/trot_in_place.yaml");
 
 // The PNG decoded to raw RGB by ffmpeg.
 std::vector<unsigned char> DecodePng(const std::string& png, int w, int h) {

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include "control/compensators/mit_integral.h"
+#if MMC_WITH_ALGLIB
 #include "qp/alglib_solver.h"
+#endif
 
 namespace mmc::control {
 namespace {
@@ -23,7 +26,7 @@ ContactPlan Plan(bool fr_hl, bool fl_hr) {
 
 TEST(MpcTest, HoldsTheBodyAgainstGravityOnFourFeet) {
   MpcParams p;
-  ConvexMpc mpc(p, Vec3::Zero());
+  ConvexMpc mpc(p, MpcBody{});
   const RobotState s = StandingState();
   mpc.Reset(s);
   MpcCommand cmd;
@@ -33,16 +36,16 @@ TEST(MpcTest, HoldsTheBodyAgainstGravityOnFourFeet) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     f += mpc.forces()[leg];
     moment += (s.p_WF[leg] - s.p_WB).cross(mpc.forces()[leg]);
-    EXPECT_NEAR(mpc.forces()[leg].z(), p.mass_kg * kGravity / 4, 0.5);
+    EXPECT_NEAR(mpc.forces()[leg].z(), MpcBody{}.mass_kg * kGravity / 4, 0.5);
   }
-  EXPECT_NEAR(f.z(), p.mass_kg * kGravity, 0.02 * p.mass_kg * kGravity);
+  EXPECT_NEAR(f.z(), MpcBody{}.mass_kg * kGravity, 0.02 * MpcBody{}.mass_kg * kGravity);
   EXPECT_LT(f.head<2>().norm(), 0.5);
   EXPECT_LT(moment.norm(), 0.2);
 }
 
 TEST(MpcTest, SwingFeetGetNoForceAndStanceFeetStayInTheCone) {
   MpcParams p;
-  ConvexMpc mpc(p, Vec3::Zero());
+  ConvexMpc mpc(p, MpcBody{});
   RobotState s = StandingState();
   s.v_WB = Vec3(0.3, -0.1, 0.0);  // moving: the forces lean
   mpc.Reset(s);
@@ -54,33 +57,39 @@ TEST(MpcTest, SwingFeetGetNoForceAndStanceFeetStayInTheCone) {
   for (int leg : {kFR, kHL}) {
     const Vec3& f = mpc.forces()[leg];
     EXPECT_GT(f.z(), 20.0);
-    EXPECT_LE(std::abs(f.x()), p.mu * f.z() + 1e-9);
-    EXPECT_LE(std::abs(f.y()), p.mu * f.z() + 1e-9);
+    EXPECT_LE(std::abs(f.x()), MpcBody{}.mu * f.z() + 1e-9);
+    EXPECT_LE(std::abs(f.y()), MpcBody{}.mu * f.z() + 1e-9);
   }
   // the MPC decelerates the body: net horizontal force against the velocity
   EXPECT_LT((mpc.forces()[kFR] + mpc.forces()[kHL]).x(), 0.0);
+#if MMC_WITH_ALGLIB
   // and its QP agrees with the reference solver
   qp::AlglibDenseIpmSolver ref;
   qp::QpResult r;
   ASSERT_EQ(ref.Solve(mpc.problem(), &r), qp::QpStatus::kOptimal);
   EXPECT_NEAR(r.objective, mpc.result().objective, 1e-6 * std::abs(r.objective));
+#endif
 }
 
-TEST(MpcTest, AttitudeIntegralOnlyActsWhenMoving) {
-  MpcParams p;
-  p.attitude_integral = true;
-  ConvexMpc mpc(p, Vec3::Zero());
+TEST(MitIntegralTest, OnlyActsWhenMovingAndOffsetsThePitchReference) {
+  MitIntegral integral{MitIntegralParams{}};
   RobotState s = StandingState();
   s.rpy.y() = 0.05;  // nose-down
-  s.R_WB = Eigen::AngleAxisd(0.05, Vec3::UnitY()).toRotationMatrix();
+  CompensatorOutput out;
+  for (int i = 0; i < 5; ++i) integral.Update(s, {}, &out);
+  EXPECT_EQ(out.rpy_ref_offset, Vec3::Zero());  // in place: off
+  s.v_WB.x() = 1.0;
+  for (int i = 0; i < 5; ++i) integral.Update(s, {}, &out);
+  // five periods of 26 ms against 0.05 rad at 1 m/s: a nose-up offset of 6.5 mrad
+  EXPECT_NEAR(out.rpy_ref_offset.y(), -0.0065, 1e-9);
+  EXPECT_EQ(out.rpy_ref_offset.x(), 0.0);
+  // the pitch reference the MPC is given is followed
+  ConvexMpc mpc(MpcParams{}, MpcBody{});
   mpc.Reset(s);
   MpcCommand cmd;
-  for (int i = 0; i < 5; ++i) ASSERT_TRUE(mpc.Update(s, Plan(true, true), cmd));
-  EXPECT_EQ(mpc.attitude_integral().y(), 0.0);  // in place: off
-  s.v_WB.x() = 1.0;
-  for (int i = 0; i < 5; ++i) ASSERT_TRUE(mpc.Update(s, Plan(true, true), cmd));
-  EXPECT_NEAR(mpc.attitude_integral().y(), 5 * 0.026 * (0.0 - 0.05) / 1.0, 1e-12);
-  EXPECT_NEAR(mpc.reference(0)[1], 1.0 * mpc.attitude_integral().y(), 1e-12);
+  cmd.rpy_ref = out.rpy_ref_offset;
+  ASSERT_TRUE(mpc.Update(s, Plan(true, true), cmd));
+  EXPECT_EQ(mpc.reference(0)[1], -0.0065 + (out.rpy_ref_offset.y() + 0.0065));
 }
 
 }  // namespace

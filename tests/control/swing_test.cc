@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/robot.h"
+
 namespace mmc::control {
 namespace {
 
@@ -25,14 +27,14 @@ TEST(SwingTest, BezierEndpointsApexAndDerivatives) {
 }
 
 TEST(SwingTest, FootstepFollowsTheRaibertRuleAndClamps) {
-  SwingPlanner planner{SwingParams{}};
+  SwingPlanner planner{SwingParams{}, support::MiniCheetah().robot};
   RobotState s;
   s.p_WB = Vec3(1.0, 2.0, 0.3);
   s.v_WB = Vec3(1.0, 0.0, 0.0);
   for (int leg = 0; leg < kNumLegs; ++leg) s.p_WF[leg] = Vec3(1.0, 2.0, 0.015);
   planner.Reset(s);
-  std::array<LegPhase, kNumLegs> phase{};
-  for (auto& p : phase) p = LegPhase{false, 0.2, 0.13, 0.13, 0.1};
+  GaitPhase phase;
+  for (auto& p : phase.legs) p = LegPhase{false, 0.2, 0.13, 0.13, 0.1};
   GroundPlane ground;
   ground.set_foot_radius(0.015);
   ground.Reset(RobotState{});  // feet at the origin: flat ground at z = -0.015

@@ -1,6 +1,7 @@
 // Closed-loop acceptance of the MPC-WBIC trot on the full MuJoCo model (issue 4).
 #include <gtest/gtest.h>
 
+#include "common/resources.h"
 #include "experiment/closed_loop.h"
 #include "experiment/runner.h"
 
@@ -8,7 +9,7 @@ namespace mmc::experiment {
 namespace {
 
 Scenario Load(const std::string& file, const std::vector<std::string>& overrides = {}) {
-  return LoadScenario(std::string(MMC_SOURCE_DIR) + "/experiments/" + file, overrides);
+  return LoadScenario(DataPath("experiments/" + file), overrides);
 }
 
 TEST(LocomotionTest, NominalTrotInPlaceFor30s) {
@@ -81,8 +82,8 @@ TEST(LocomotionTest, KalmanEstimatorTracksTheTruthWhileWalking) {
   while (sim.truth().time_s < 6.0) {
     sim.Step();
     if (sim.truth().time_s < 1.0) continue;
-    sq_p += (sim.state().p_WB - sim.truth().p_WB).squaredNorm();
-    sq_v += (sim.state().v_WB - sim.truth().v_WB).squaredNorm();
+    sq_p += (sim.estimate().p_WB - sim.truth().p_WB).squaredNorm();
+    sq_v += (sim.estimate().v_WB - sim.truth().v_WB).squaredNorm();
     ++n;
   }
   // RMS over 5 s of trot; without its measurement update the filter drifts by metres

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/resources.h"
 #include "experiment/closed_loop.h"
 #include "experiment/runner.h"
 
@@ -11,7 +12,7 @@ namespace mmc::experiment {
 namespace {
 
 Scenario Load(const std::string& file, std::vector<std::string> overrides) {
-  return LoadScenario(std::string(MMC_SOURCE_DIR) + "/experiments/paper/" + file, overrides);
+  return LoadScenario(DataPath("experiments/paper/" + file), overrides);
 }
 
 // Learns for `learn_s` after 2 s of trot with the map off, saves the map, returns its path.

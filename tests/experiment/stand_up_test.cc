@@ -1,14 +1,15 @@
 // Closed-loop stand-up on the full MuJoCo model.
 #include <gtest/gtest.h>
 
+#include "common/resources.h"
 #include "experiment/runner.h"
-#include "model/kinematics.h"
+#include "support/mini_cheetah_fk.h"
 
 namespace mmc::experiment {
 namespace {
 
 Scenario StandUpScenario(double front_scale) {
-  Scenario s = LoadScenario(std::string(MMC_SOURCE_DIR) + "/experiments/stand_up.yaml",
+  Scenario s = LoadScenario(DataPath("experiments/stand_up.yaml"),
                             {"load.front_leg_mass_scale=" + std::to_string(front_scale)});
   return s;
 }
@@ -17,7 +18,7 @@ TEST(StandUpTest, StandsAtTheKinematicHeightAndLevel) {
   const RunResult r = RunScenario(StandUpScenario(1.0), "");
   ASSERT_EQ(r.status, "completed") << r.fall_reason;
   // standing value: closed-form foot depth at the stand posture plus the foot radius
-  const double stand_height = -model::FootPositionInAbad(0, Vec3(0, -0.8, 1.6)).z() + 0.015;
+  const double stand_height = -support::FootPositionInAbad(0, Vec3(0, -0.8, 1.6)).z() + 0.015;
   EXPECT_NEAR(r.final_state.p_WB.z(), stand_height, 0.01);
   EXPECT_LT(std::abs(r.final_state.rpy.x()) * kDegPerRad, 0.5);
   EXPECT_LT(std::abs(r.final_state.rpy.y()) * kDegPerRad, 0.5);
@@ -47,7 +48,7 @@ TEST(StandUpTest, FallIsDetectedAndEndsTheRun) {
 }
 
 TEST(ScenarioTest, ErrorsNameFileAndField) {
-  const std::string path = std::string(MMC_SOURCE_DIR) + "/experiments/stand_up.yaml";
+  const std::string path = mmc::DataPath("experiments/stand_up.yaml");
   auto error = [&](const std::vector<std::string>& overrides) -> std::string {
     try {
       LoadScenario(path, overrides);
@@ -61,7 +62,7 @@ TEST(ScenarioTest, ErrorsNameFileAndField) {
   EXPECT_NE(error({"load.front_leg_mass_scale=.nan"}).find("stand_up.yaml: field 'load.front_leg_mass_scale' is nan"),
             std::string::npos);
   EXPECT_NE(error({"plant.physics_dt_s=1"}).find("[1e-05, 0.005]"), std::string::npos);
-  EXPECT_NE(error({"model=missing.xml"}).find("not found"), std::string::npos);
+  EXPECT_NE(error({"robot=missing.yaml"}).find("not found"), std::string::npos);
   EXPECT_NE(error({"controller=mpc"}).find("allowed values"), std::string::npos);
 }
 
@@ -71,7 +72,7 @@ TEST(ScenarioTest, ResolvedScenarioReloadsToTheSameValues) {
   const std::string path = testing::TempDir() + "/resolved.yaml";
   SaveScenario(s, path);
   const Scenario back = LoadScenario(path, {});
-  EXPECT_EQ(back.model, s.model);
+  EXPECT_EQ(back.robot, s.robot);
   EXPECT_DOUBLE_EQ(back.load.front_leg_mass_scale, 2.0);
   EXPECT_DOUBLE_EQ(back.terrain.slope_deg, 9.5);
   EXPECT_EQ(back.initial.leg_q_rad, s.initial.leg_q_rad);

@@ -5,10 +5,11 @@
 #include <random>
 
 #include "common/rotation.h"
-#include "model/kinematics.h"
 #include "model/load.h"
-#include "model/robot_index.h"
+#include "model/robot_description.h"
 #include "model/scene.h"
+#include "support/mini_cheetah_fk.h"
+#include "support/robot.h"
 
 namespace mmc::model {
 namespace {
@@ -16,16 +17,16 @@ namespace {
 class ModelTest : public testing::Test {
  protected:
   void SetUp() override {
-    nominal_ = LoadScene(DefaultRobotPath(), TerrainParams{});
-    index_ = RobotIndex::Build(nominal_.get());
+    nominal_ = LoadScene(LoadRobotParams(DefaultRobotPath()).mjcf, TerrainParams{});
   }
   ModelPtr nominal_;
-  RobotIndex index_;
+  const RobotDescription& robot_ = mmc::support::MiniCheetah().robot;
+  const RobotIndex& index_ = robot_.index;
 };
 
 TEST_F(ModelTest, MassesMatchThePublishedFigures) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    EXPECT_NEAR(LegLinkMass(nominal_.get(), index_, leg), 1.238, 1e-12) << kLegNames[leg];
+    EXPECT_NEAR(LegLinkMass(nominal_.get(), index_, leg), 1.238, 1e-12) << robot_.params.leg_names[leg];
   }
   EXPECT_NEAR(nominal_->body_mass[index_.body_id], 3.3, 1e-12);
   double rotors = 0;
@@ -93,7 +94,7 @@ TEST_F(ModelTest, FootPositionsMatchClosedFormKinematics) {
     mj_kinematics(nominal_.get(), d.get());
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const Vec3 p_WF(d->site_xpos + 3 * index_.foot_site[leg]);
-      const Vec3 expected = p_WB + q_WB * FootPositionInBody(leg, q.segment<3>(3 * leg));
+      const Vec3 expected = p_WB + q_WB * mmc::support::FootPositionInBody(leg, q.segment<3>(3 * leg));
       worst = std::max(worst, (p_WF - expected).norm());
     }
   }
@@ -104,7 +105,7 @@ TEST_F(ModelTest, FrontLoadChangesThePlantOnly) {
   ModelPtr plant = CopyModel(nominal_.get());
   LoadParams load;
   load.front_leg_mass_scale = 2.0;
-  ApplyLoad(load, index_, plant.get());
+  ApplyLoad(load, robot_, plant.get());
   EXPECT_NEAR(LegLinkMass(plant.get(), index_, kFR), 2.476, 1e-12);
   EXPECT_NEAR(LegLinkMass(plant.get(), index_, kFL), 2.476, 1e-12);
   EXPECT_NEAR(LegLinkMass(plant.get(), index_, kHR), 1.238, 1e-12);
@@ -122,7 +123,7 @@ TEST_F(ModelTest, PayloadMovesTheCentreOfMass) {
   LoadParams load;
   load.payload_kg = 2.0;
   load.payload_pos_m = {0.1, -0.02, 0.05};
-  ApplyLoad(load, index_, plant.get());
+  ApplyLoad(load, robot_, plant.get());
   EXPECT_NEAR(TotalMass(plant.get()), 10.912, 1e-12);
   // whole-robot COM in the standing pose: nominal COM shifted by the payload
   DataPtr dn = MakeData(nominal_.get()), dp = MakeData(plant.get());
@@ -139,7 +140,7 @@ TEST_F(ModelTest, BadLoadIsRejected) {
   LoadParams load;
   load.front_leg_mass_scale = std::nan("");
   try {
-    ApplyLoad(load, index_, plant.get());
+    ApplyLoad(load, robot_, plant.get());
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("front_leg_mass_scale"), std::string::npos);
@@ -170,7 +171,7 @@ TEST(SceneTest, SlopesHaveTheRequestedAngles) {
   t.slope_length_m = 2.0;
   t.slope_count = 4;
   t.run_in_m = 1.0;
-  ModelPtr m = LoadScene(DefaultRobotPath(), t);
+  ModelPtr m = LoadScene(LoadRobotParams(DefaultRobotPath()).mjcf, t);
   DataPtr d = MakeData(m.get());
   mj_forward(m.get(), d.get());
   // cast rays straight down (the robot's geoms are excluded by group) and measure
@@ -184,7 +185,7 @@ TEST(SceneTest, SlopesHaveTheRequestedAngles) {
     const double x0 = t.run_in_m + i * t.slope_length_m + 0.5, x1 = x0 + 1.0;
     const double angle = std::atan2(ground(x1) - ground(x0), x1 - x0) * kDegPerRad;
     EXPECT_NEAR(angle, (i % 2 == 0 ? 14.0 : -14.0), 1e-6) << "segment " << i;
-    EXPECT_NEAR(ground(x0), TerrainHeight(t, x0), 1e-9);
+    EXPECT_NEAR(ground(x0), TerrainProfile(t).Height(x0), 1e-9);
   }
   EXPECT_NEAR(ground(0.5), 0.0, 1e-9);
 }
@@ -192,7 +193,7 @@ TEST(SceneTest, SlopesHaveTheRequestedAngles) {
 TEST(SceneTest, GroundFrictionIsConfigurable) {
   TerrainParams t;
   t.friction = 0.45;
-  ModelPtr m = LoadScene(DefaultRobotPath(), t);
+  ModelPtr m = LoadScene(LoadRobotParams(DefaultRobotPath()).mjcf, t);
   const int floor = mj_name2id(m.get(), mjOBJ_GEOM, "floor");
   EXPECT_DOUBLE_EQ(m->geom_friction[3 * floor], 0.45);
   EXPECT_GT(m->geom_priority[floor], m->geom_priority[mj_name2id(m.get(), mjOBJ_GEOM, "FR_foot")]);
@@ -204,36 +205,47 @@ TEST(SceneTest, GroundFrictionIsConfigurable) {
 namespace mmc::model {
 namespace {
 
-TEST(KinematicsTest, JacobianMatchesFiniteDifferencesAndMujoco) {
+TEST(LegChainTest, MatchesTheClosedFormFiniteDifferencesAndMujoco) {
   std::mt19937 rng(77);
   std::uniform_real_distribution<double> u(-2.0, 2.0);
-  ModelPtr m = LoadScene(DefaultRobotPath(), TerrainParams{});
-  const RobotIndex index = RobotIndex::Build(m.get());
-  DataPtr d = MakeData(m.get());
+  const auto& mc = mmc::support::MiniCheetah();
+  const mjModel* m = mc.model.get();
+  const RobotIndex& index = mc.robot.index;
+  DataPtr d = MakeData(m);
   std::vector<double> jacp(3 * m->nv);
+  double worst_fk = 0, worst_fd = 0, worst_mj = 0;
   for (int trial = 0; trial < 50; ++trial) {
     for (int k = 0; k < kNumJoints; ++k) d->qpos[index.qpos_adr[k]] = u(rng);
-    mj_kinematics(m.get(), d.get());
-    mj_comPos(m.get(), d.get());
+    mj_kinematics(m, d.get());
+    mj_comPos(m, d.get());
     for (int leg = 0; leg < kNumLegs; ++leg) {
       Vec3 q;
       for (int j = 0; j < 3; ++j) q[j] = d->qpos[index.qpos_adr[3 * leg + j]];
-      const Mat3 J = FootJacobianInBody(leg, q);
+      const LegChain& chain = mc.robot.legs[leg];
+      Vec3 p;
+      Mat3 J;
+      chain.FootPositionAndJacobian(q, &p, &J);
+      // the generic chain built from the MJCF against the Mini Cheetah's closed form
+      worst_fk = std::max(worst_fk, (p - mmc::support::FootPositionInBody(leg, q)).norm());
+      worst_fk = std::max(worst_fk, (J - mmc::support::FootJacobianInBody(leg, q)).norm());
       for (int j = 0; j < 3; ++j) {
         Vec3 dq = Vec3::Zero();
         dq[j] = 1e-6;
-        const Vec3 fd = (FootPositionInBody(leg, q + dq) - FootPositionInBody(leg, q - dq)) / 2e-6;
-        EXPECT_LT((J.col(j) - fd).norm(), 1e-8);
+        const Vec3 fd = (chain.FootPosition(q + dq) - chain.FootPosition(q - dq)) / 2e-6;
+        worst_fd = std::max(worst_fd, (J.col(j) - fd).norm());
       }
       // MuJoCo's site Jacobian, columns of this leg's joints (the body sits at identity)
-      mj_jacSite(m.get(), d.get(), jacp.data(), nullptr, index.foot_site[leg]);
+      mj_jacSite(m, d.get(), jacp.data(), nullptr, index.foot_site[leg]);
       for (int j = 0; j < 3; ++j) {
         const int dof = index.dof_adr[3 * leg + j];
         const Vec3 col(jacp[dof], jacp[m->nv + dof], jacp[2 * m->nv + dof]);
-        EXPECT_LT((J.col(j) - col).norm(), 1e-12);
+        worst_mj = std::max(worst_mj, (J.col(j) - col).norm());
       }
     }
   }
+  EXPECT_LT(worst_fk, 1e-12);
+  EXPECT_LT(worst_fd, 1e-8);
+  EXPECT_LT(worst_mj, 1e-12);
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "qp/dual_active_set.h"
-#include "random_qp.h"
+#include "support/random_qp.h"
 #include "support/alloc_counter.h"
 
 namespace mmc::qp {

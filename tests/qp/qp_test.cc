@@ -7,8 +7,8 @@
 
 #include "qp/alglib_solver.h"
 #include "qp/dual_active_set.h"
-#include "qp_text.h"
-#include "random_qp.h"
+#include "support/qp_text.h"
+#include "support/random_qp.h"
 
 namespace mmc::qp {
 namespace {
@@ -75,7 +75,7 @@ TEST(QpAgreementTest, WbicShapedProblemsMatchTheReference) {
 
 TEST(QpAgreementTest, RecordedTrotProblemsMatchTheReference) {
   // MPC and WBIC QPs recorded from trots in place and at 1 m/s, nominal and loaded
-  const auto qps = testing::ReadQps(std::string(MMC_SOURCE_DIR) + "/tests/data/trot_qps.txt");
+  const auto qps = testing::ReadQps(std::string(MMC_TEST_DATA_DIR) + "/trot_qps.txt");
   ASSERT_EQ(qps.size(), 16u);
   Agreement a;
   for (const auto& q : qps) Compare(q.problem, &a, q.name);

@@ -4,8 +4,9 @@
 #include <fstream>
 #include <iostream>
 
+#include "common/resources.h"
 #include "experiment/closed_loop.h"
-#include "qp_text.h"
+#include "support/qp_text.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -15,13 +16,13 @@ int main(int argc, char** argv) {
   std::ofstream out(argv[1]);
   for (const char* file : {"trot_in_place.yaml", "walk_1mps.yaml"}) {
     for (const char* load : {"1", "2"}) {
-      auto s = mmc::experiment::LoadScenario(std::string(MMC_SOURCE_DIR) + "/experiments/" + file,
+      auto s = mmc::experiment::LoadScenario(mmc::DataPath(std::string("experiments/") + file),
                                              {std::string("load.front_leg_mass_scale=") + load});
       mmc::experiment::ClosedLoop sim(s);
       const std::string tag = s.name + "_load" + load;
       // two MPC and two WBIC problems, at 3 s and 3.5 s
       for (int k = 0; k < 2; ++k) {
-        while (sim.state().time_s < 3.0 + 0.5 * k - 1e-9) sim.Step();
+        while (sim.time_s() < 3.0 + 0.5 * k - 1e-9) sim.Step();
         const auto* loco = sim.locomotion();
         mmc::qp::testing::WriteQp(out, tag + "_mpc_" + std::to_string(k), loco->mpc().problem());
         mmc::qp::testing::WriteQp(out, tag + "_wbic_" + std::to_string(k), loco->wbic()->qp_problem());

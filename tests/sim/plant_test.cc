@@ -2,22 +2,23 @@
 
 #include <gtest/gtest.h>
 
-#include "model/kinematics.h"
 #include "model/load.h"
 #include "model/scene.h"
+#include "support/mini_cheetah_fk.h"
+#include "support/robot.h"
 
 namespace mmc::sim {
 namespace {
 
 class PlantTest : public testing::Test {
  protected:
-  void SetUp() override { nominal_ = model::LoadScene(model::DefaultRobotPath(), {}); }
-  model::ModelPtr nominal_;
+  const mjModel* nominal_ = mmc::support::MiniCheetah().model.get();
+  const model::RobotDescription& robot_ = mmc::support::MiniCheetah().robot;
 };
 
 TEST_F(PlantTest, StateIsConsistentAcrossFrames) {
   PlantParams pp;
-  Plant plant(nominal_.get(), {}, {}, pp);
+  Plant plant(nominal_, robot_, {}, {}, pp);
   InitialPose pose;
   pose.p_WB_m = {0.3, -0.2, 0.6};
   pose.rpy_rad = {0.1, -0.2, 0.7};
@@ -31,14 +32,14 @@ TEST_F(PlantTest, StateIsConsistentAcrossFrames) {
   // free fall for 0.1 s from rest
   EXPECT_NEAR(s.v_WB.z(), -9.81 * 0.1, 0.02);
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Vec3 expected = s.p_WB + s.R_WB * model::FootPositionInBody(leg, s.q.segment<3>(3 * leg));
+    const Vec3 expected = s.p_WB + s.R_WB * mmc::support::FootPositionInBody(leg, s.q.segment<3>(3 * leg));
     EXPECT_LT((s.p_WF[leg] - expected).norm(), 1e-9);
     EXPECT_FALSE(s.contact[leg]);
   }
 }
 
 TEST_F(PlantTest, FeetReportContactWhenStanding) {
-  Plant plant(nominal_.get(), {}, {}, PlantParams{});
+  Plant plant(nominal_, robot_, {}, {}, PlantParams{});
   InitialPose pose;
   pose.p_WB_m = {0, 0, 0.31};
   plant.Reset(pose);
@@ -46,12 +47,12 @@ TEST_F(PlantTest, FeetReportContactWhenStanding) {
   Vec12 tau;
   for (int i = 0; i < 600; ++i) {
     plant.ReadState(&s);
-    for (int k = 0; k < kNumJoints; ++k) tau[k] = 80 * (pose.leg_q_rad[k % 3] - s.q[k]) - s.qd[k];
+    for (int k = 0; k < kNumJoints; ++k) tau[k] = 80 * (robot_.StandPose()[k % 3] - s.q[k]) - s.qd[k];
     plant.SetTorqueCommand(tau);
     plant.Step();
   }
   plant.ReadState(&s);
-  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(s.contact[leg]) << kLegNames[leg];
+  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(s.contact[leg]) << leg;
   // standing still, the motors are far from their limits: the plant applied the command
   EXPECT_LT(tau.cwiseAbs().maxCoeff(), 17.0);
   EXPECT_LT((plant.applied_torque() - tau).norm(), 1e-9);
@@ -61,11 +62,11 @@ TEST_F(PlantTest, FeetReportContactWhenStanding) {
 TEST_F(PlantTest, PhysicsStepIsConfigurable) {
   PlantParams pp;
   pp.physics_dt_s = 0.0001;
-  Plant plant(nominal_.get(), {}, {}, pp);
+  Plant plant(nominal_, robot_, {}, {}, pp);
   EXPECT_DOUBLE_EQ(plant.model()->opt.timestep, 0.0001);
   EXPECT_DOUBLE_EQ(nominal_->opt.timestep, 0.0005);  // the nominal model is untouched
   pp.physics_dt_s = 0.1;
-  EXPECT_THROW(Plant(nominal_.get(), {}, {}, pp), ConfigError);
+  EXPECT_THROW(Plant(nominal_, robot_, {}, {}, pp), ConfigError);
 }
 
 }  // namespace
@@ -75,7 +76,7 @@ namespace mmc::sim {
 namespace {
 
 TEST_F(PlantTest, LoadChangesAtRunTimeAndComesBack) {
-  Plant plant(nominal_.get(), {}, {}, PlantParams{});
+  Plant plant(nominal_, robot_, {}, {}, PlantParams{});
   const model::RobotIndex& idx = plant.index();
   for (int i = 0; i < 100; ++i) plant.Step();
   const double z = plant.data()->qpos[2];
@@ -92,7 +93,7 @@ TEST_F(PlantTest, LoadChangesAtRunTimeAndComesBack) {
     EXPECT_EQ(plant.model()->body_mass[b], nominal_->body_mass[b]);
     EXPECT_EQ(plant.model()->body_ipos[3 * b], nominal_->body_ipos[3 * b]);
   }
-  EXPECT_NEAR(model::TotalMass(nominal_.get()), 8.912, 1e-12);  // never touched
+  EXPECT_NEAR(model::TotalMass(nominal_), 8.912, 1e-12);  // never touched
 }
 
 }  // namespace

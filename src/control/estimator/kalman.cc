@@ -3,11 +3,11 @@
 #include <Eigen/Cholesky>
 
 #include "common/rotation.h"
-#include "model/kinematics.h"
 
 namespace mmc::control {
 
-KalmanEstimator::KalmanEstimator(const KalmanParams& params) : params_(params) {
+KalmanEstimator::KalmanEstimator(const KalmanParams& params, const model::RobotDescription& robot)
+    : params_(params), robot_(&robot) {
   CheckParams(params_, "kalman");
 }
 
@@ -50,8 +50,10 @@ void KalmanEstimator::Update(const SensorData& m, const std::array<bool, kNumLeg
   Eigen::Matrix<double, 28, 1> y, r;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vec3 ql = m.q.segment<3>(3 * leg), qdl = m.qd.segment<3>(3 * leg);
-    const Vec3 p_BF = model::FootPositionInBody(leg, ql);
-    const Vec3 v_rel = m.gyro_B.cross(p_BF) + model::FootJacobianInBody(leg, ql) * qdl;
+    Vec3 p_BF;
+    Mat3 J;
+    robot_->legs[leg].FootPositionAndJacobian(ql, &p_BF, &J);
+    const Vec3 v_rel = m.gyro_B.cross(p_BF) + J * qdl;
     const double f = trusted[leg] ? 1.0 : params_.swing_factor;
     C.block<3, 3>(3 * leg, 0) = -Mat3::Identity();
     C.block<3, 3>(3 * leg, 6 + 3 * leg) = Mat3::Identity();
@@ -85,7 +87,7 @@ void KalmanEstimator::Update(const SensorData& m, const std::array<bool, kNumLeg
   out->qd = m.qd;
   out->tau = m.tau;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    out->p_WF[leg] = out->p_WB + R * model::FootPositionInBody(leg, m.q.segment<3>(3 * leg));
+    out->p_WF[leg] = out->p_WB + R * robot_->legs[leg].FootPosition(m.q.segment<3>(3 * leg));
     out->contact[leg] = m.contact[leg];
   }
 }

@@ -18,6 +18,7 @@
 #include "common/config.h"
 #include "common/robot_state.h"
 #include "common/sensors.h"
+#include "model/robot_description.h"
 
 namespace mmc::control {
 
@@ -44,7 +45,8 @@ struct KalmanParams {
 
 class KalmanEstimator {
  public:
-  explicit KalmanEstimator(const KalmanParams& params);
+  // `robot` must outlive the estimator; its leg chains give the foot kinematics.
+  KalmanEstimator(const KalmanParams& params, const model::RobotDescription& robot);
 
   // Starts from a known state (the initial pose).
   void Reset(const RobotState& s);
@@ -56,6 +58,7 @@ class KalmanEstimator {
 
  private:
   KalmanParams params_;
+  const model::RobotDescription* robot_;
   Eigen::Matrix<double, 18, 1> x_;
   Eigen::Matrix<double, 18, 18> P_;
   double ground_z_ = 0.0;

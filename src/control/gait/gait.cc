@@ -59,4 +59,26 @@ LegPhase GaitScheduler::Phase(int leg, double t_s) const {
   return p;
 }
 
+GaitPhase GaitScheduler::PhaseAt(double t_s) const {
+  GaitPhase g;
+  for (int leg = 0; leg < kNumLegs; ++leg) g.legs[leg] = Phase(leg, t_s);
+  return g;
+}
+
+std::array<bool, kNumLegs> GaitPhase::Stance() const {
+  std::array<bool, kNumLegs> s;
+  for (int leg = 0; leg < kNumLegs; ++leg) s[leg] = legs[leg].stance;
+  return s;
+}
+
+std::array<bool, kNumLegs> GaitPhase::Settled() const {
+  std::array<bool, kNumLegs> settled;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const LegPhase& p = legs[leg];
+    const bool always = p.swing_duration_s <= 0.0;
+    settled[leg] = p.stance && (always || (p.phase > 0.1 && p.phase < 0.9));
+  }
+  return settled;
+}
+
 }  // namespace mmc::control

@@ -42,6 +42,17 @@ struct LegPhase {
   double remaining_s = 0.0;       // time left in the current stance or swing
 };
 
+// Every leg's phase at one instant.
+struct GaitPhase {
+  std::array<LegPhase, kNumLegs> legs{};
+
+  bool stance(int leg) const { return legs[leg].stance; }
+  std::array<bool, kNumLegs> Stance() const;
+  // Stance feet away from the impacts of touchdown and lift-off (the middle 80% of
+  // stance; a four-legged stand all along): the ones a state estimator should trust.
+  std::array<bool, kNumLegs> Settled() const;
+};
+
 class GaitScheduler {
  public:
   explicit GaitScheduler(const Gait& gait);
@@ -51,6 +62,7 @@ class GaitScheduler {
   const Gait& gait() const { return gait_; }
 
   LegPhase Phase(int leg, double t_s) const;
+  GaitPhase PhaseAt(double t_s) const;
 
   // contact[k][leg] for the horizon steps [t + k dt, t + (k + 1) dt), k = 0..horizon-1,
   // sampled at the middle of each step: an MPC that runs on a phase boundary must not

@@ -2,9 +2,6 @@
 
 #include <algorithm>
 
-#include "model/kinematics.h"
-#include "model/robot_index.h"
-
 namespace mmc::control {
 namespace {
 
@@ -19,94 +16,156 @@ Vec3 ToVec(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
 
 }  // namespace
 
-LocomotionController::LocomotionController(const mjModel* nominal, const LocomotionParams& params)
-    : params_(params),
+Vec3 VelocityCommand::At(double t_s) const {
+  double scale = t_s < start_s ? 0.0 : 1.0;
+  if (ramp_s > 0.0) scale = std::clamp((t_s - start_s) / ramp_s, 0.0, 1.0);
+  return scale * Vec3(vx_mps, vy_mps, yaw_rate);
+}
+
+MpcBody MpcBodyFor(const model::RobotDescription& robot, double mu) {
+  MpcBody b;
+  b.mass_kg = robot.mpc_mass_kg;
+  b.inertia_B = robot.mpc_inertia_B;
+  b.com_B = robot.com_stand_B;
+  b.height_m = robot.params.body_height_m;
+  b.mu = mu;
+  return b;
+}
+
+LocomotionController::LocomotionController(const mjModel* nominal,
+                                           const model::RobotDescription& robot,
+                                           const LocomotionParams& params, const MpcBody& body,
+                                           std::vector<std::unique_ptr<Compensator>> compensators,
+                                           double physics_dt_s)
+    : robot_(&robot),
+      params_(params),
+      control_rate_("locomotion.wbic.period_s", params.wbic.period_s, physics_dt_s),
+      mpc_rate_("locomotion.mpc.period_s", params.mpc.period_s, physics_dt_s),
       gait_(MakeGait(params)),
-      mpc_(params.mpc, model::CenterOfMassInBody(nominal, Vec3(0.0, -0.8, 1.6))),
-      swing_(params.swing) {
+      mpc_(params.mpc, body),
+      swing_(params.swing, robot),
+      leg_(robot) {
   CheckParams(params_, "locomotion");
-  // the feet are spheres: the ground lies one radius below the foot sites
-  const model::RobotIndex index = model::RobotIndex::Build(nominal);
-  ground_.set_foot_radius(nominal->geom_size[3 * index.foot_geom[0]]);
-  if (params_.mode == "wbic") wbic_ = std::make_unique<Wbic>(nominal, params_.wbic);
+  ground_.set_foot_radius(robot.foot_radius_m);
+  if (params_.mode == "wbic") wbic_ = std::make_unique<Wbic>(nominal, robot, params_.wbic, params_.friction_mu);
+  for (auto& c : compensators) {
+    const Rate rate(std::string(c->name()) + " period", c->period_s(), physics_dt_s);
+    compensators_.push_back({std::move(c), rate, {}});
+  }
+}
+
+LocomotionController::LocomotionController(const LocomotionController& o)
+    : robot_(o.robot_),
+      params_(o.params_),
+      control_rate_(o.control_rate_),
+      mpc_rate_(o.mpc_rate_),
+      gait_(o.gait_),
+      mpc_(o.mpc_),
+      swing_(o.swing_),
+      wbic_(o.wbic_ ? std::make_unique<Wbic>(*o.wbic_) : nullptr),
+      leg_(o.leg_),
+      ground_(o.ground_),
+      gait_phase_(o.gait_phase_),
+      v_cmd_(o.v_cmd_),
+      wbic_out_(o.wbic_out_),
+      leg_cmd_(o.leg_cmd_),
+      compensation_(o.compensation_),
+      mpc_failures_(o.mpc_failures_),
+      wbic_failures_(o.wbic_failures_) {
+  for (const Running& c : o.compensators_) compensators_.push_back({c.comp->Clone(), c.rate, c.out});
 }
 
 void LocomotionController::Reset(const RobotState& s) {
   gait_.SetGait(MakeGait(params_), s.time_s);
+  gait_phase_ = gait_.PhaseAt(s.time_s);
   mpc_.Reset(s);
   swing_.Reset(s);
   ground_.Reset(s);
-  stance_.fill(true);
-  v_cmd_filtered_.setZero();
-  v_des_W_.setZero();
-  for (int leg = 0; leg < kNumLegs; ++leg) phase_[leg] = gait_.Phase(leg, s.time_s);
+  v_cmd_.setZero();
+  leg_cmd_ = LegCommands{};
+  compensation_.SetZero();
+  for (Running& c : compensators_) {
+    c.comp->Reset(s);
+    c.out.SetZero();
+  }
   mpc_failures_ = wbic_failures_ = 0;
 }
 
-Vec3 LocomotionController::CommandNow(double t_s) const {
-  const VelocityCommand& c = params_.command;
-  double scale = t_s < c.start_s ? 0.0 : 1.0;
-  if (c.ramp_s > 0.0) scale = std::clamp((t_s - c.start_s) / c.ramp_s, 0.0, 1.0);
-  return scale * Vec3(c.vx_mps, c.vy_mps, c.yaw_rate);
-}
-
-void LocomotionController::UpdateMpc(const RobotState& s) {
-  ContactPlan plan;
-  gait_.ContactSchedule<kMaxHorizon>(s.time_s, params_.mpc.period_s, params_.mpc.horizon, &plan);
-  MpcCommand cmd;
-  cmd.v_des = Vec3(v_cmd_filtered_.x(), v_cmd_filtered_.y(), 0.0);
-  cmd.yaw_rate = v_cmd_filtered_.z();
-  cmd.ground_z_m = ground_.Height(s.p_WB.x(), s.p_WB.y());
-  if (!mpc_.Update(s, plan, cmd)) ++mpc_failures_;
-}
-
-void LocomotionController::UpdateWbic(const RobotState& s) {
-  const double a = params_.command_filter;
-  v_cmd_filtered_ = (1.0 - a) * v_cmd_filtered_ + a * CommandNow(s.time_s);
-  const Mat3 Rz = Eigen::AngleAxisd(s.rpy.z(), Vec3::UnitZ()).toRotationMatrix();
-  v_des_W_ = Rz * Vec3(v_cmd_filtered_.x(), v_cmd_filtered_.y(), 0.0);
-
-  // gait phase; a stance foot that senses contact tells us where the ground is
-  std::array<bool, kNumLegs> standing;
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    phase_[leg] = gait_.Phase(leg, s.time_s);
-    stance_[leg] = phase_[leg].stance;
-    standing[leg] = stance_[leg] && s.contact[leg];
+Vec12 LocomotionController::Update(const Tick& now, const RobotState& s) {
+  const double t = now.time_s;
+  // gait phase and the filtered command; stance feet in contact show where the ground is
+  if (now.Due(control_rate_)) {
+    gait_phase_ = gait_.PhaseAt(t);
+    v_cmd_ = (1.0 - params_.command_filter) * v_cmd_ + params_.command_filter * params_.command.At(t);
+    std::array<bool, kNumLegs> standing;
+    for (int leg = 0; leg < kNumLegs; ++leg) standing[leg] = gait_phase_.stance(leg) && s.contact[leg];
+    ground_.Observe(standing, s.p_WF);
   }
-  ground_.Observe(standing, s.p_WF);
-  swing_.Update(s, phase_, v_des_W_, v_cmd_filtered_.z(), ground_);
-
-  const LegGains& g = params_.leg;
-  if (wbic_) {
-    const auto& ref = mpc_.reference(0);
-    WbicCommand c;
-    c.rpy_des = ref.segment<3>(0);
-    c.p_des_W = ref.segment<3>(3) - s.R_WB * mpc_.com_offset_B();
-    c.w_des_W = ref.segment<3>(6);
-    c.v_des_W = ref.segment<3>(9);
-    c.stance = stance_;
-    c.f_mpc_W = mpc_.forces();
-    for (int leg = 0; leg < kNumLegs; ++leg) c.swing[leg] = swing_.target(leg);
-    wbic_->Update(s, c, &wbic_out_);
-    if (!wbic_out_.qp_ok) ++wbic_failures_;
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      LegCommand& lc = leg_cmd_[leg];
-      lc = LegCommand{};
-      lc.q_des = wbic_out_.q_des.segment<3>(3 * leg);
-      lc.qd_des = wbic_out_.qd_des.segment<3>(3 * leg);
-      lc.tau_ff = wbic_out_.tau_ff.segment<3>(3 * leg);
-      lc.kp_joint = ToVec(g.kp_joint);
-      lc.kd_joint = ToVec(g.kd_joint);
-      if (stance_[leg]) lc.kd_cart.setConstant(g.kd_stance_cartesian);
+  // convex MPC: the stance forces, with the compensators' reference offsets
+  if (now.Due(mpc_rate_)) {
+    ContactPlan plan;
+    gait_.ContactSchedule<kMaxHorizon>(t, params_.mpc.period_s, params_.mpc.horizon, &plan);
+    MpcCommand cmd;
+    cmd.v_des = Vec3(v_cmd_.x(), v_cmd_.y(), 0.0);
+    cmd.yaw_rate = v_cmd_.z();
+    cmd.ground_z_m = ground_.Height(s.p_WB.x(), s.p_WB.y());
+    cmd.rpy_ref = compensation_.rpy_ref_offset;
+    if (!mpc_.Update(s, plan, cmd)) ++mpc_failures_;
+  }
+  // swing-foot targets, then the whole-body controller's leg commands
+  if (now.Due(control_rate_)) {
+    const Mat3 Rz = Eigen::AngleAxisd(s.rpy.z(), Vec3::UnitZ()).toRotationMatrix();
+    swing_.Update(s, gait_phase_, Rz * Vec3(v_cmd_.x(), v_cmd_.y(), 0.0), v_cmd_.z(), ground_);
+    if (wbic_) {
+      WholeBodyCommands(s);
+    } else {
+      MpcOnlyCommands(s);
     }
-    return;
   }
-  // MPC only: forces through J^T on stance legs, Cartesian PD on swing legs, all in B
+  // compensators, each at its own rate; their outputs are held and summed
+  const CompensatorContext context{&gait_phase_, v_cmd_};
+  compensation_.SetZero();
+  for (Running& c : compensators_) {
+    if (now.Due(c.rate)) c.comp->Update(s, context, &c.out);
+    compensation_ += c.out;
+  }
+  // leg controller: PD, feed-forward and the compensators' forces on stance legs
+  return leg_.Torques(s, leg_cmd_, compensation_.f_B, gait_phase_.Stance());
+}
+
+void LocomotionController::WholeBodyCommands(const RobotState& s) {
+  const auto& ref = mpc_.reference(0);
+  WbicCommand c;
+  c.rpy_des = ref.segment<3>(0);
+  c.p_des_W = ref.segment<3>(3) - s.R_WB * mpc_.com_offset_B();
+  c.w_des_W = ref.segment<3>(6);
+  c.v_des_W = ref.segment<3>(9);
+  c.stance = gait_phase_.Stance();
+  c.f_mpc_W = mpc_.forces();
+  for (int leg = 0; leg < kNumLegs; ++leg) c.swing[leg] = swing_.target(leg);
+  wbic_->Update(s, c, &wbic_out_);
+  if (!wbic_out_.qp_ok) ++wbic_failures_;
+  const LegGains& g = params_.leg;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    LegCommand& lc = leg_cmd_[leg];
+    lc = LegCommand{};
+    lc.q_des = wbic_out_.q_des.segment<3>(3 * leg);
+    lc.qd_des = wbic_out_.qd_des.segment<3>(3 * leg);
+    lc.tau_ff = wbic_out_.tau_ff.segment<3>(3 * leg);
+    lc.kp_joint = ToVec(g.kp_joint);
+    lc.kd_joint = ToVec(g.kd_joint);
+    if (c.stance[leg]) lc.kd_cart.setConstant(g.kd_stance_cartesian);
+  }
+}
+
+void LocomotionController::MpcOnlyCommands(const RobotState& s) {
+  // forces through J^T on stance legs, Cartesian PD on swing legs, all in B
+  const LegGains& g = params_.leg;
   const Mat3 R_BW = s.R_WB.transpose();
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegCommand& lc = leg_cmd_[leg];
     lc = LegCommand{};
-    if (stance_[leg]) {
+    if (gait_phase_.stance(leg)) {
       lc.f_ff_B = -R_BW * mpc_.forces()[leg];
       lc.kd_cart.setConstant(g.kd_stance_cartesian);
     } else {
@@ -117,25 +176,6 @@ void LocomotionController::UpdateWbic(const RobotState& s) {
       lc.kd_cart.setConstant(g.kd_swing_cartesian);
     }
   }
-}
-
-std::array<bool, kNumLegs> LocomotionController::SettledStance() const {
-  std::array<bool, kNumLegs> settled;
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    // a four-legged stand is settled all along
-    const bool always = phase_[leg].swing_duration_s <= 0.0;
-    settled[leg] = stance_[leg] && (always || (phase_[leg].phase > 0.1 && phase_[leg].phase < 0.9));
-  }
-  return settled;
-}
-
-Vec12 LocomotionController::LegTorque(const RobotState& s,
-                                      const LegVectors& extra_f_B) const {
-  LegCommands cmd = leg_cmd_;
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (stance_[leg]) cmd[leg].f_ff_B += extra_f_B[leg];
-  }
-  return LegTorques(s, cmd);
 }
 
 }  // namespace mmc::control

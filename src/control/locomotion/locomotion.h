@@ -1,24 +1,33 @@
-// The MPC-WBIC trotting controller: gait scheduler, convex MPC, swing planner, WBIC and
-// leg controller, each at its own declared rate, driven by the runner's clock:
-//   UpdateMpc   every mpc.period_s   (about 38.5 Hz)
-//   UpdateWbic  every wbic.period_s  (500 Hz): gait phase, footsteps, WBIC, leg commands
-//   LegTorque   every physics step:  PD + feed-forward, plus any extra stance-foot force
+// The MPC-WBIC trotting controller. Its tick, Update(), runs the stages in causal order,
+// each at its declared rate against the caller's clock:
+//   gait phase, command filter, ground estimate   every control period (wbic.period_s)
+//   convex MPC -> stance forces                   every mpc.period_s   (about 38.5 Hz)
+//   swing planner -> foot targets                 every control period
+//   WBIC -> leg commands                          every control period (500 Hz)
+//   compensators -> per-leg forces, offsets       each at its own period
+//   leg controller -> joint torques               every physics step
 // In "mpc_only" mode the WBIC is skipped, as in the MIT code: stance legs apply
 // J^T (-R^T f_mpc) with Cartesian damping, swing legs a Cartesian PD on the Bezier target.
+// The robot's facts (leg chains, stand pose, height, the MPC's body) come from its
+// description; the controller's rigid-body quantities from MuJoCo on the nominal model.
 #pragma once
 
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "common/clock.h"
 #include "common/config.h"
 #include "common/robot_state.h"
+#include "control/controller.h"
 #include "control/estimator/ground_plane.h"
 #include "control/gait/gait.h"
 #include "control/leg/leg_controller.h"
 #include "control/mpc/convex_mpc.h"
 #include "control/swing/swing.h"
 #include "control/wbc/wbic.h"
+#include "model/robot_description.h"
 
 namespace mmc::control {
 
@@ -37,6 +46,9 @@ struct VelocityCommand {
     v("start_s", start_s, Range{0.0, 1e4});
     v("ramp_s", ramp_s, Range{0.0, 1e4});
   }
+
+  // (vx, vy, yaw rate) commanded at t_s, with the ramp.
+  Vec3 At(double t_s) const;
 };
 
 struct LegGains {
@@ -61,7 +73,8 @@ struct LocomotionParams {
   std::string gait = "trot";        // stand | trot | pace | bound
   double gait_period_s = 0.26;
   double gait_duty = 0.5;
-  double command_filter = 0.1;      // per WBIC tick: v <- (1 - a) v + a v_cmd
+  double command_filter = 0.1;      // per control period: v <- (1 - a) v + a v_cmd
+  double friction_mu = 0.4;         // the controller's belief, for the MPC's and WBIC's pyramids
   VelocityCommand command;
   MpcParams mpc;
   SwingParams swing;
@@ -75,6 +88,7 @@ struct LocomotionParams {
     v("gait_period_s", gait_period_s, Range{0.05, 5.0});
     v("gait_duty", gait_duty, Range{0.05, 1.0});
     v("command_filter", command_filter, Range{0.0, 1.0});
+    v("friction_mu", friction_mu, Range{0.05, 2.0});
     v.Section("command", command);
     v.Section("mpc", mpc);
     v.Section("swing", swing);
@@ -83,51 +97,75 @@ struct LocomotionParams {
   }
 };
 
-class LocomotionController {
+// What the MPC is told about the body, for a robot description and the mass the
+// controller believes in (the oracle adds the load's).
+MpcBody MpcBodyFor(const model::RobotDescription& robot, double mu);
+
+class LocomotionController final : public Controller {
  public:
-  // `nominal` is the controller's model (never the plant's); it must outlive this.
-  LocomotionController(const mjModel* nominal, const LocomotionParams& params);
+  // `nominal` is the controller's model (never the plant's) and `robot` its description;
+  // both must outlive this. Every rate must be a whole number of physics_dt_s.
+  LocomotionController(const mjModel* nominal, const model::RobotDescription& robot,
+                       const LocomotionParams& params, const MpcBody& body,
+                       std::vector<std::unique_ptr<Compensator>> compensators, double physics_dt_s);
+  LocomotionController(const LocomotionController& other);
 
-  void Reset(const RobotState& s);
-
-  void UpdateMpc(const RobotState& s);
-  void UpdateWbic(const RobotState& s);
-  // Joint torque command for this physics step. extra_f_B: a force per leg, in B, in the
-  // leg controller's convention (the force the foot applies), added on stance legs only.
-  Vec12 LegTorque(const RobotState& s, const LegVectors& extra_f_B) const;
+  void Reset(const RobotState& s) override;
+  Vec12 Update(const Tick& now, const RobotState& estimate) override;
+  std::array<bool, kNumLegs> TrustedFeet() const override { return gait_phase_.Settled(); }
+  std::unique_ptr<Controller> Clone() const override {
+    return std::make_unique<LocomotionController>(*this);
+  }
 
   // Replaces the scenario's command (the viewer's arrow keys).
   void SetCommand(const VelocityCommand& c) { params_.command = c; }
 
-  double mpc_period_s() const { return params_.mpc.period_s; }
-  double wbic_period_s() const { return params_.wbic.period_s; }
   const LocomotionParams& params() const { return params_; }
-  const std::array<bool, kNumLegs>& stance() const { return stance_; }
-  // Stance feet away from the impacts of touchdown and lift-off (the middle 80% of
-  // stance): the ones a state estimator should trust.
-  std::array<bool, kNumLegs> SettledStance() const;
+  const GaitPhase& gait_phase() const { return gait_phase_; }
   const LegVectors& mpc_forces() const { return mpc_.forces(); }
   const ConvexMpc& mpc() const { return mpc_; }
   const GroundPlane& ground() const { return ground_; }
   const Wbic* wbic() const { return wbic_.get(); }
+  // The compensators' summed output, as applied at the last tick.
+  const CompensatorOutput& compensation() const { return compensation_; }
+  // The first compensator of type C, or null.
+  template <class C>
+  C* Find() const {
+    for (const auto& c : compensators_) {
+      if (auto* p = dynamic_cast<C*>(c.comp.get())) return p;
+    }
+    return nullptr;
+  }
   int mpc_failures() const { return mpc_failures_; }
   int wbic_failures() const { return wbic_failures_; }
 
  private:
-  Vec3 CommandNow(double t_s) const;
+  struct Running {
+    std::unique_ptr<Compensator> comp;
+    Rate rate;
+    CompensatorOutput out;
+  };
+  void WholeBodyCommands(const RobotState& s);
+  void MpcOnlyCommands(const RobotState& s);
 
+  // constant after construction
+  const model::RobotDescription* robot_;
   LocomotionParams params_;
+  Rate control_rate_, mpc_rate_;
+  // components, each with its own state
   GaitScheduler gait_;
   ConvexMpc mpc_;
   SwingPlanner swing_;
-  std::unique_ptr<Wbic> wbic_;
+  std::unique_ptr<Wbic> wbic_;   // null in mpc_only mode
+  LegController leg_;
   GroundPlane ground_;
-  std::array<bool, kNumLegs> stance_{};
-  std::array<LegPhase, kNumLegs> phase_{};
-  LegCommands leg_cmd_{};
+  std::vector<Running> compensators_;
+  // what the stages pass on
+  GaitPhase gait_phase_;
+  Vec3 v_cmd_ = Vec3::Zero();    // filtered (vx, vy, yaw rate), yaw frame
   WbicOutput wbic_out_;
-  Vec3 v_cmd_filtered_ = Vec3::Zero();  // (vx, vy, yaw rate), yaw frame
-  Vec3 v_des_W_ = Vec3::Zero();
+  LegCommands leg_cmd_{};
+  CompensatorOutput compensation_;
   int mpc_failures_ = 0, wbic_failures_ = 0;
 };
 

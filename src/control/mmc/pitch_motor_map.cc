@@ -6,8 +6,10 @@ namespace mmc::control {
 namespace {
 
 motormap::MotorMap MakeMap(const PitchMotorMapParams& p) {
-  if (p.map.n_in != 2 || p.map.n_out != 3 * kNumLegs) {
-    throw ConfigError("motor_map.map: the pitch controller needs n_in 2 and n_out 12");
+  if (p.map.n_in != PitchMotorMap::kNumInputs || p.map.n_out != PitchMotorMap::kNumOutputs) {
+    throw ConfigError("motor_map.map: the pitch controller needs n_in " +
+                      std::to_string(PitchMotorMap::kNumInputs) + " and n_out " +
+                      std::to_string(PitchMotorMap::kNumOutputs));
   }
   if (p.load_file.empty()) return motormap::MotorMap(p.map);
   try {
@@ -28,7 +30,11 @@ motormap::Mode ToMode(const std::string& mode) {
 }  // namespace
 
 PitchMotorMap::PitchMotorMap(const PitchMotorMapParams& params)
-    : params_(params), map_(MakeMap(params)), input_(2), output_(12) {
+    : params_(params),
+      deploy_(params.mode == "deploy"),
+      map_(MakeMap(params)),
+      input_(kNumInputs),
+      output_(kNumOutputs) {
   CheckParams(params_, "motor_map");
   for (std::size_t i = 1; i < params_.toggle_times_s.size(); ++i) {
     if (params_.toggle_times_s[i] <= params_.toggle_times_s[i - 1]) {
@@ -41,11 +47,14 @@ PitchMotorMap::PitchMotorMap(const PitchMotorMapParams& params)
 }
 
 double PitchMotorMap::period_s() const {
-  return params_.mode == "deploy" ? params_.deploy_period_s : params_.learn_period_s;
+  return deploy_ ? params_.deploy_period_s : params_.learn_period_s;
 }
 
 bool MotorMapEnabledAt(const PitchMotorMapParams& p, double t_s) {
-  if (p.mode == "off") return false;
+  return p.mode != "off" && ToggledOnAt(p, t_s);
+}
+
+bool ToggledOnAt(const PitchMotorMapParams& p, double t_s) {
   bool on = p.enabled;
   for (double t : p.toggle_times_s) {
     if (t_s >= t) on = !on;
@@ -53,10 +62,11 @@ bool MotorMapEnabledAt(const PitchMotorMapParams& p, double t_s) {
   return on;
 }
 
-void PitchMotorMap::Update(const RobotState& s, LegVectors* f_B) {
+void PitchMotorMap::Update(const RobotState& s, const CompensatorContext&, CompensatorOutput* out) {
+  LegVectors* f_B = &out->f_B;
   input_ << s.rpy.y() * kDegPerRad - params_.pitch_ref_deg, s.w_B.y() * kDegPerRad;
   reward_ = motormap::PaperReward(input_[0], input_[1], params_.beta);
-  const bool on = params_.mode != "off" && enabled_at(s.time_s);
+  const bool on = enabled_at(s.time_s);
   if (!on) {
     // a pause breaks the reward chain: the next action is not credited with it
     if (was_enabled_) map_.ClearPending();
@@ -65,7 +75,7 @@ void PitchMotorMap::Update(const RobotState& s, LegVectors* f_B) {
     return;
   }
   was_enabled_ = true;
-  if (params_.mode == "deploy") {
+  if (deploy_) {
     map_.Lookup(input_, output_);
   } else {
     map_.Learn(input_, reward_, output_);

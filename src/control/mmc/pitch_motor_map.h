@@ -23,6 +23,7 @@
 
 #include "common/config.h"
 #include "common/robot_state.h"
+#include "control/controller.h"
 #include "motormap/motor_map.h"
 
 namespace mmc::control {
@@ -77,19 +78,28 @@ struct PitchMotorMapParams {
 // Whether the map acts at time t_s: a mode other than off, `enabled` at 0, flipped at
 // every toggle time passed.
 bool MotorMapEnabledAt(const PitchMotorMapParams& p, double t_s);
+// `enabled` at 0, flipped at every toggle time passed (whatever the mode).
+bool ToggledOnAt(const PitchMotorMapParams& p, double t_s);
 
-class PitchMotorMap {
+class PitchMotorMap final : public Compensator {
  public:
+  static constexpr int kNumInputs = 2;               // pitch error, pitch-rate error
+  static constexpr int kNumOutputs = 3 * kNumLegs;   // a force per leg
+
   explicit PitchMotorMap(const PitchMotorMapParams& params);
 
-  // The period at which Update must be called: learn_period_s when learning.
-  double period_s() const;
-
-  // One call at period_s: reads the state, learns or looks up, and writes the forces.
-  void Update(const RobotState& s, LegVectors* f_B);
+  const char* name() const override { return "motor_map"; }
+  // The map's weights are its learned state: Reset keeps them.
+  void Reset(const RobotState&) override { map_.ClearPending(); }
+  // learn_period_s when learning, deploy_period_s when deployed.
+  double period_s() const override;
+  // Reads the state, learns or looks up, and writes the forces.
+  void Update(const RobotState& estimate, const CompensatorContext& context,
+              CompensatorOutput* out) override;
+  std::unique_ptr<Compensator> Clone() const override { return std::make_unique<PitchMotorMap>(*this); }
 
   bool enabled_at(double t_s) const {
-    return override_ ? *override_ : MotorMapEnabledAt(params_, t_s);
+    return override_ ? *override_ : ToggledOnAt(params_, t_s);
   }
   // Switches the map on or off from now on, whatever the toggle times say (the viewer).
   void SetEnabled(bool on) { override_ = on; }
@@ -100,6 +110,7 @@ class PitchMotorMap {
 
  private:
   PitchMotorMapParams params_;
+  bool deploy_ = false;  // params_.mode, decided once
   motormap::MotorMap map_;
   motormap::MotorMap::Vector input_, output_;
   double reward_ = 0.0;

@@ -14,7 +14,7 @@ double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 }  // namespace
 
-ConvexMpc::ConvexMpc(const MpcParams& params, const Vec3& c_B) : params_(params), c_B_(c_B) {
+ConvexMpc::ConvexMpc(const MpcParams& params, const MpcBody& body) : params_(params), body_(body) {
   CheckParams(params_, "mpc");
   const int n = params_.horizon;
   s_diag_.resize(13 * n);
@@ -26,16 +26,14 @@ ConvexMpc::ConvexMpc(const MpcParams& params, const Vec3& c_B) : params_(params)
 }
 
 void ConvexMpc::Reset(const RobotState& s) {
-  p_des_ = s.p_WB + s.R_WB * c_B_;
+  p_des_ = s.p_WB + s.R_WB * body_.com_B;
   yaw_des_ = s.rpy.z();
-  pitch_int_ = roll_int_ = 0.0;
   for (auto& f : f_W_) f.setZero();
 }
 
 void ConvexMpc::Discretise(const RobotState& s, const Vec3& p_com) {
   const Mat3 Rz = Eigen::AngleAxisd(s.rpy.z(), Vec3::UnitZ()).toRotationMatrix();
-  const Mat3 I_W = Rz * Vec3(params_.inertia_kg_m2[0], params_.inertia_kg_m2[1],
-                             params_.inertia_kg_m2[2]).asDiagonal() * Rz.transpose();
+  const Mat3 I_W = Rz * body_.inertia_B.asDiagonal() * Rz.transpose();
   const Mat3 I_W_inv = I_W.inverse();
   Eigen::Matrix<double, 25, 25> M = Eigen::Matrix<double, 25, 25>::Zero();
   M.block<3, 3>(0, 6) = Rz.transpose();
@@ -44,7 +42,7 @@ void ConvexMpc::Discretise(const RobotState& s, const Vec3& p_com) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vec3 r = s.p_WF[leg] - p_com;
     M.block<3, 3>(6, 13 + 3 * leg) = I_W_inv * Skew(r);
-    M.block<3, 3>(9, 13 + 3 * leg) = Mat3::Identity() / params_.mass_kg;
+    M.block<3, 3>(9, 13 + 3 * leg) = Mat3::Identity() / body_.mass_kg;
   }
   const Eigen::Matrix<double, 25, 25> E = (M * params_.period_s).exp();
   Ad_ = E.block<13, 13>(0, 0);
@@ -54,7 +52,7 @@ void ConvexMpc::Discretise(const RobotState& s, const Vec3& p_com) {
 bool ConvexMpc::Update(const RobotState& s, const ContactPlan& contact, const MpcCommand& cmd) {
   const int n = params_.horizon;
   const double dt = params_.period_s;
-  const Vec3 p_com = s.p_WB + s.R_WB * c_B_;
+  const Vec3 p_com = s.p_WB + s.R_WB * body_.com_B;
   Discretise(s, p_com);
 
   // reference: integrate the command from a start that stays near the body
@@ -65,27 +63,13 @@ bool ConvexMpc::Update(const RobotState& s, const ContactPlan& contact, const Mp
   for (int k = 0; k < 2; ++k) {
     p_des_[k] = std::clamp(p_des_[k], p_com[k] - params_.max_lead_m, p_com[k] + params_.max_lead_m);
   }
-  double pitch_ref = cmd.pitch_ref, roll_ref = cmd.roll_ref;
-  if (params_.attitude_integral) {
-    // integral of the attitude error per metre travelled, only when moving
-    const Vec3 v_B = Rz.transpose() * s.v_WB;
-    if (std::abs(v_B.x()) > params_.integral_min_vx_mps) {
-      pitch_int_ += dt * (cmd.pitch_ref - s.rpy.y()) / v_B.x();
-    }
-    if (std::abs(v_B.y()) > params_.integral_min_vy_mps) {
-      roll_int_ += dt * (cmd.roll_ref - s.rpy.x()) / v_B.y();
-    }
-    pitch_int_ = std::clamp(pitch_int_, -params_.integral_limit, params_.integral_limit);
-    roll_int_ = std::clamp(roll_int_, -params_.integral_limit, params_.integral_limit);
-    pitch_ref += v_B.x() * pitch_int_;
-    roll_ref += v_B.y() * roll_int_;
-  }
+  const double pitch_ref = cmd.rpy_ref.y(), roll_ref = cmd.rpy_ref.x();
   for (int k = 0; k < n; ++k) {
     auto& x = x_ref_[k];
     const double tk = (k + 1) * dt;
     x << roll_ref, pitch_ref, yaw_des_ + cmd.yaw_rate * tk, p_des_ + v_des_W * tk, 0, 0,
         cmd.yaw_rate, v_des_W, -kGravity;
-    x[5] = cmd.ground_z_m + params_.height_m + c_B_.z();  // the body origin at height_m
+    x[5] = cmd.ground_z_m + body_.height_m + body_.com_B.z();  // the body origin at height_m
     x[11] = 0.0;
   }
 
@@ -123,7 +107,7 @@ bool ConvexMpc::Update(const RobotState& s, const ContactPlan& contact, const Mp
   qp_.H.diagonal().array() += 2.0 * params_.alpha;
   qp_.g.noalias() = 2.0 * Bqp_.transpose() * (s_diag_.asDiagonal() * err_);
   for (int v = 0; v < nvar / 3; ++v) {
-    qp::SetFrictionPyramid(&qp_, 4 * v, 3 * v, params_.mu, params_.f_max_n);
+    qp::SetFrictionPyramid(&qp_, 4 * v, 3 * v, body_.mu, params_.f_max_n);
   }
   if (solver_.Solve(qp_, &result_) != qp::QpStatus::kOptimal) return false;
   for (int leg = 0; leg < kNumLegs; ++leg) {

@@ -10,7 +10,7 @@
 //   X = A_qp x0 + B_qp U,  H = 2 (B_qp^T S B_qp + alpha I),  g = 2 B_qp^T S (A_qp x0 - X_ref)
 // with S = diag(Q) per step. Forces of feet in swing at a step are removed from U. Each
 // stance foot and step has the friction pyramid |f_x|, |f_y| <= mu f_z and
-// 0 <= f_z <= f_max.
+// 0 <= f_z <= f_max. The object copies as a whole: a copy is an independent MPC.
 #pragma once
 
 #include <Eigen/Core>
@@ -34,17 +34,8 @@ struct MpcParams {
   // nose-down in a trot, so roll and pitch are retuned to 3 and alpha to 1e-5 (README).
   std::array<double, 12> weights = {3, 3, 10, 2, 2, 50, 0, 0, 0.3, 0.2, 0.2, 0.1};
   double alpha = 1e-5;       // force regularisation
-  double mu = 0.4;
   double f_max_n = 120.0;
-  double mass_kg = 9.0;      // the MPC's own body model, not the CAD torso
-  std::array<double, 3> inertia_kg_m2 = {0.07, 0.26, 0.242};
-  double height_m = 0.29;    // body height reference above the ground estimate
   double max_lead_m = 0.1;   // the reference start stays this close to the body
-  // MIT's speed-gated pitch/roll integral (issue #48 of their repository): a baseline
-  bool attitude_integral = false;
-  double integral_limit = 0.25;
-  double integral_min_vx_mps = 0.2;
-  double integral_min_vy_mps = 0.1;
 
   template <class V>
   void Visit(V& v) {
@@ -52,17 +43,18 @@ struct MpcParams {
     v("horizon", horizon, Range{1, kMaxHorizon});
     v("weights", weights, Range{0.0, 1e6});
     v("alpha", alpha, Range{0.0, 1.0});
-    v("mu", mu, Range{0.05, 2.0});
     v("f_max_n", f_max_n, Range{1.0, 2000.0});
-    v("mass_kg", mass_kg, Range{0.1, 200.0});
-    v("inertia_kg_m2", inertia_kg_m2, Range{1e-4, 100.0});
-    v("height_m", height_m, Range{0.05, 1.0});
     v("max_lead_m", max_lead_m, Range{0.0, 10.0});
-    v("attitude_integral", attitude_integral);
-    v("integral_limit", integral_limit, Range{0.0, 1.0});
-    v("integral_min_vx_mps", integral_min_vx_mps, Range{0.0, 10.0});
-    v("integral_min_vy_mps", integral_min_vy_mps, Range{0.0, 10.0});
   }
+};
+
+// The MPC's belief about the robot: a single rigid body.
+struct MpcBody {
+  double mass_kg = 9.0;
+  Vec3 inertia_B = Vec3(0.07, 0.26, 0.242);  // diagonal, kg m^2
+  Vec3 com_B = Vec3::Zero();    // the COM in the body frame, m
+  double height_m = 0.29;       // the body origin's height reference above the ground
+  double mu = 0.4;              // friction coefficient of the pyramid
 };
 
 // What the body should do: velocities in the yaw-aligned frame and the ground height.
@@ -70,14 +62,12 @@ struct MpcCommand {
   Vec3 v_des = Vec3::Zero();   // (forward, left, up) m/s in the yaw frame
   double yaw_rate = 0.0;       // rad/s
   double ground_z_m = 0.0;     // ground height under the body
-  double pitch_ref = 0.0;      // rad (+ nose-down)
-  double roll_ref = 0.0;
+  Vec3 rpy_ref = Vec3::Zero(); // roll and pitch references (+ nose-down), rad; yaw unused
 };
 
 class ConvexMpc {
  public:
-  // c_B: the nominal robot's centre of mass in the body frame, m.
-  ConvexMpc(const MpcParams& params, const Vec3& c_B);
+  ConvexMpc(const MpcParams& params, const MpcBody& body);
 
   void Reset(const RobotState& s);
 
@@ -92,28 +82,30 @@ class ConvexMpc {
   const qp::QpProblem& problem() const { return qp_; }
   const qp::QpResult& result() const { return result_; }
   const Eigen::Matrix<double, 13, 1>& reference(int k) const { return x_ref_[k]; }
-  const Vec3& com_offset_B() const { return c_B_; }
-  Vec3 attitude_integral() const { return Vec3(roll_int_, pitch_int_, 0.0); }
+  const Vec3& com_offset_B() const { return body_.com_B; }
 
  private:
   void Discretise(const RobotState& s, const Vec3& p_com);
 
+  // constant after construction
   MpcParams params_;
-  Vec3 c_B_;
+  MpcBody body_;
+  Eigen::VectorXd s_diag_;
+  // state
+  Vec3 p_des_ = Vec3::Zero();    // integrated reference position
+  double yaw_des_ = 0.0;
+  LegVectors f_W_ = ZeroLegVectors();
+  std::array<Eigen::Matrix<double, 13, 1>, kMaxHorizon> x_ref_;
+  // workspace
   qp::DualActiveSetSolver solver_;
   qp::QpProblem qp_;
   qp::QpResult result_;
   Eigen::Matrix<double, 13, 13> Ad_;
   Eigen::Matrix<double, 13, 12> Bd_;
   std::array<Eigen::Matrix<double, 13, 13>, kMaxHorizon + 1> Apow_;
-  std::array<Eigen::Matrix<double, 13, 1>, kMaxHorizon> x_ref_;
   Eigen::MatrixXd Bqp_;          // 13 N x (3 stance feet-steps)
-  Eigen::VectorXd err_, s_diag_;
+  Eigen::VectorXd err_;
   std::array<int, kMaxHorizon * kNumLegs> column_{};  // variable index of (step, leg), -1 if swing
-  LegVectors f_W_ = ZeroLegVectors();
-  Vec3 p_des_ = Vec3::Zero();    // integrated reference position
-  double yaw_des_ = 0.0;
-  double pitch_int_ = 0.0, roll_int_ = 0.0;
 };
 
 }  // namespace mmc::control

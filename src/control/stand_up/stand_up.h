@@ -1,4 +1,4 @@
-// Stand-up: joint PD from the starting pose to the stand posture, then hold.
+// Stand-up: joint PD from the starting pose to the robot's stand posture, then hold.
 //   q_des(t) = q0 + b(t / T) (q_stand - q0),  b(s) = 3 s^2 - 2 s^3 clamped to [0, 1]
 //   tau      = kp (q_des - q) - kd qd                       (per joint, N m)
 #pragma once
@@ -7,6 +7,8 @@
 
 #include "common/config.h"
 #include "common/robot_state.h"
+#include "control/controller.h"
+#include "model/robot_description.h"
 
 namespace mmc::control {
 
@@ -15,7 +17,6 @@ struct StandUpParams {
   double kp = 80.0;               // N m / rad
   double kd = 1.0;                // N m s / rad
   double rise_time_s = 1.0;       // T: time to reach the stand posture
-  std::array<double, 3> q_stand_rad = {0.0, -0.8, 1.6};  // ab/ad, hip, knee of every leg
 
   template <class V>
   void Visit(V& v) {
@@ -23,25 +24,25 @@ struct StandUpParams {
     v("kp", kp, Range{0.0, 1000.0});
     v("kd", kd, Range{0.0, 100.0});
     v("rise_time_s", rise_time_s, Range{0.01, 60.0});
-    v("q_stand_rad", q_stand_rad, Range{-3.0, 3.0});
   }
 };
 
-class StandUp {
+class StandUp final : public Controller {
  public:
-  explicit StandUp(const StandUpParams& params);
+  StandUp(const StandUpParams& params, const model::RobotDescription& robot, double physics_dt_s);
 
   // Latches the starting joint angles; the ramp starts at state.time_s.
-  void Reset(const RobotState& state);
-
-  // The joint torque command for this tick.
-  Vec12 Update(const RobotState& state);
-
-  double period_s() const { return params_.period_s; }
+  void Reset(const RobotState& state) override;
+  // Recomputes the torque every period_s, and holds it in between.
+  Vec12 Update(const Tick& now, const RobotState& state) override;
+  std::unique_ptr<Controller> Clone() const override { return std::make_unique<StandUp>(*this); }
 
  private:
   StandUpParams params_;
+  Vec3 q_stand_;
+  Rate rate_;
   Vec12 q_start_ = Vec12::Zero();
+  Vec12 tau_ = Vec12::Zero();
   double t_start_s_ = 0.0;
 };
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "model/kinematics.h"
 
 namespace mmc::control {
 namespace {
@@ -36,7 +35,8 @@ FootTarget BezierSwing(const Vec3& p0, const Vec3& pf, double h, double s, doubl
   return t;
 }
 
-SwingPlanner::SwingPlanner(const SwingParams& params) : params_(params) {
+SwingPlanner::SwingPlanner(const SwingParams& params, const model::RobotDescription& robot)
+    : params_(params), robot_(&robot) {
   CheckParams(params_, "swing");
 }
 
@@ -48,12 +48,12 @@ void SwingPlanner::Reset(const RobotState& s) {
   }
 }
 
-void SwingPlanner::Update(const RobotState& s, const std::array<LegPhase, kNumLegs>& phase,
-                          const Vec3& v_des_W, double yaw_rate, const GroundPlane& ground) {
+void SwingPlanner::Update(const RobotState& s, const GaitPhase& phase, const Vec3& v_des_W,
+                          double yaw_rate, const GroundPlane& ground) {
   const Mat3 Rz = Eigen::AngleAxisd(s.rpy.z(), Vec3::UnitZ()).toRotationMatrix();
   const Vec3 w_des(0.0, 0.0, yaw_rate);
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const LegPhase& ph = phase[leg];
+    const LegPhase& ph = phase.legs[leg];
     if (ph.stance) {
       swinging_[leg] = false;
       target_[leg] = FootTarget{s.p_WF[leg], Vec3::Zero(), Vec3::Zero()};
@@ -64,11 +64,11 @@ void SwingPlanner::Update(const RobotState& s, const std::array<LegPhase, kNumLe
       p0_[leg] = s.p_WF[leg];
     }
     // the hip, with yaw only, so that body pitch does not move the footstep
-    const Vec3 hip_B = model::AbadPositionInBody(leg) + Vec3(0.0, LegSide(leg) * params_.hip_outward_m, 0.0);
+    const Vec3 hip_B = robot_->legs[leg].root_B() + Vec3(0.0, robot_->side[leg] * params_.hip_outward_m, 0.0);
     const Vec3 p_hip = s.p_WB + Rz * hip_B;
     Vec3 offset = v_des_W * ph.remaining_s + 0.5 * s.v_WB * ph.stance_duration_s +
                   params_.k_v * (s.v_WB - v_des_W) +
-                  0.5 * params_.body_height_m / kGravity * s.v_WB.cross(w_des);
+                  0.5 * robot_->params.body_height_m / kGravity * s.v_WB.cross(w_des);
     for (int k = 0; k < 2; ++k) {
       offset[k] = std::clamp(offset[k], -params_.max_offset_m, params_.max_offset_m);
     }

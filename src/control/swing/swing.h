@@ -1,7 +1,7 @@
 // Swing legs: a Raibert-style footstep and a Bezier trajectory, re-planned every tick.
 //
-// Footstep, in W, for a foot of a hip at p_hip (the ab/ad joint plus an outward offset,
-// with the body's yaw only):
+// Footstep, in W, for a foot of a hip at p_hip (the leg's first joint plus an outward
+// offset, with the body's yaw only; h the robot's trotting height):
 //   p_f = p_hip + v_des T_swing_left + 0.5 v T_stance + k_v (v - v_des) + 0.5 (h / g) (v x w_des)
 // with the offset from p_hip clamped to +-max_offset in x and y, and z on the estimated
 // ground. Trajectory with s the swing phase and b(s) = 3 s^2 - 2 s^3:
@@ -17,6 +17,7 @@
 #include "common/robot_state.h"
 #include "control/estimator/ground_plane.h"
 #include "control/gait/gait.h"
+#include "model/robot_description.h"
 
 namespace mmc::control {
 
@@ -24,8 +25,7 @@ struct SwingParams {
   double height_m = 0.06;          // apex above the lift-off point
   double k_v = 0.03;               // velocity-error feedback, s
   double max_offset_m = 0.3;       // footstep clamp around the hip
-  double hip_outward_m = 0.065;    // lateral offset of the nominal foothold from the ab/ad joint
-  double body_height_m = 0.29;     // h in the yaw-rate term
+  double hip_outward_m = 0.065;    // lateral offset of the nominal foothold from the first joint
 
   template <class V>
   void Visit(V& v) {
@@ -33,7 +33,6 @@ struct SwingParams {
     v("k_v", k_v, Range{0.0, 1.0});
     v("max_offset_m", max_offset_m, Range{0.0, 1.0});
     v("hip_outward_m", hip_outward_m, Range{-0.2, 0.2});
-    v("body_height_m", body_height_m, Range{0.05, 1.0});
   }
 };
 
@@ -43,20 +42,22 @@ struct FootTarget {
 
 class SwingPlanner {
  public:
-  explicit SwingPlanner(const SwingParams& params);
+  // `robot` must outlive the planner.
+  SwingPlanner(const SwingParams& params, const model::RobotDescription& robot);
 
   void Reset(const RobotState& s);
 
   // Plans every leg for this tick. A leg that has just lifted off records its lift-off
   // point; v_des_W and yaw_rate are the body's commanded velocities.
-  void Update(const RobotState& s, const std::array<LegPhase, kNumLegs>& phase,
-              const Vec3& v_des_W, double yaw_rate, const GroundPlane& ground);
+  void Update(const RobotState& s, const GaitPhase& phase, const Vec3& v_des_W, double yaw_rate,
+              const GroundPlane& ground);
 
   const FootTarget& target(int leg) const { return target_[leg]; }
   const Vec3& footstep(int leg) const { return footstep_[leg]; }
 
  private:
   SwingParams params_;
+  const model::RobotDescription* robot_;
   std::array<bool, kNumLegs> swinging_{};
   LegVectors p0_ = ZeroLegVectors();
   LegVectors footstep_ = ZeroLegVectors();

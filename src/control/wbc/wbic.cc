@@ -13,11 +13,13 @@ using RowJac = Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::
 
 }  // namespace
 
-Wbic::Wbic(const mjModel* nominal, const WbicParams& params)
+Wbic::Wbic(const mjModel* nominal, const model::RobotDescription& robot, const WbicParams& params,
+           double mu)
     : model_(nominal),
-      data_(model::MakeData(nominal)),
-      index_(model::RobotIndex::Build(nominal)),
+      data_(nominal),
+      index_(&robot.index),
       params_(params),
+      mu_(mu),
       nv_(nominal->nv) {
   CheckParams(params_, "wbic");
   M_.resize(nv_, nv_);
@@ -43,13 +45,13 @@ Wbic::MatX Wbic::SymPinv(const MatX& A) const {
 
 void Wbic::Evaluate(const RobotState& s) {
   mjData* d = data_.get();
-  double* qpos = d->qpos + index_.root_qpos;
-  double* qvel = d->qvel + index_.root_dof;
+  double* qpos = d->qpos + index_->root_qpos;
+  double* qvel = d->qvel + index_->root_dof;
   for (int k = 0; k < 3; ++k) qpos[k] = s.p_WB[k], qvel[k] = s.v_WB[k], qvel[3 + k] = s.w_B[k];
   qpos[3] = s.q_WB.w(), qpos[4] = s.q_WB.x(), qpos[5] = s.q_WB.y(), qpos[6] = s.q_WB.z();
   for (int k = 0; k < kNumJoints; ++k) {
-    d->qpos[index_.qpos_adr[k]] = s.q[k];
-    d->qvel[index_.dof_adr[k]] = s.qd[k];
+    d->qpos[index_->qpos_adr[k]] = s.q[k];
+    d->qvel[index_->dof_adr[k]] = s.qd[k];
   }
   // the pieces of mj_forward the dynamics need: no collision, no constraint
   mj_kinematics(model_, d);
@@ -60,10 +62,10 @@ void Wbic::Evaluate(const RobotState& s) {
   mj_rne(model_, d, 0, h_.data());
   Minv_ = M_.llt().solve(MatX::Identity(nv_, nv_));
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    mj_jacSite(model_, d, jacp_.data(), nullptr, index_.foot_site[leg]);
+    mj_jacSite(model_, d, jacp_.data(), nullptr, index_->foot_site[leg]);
     J_foot_[leg] = RowJac(jacp_.data(), 3, nv_);
   }
-  mj_jacBody(model_, d, jacp_.data(), jacr_.data(), index_.body_id);
+  mj_jacBody(model_, d, jacp_.data(), jacr_.data(), index_->body_id);
   J_body_pos_ = RowJac(jacp_.data(), 3, nv_);
   J_body_ori_ = RowJac(jacr_.data(), 3, nv_);
 }
@@ -143,7 +145,7 @@ void Wbic::Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out) 
   qp_.ub.head(6) = rhs;
   for (int i = 0; i < nc; ++i) {
     const int row = 6 + 4 * i, col = 6 + 3 * i;
-    qp::SetFrictionPyramid(&qp_, row, col, params_.mu, params_.fz_max_n);
+    qp::SetFrictionPyramid(&qp_, row, col, mu_, params_.fz_max_n);
     // the rows constrain f_mpc + d_f: move the MPC part to the bounds
     for (int r = row; r < row + 4; ++r) {
       const double a_f = qp_.A.row(r).segment<3>(col).dot(f_mpc.segment<3>(3 * i));
@@ -163,7 +165,7 @@ void Wbic::Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out) 
   VecX tau = M_ * qdd + h_;
   if (nc > 0) tau -= Jc_.transpose() * f;
   for (int k = 0; k < kNumJoints; ++k) {
-    const int dof = index_.dof_adr[k];
+    const int dof = index_->dof_adr[k];
     out->tau_ff[k] = tau[dof];
     out->q_des[k] = s.q[k] + dq_[dof];
     out->qd_des[k] = qd_cmd_[dof];

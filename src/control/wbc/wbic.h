@@ -25,7 +25,7 @@
 #include "common/robot_state.h"
 #include "control/swing/swing.h"
 #include "model/mujoco_ptr.h"
-#include "model/robot_index.h"
+#include "model/robot_description.h"
 #include "qp/dual_active_set.h"
 
 namespace mmc::control {
@@ -37,7 +37,6 @@ struct WbicParams {
   double kp_swing = 500.0, kd_swing = 10.0;
   double w_base = 0.1;         // QP weight on the base-acceleration relaxation
   double w_force = 1.0;        // QP weight on the force relaxation
-  double mu = 0.4;
   double fz_max_n = 1500.0;
 
   template <class V>
@@ -51,7 +50,6 @@ struct WbicParams {
     v("kd_swing", kd_swing, Range{0.0, 1e3});
     v("w_base", w_base, Range{1e-6, 1e6});
     v("w_force", w_force, Range{1e-6, 1e6});
-    v("mu", mu, Range{0.05, 2.0});
     v("fz_max_n", fz_max_n, Range{1.0, 1e5});
   }
 };
@@ -76,8 +74,10 @@ struct WbicOutput {
 
 class Wbic {
  public:
-  // `nominal` is the controller's model: it must outlive the Wbic and is never written.
-  Wbic(const mjModel* nominal, const WbicParams& params);
+  // `nominal` is the controller's model and `robot` its description: both must outlive
+  // the Wbic and are never written. mu: the friction coefficient of the pyramid.
+  Wbic(const mjModel* nominal, const model::RobotDescription& robot, const WbicParams& params,
+       double mu);
 
   void Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out);
 
@@ -93,9 +93,10 @@ class Wbic {
   MatX SymPinv(const MatX& A) const;
 
   const mjModel* model_;
-  model::DataPtr data_;
-  model::RobotIndex index_;
+  model::ScratchData data_;
+  const model::RobotIndex* index_;
   WbicParams params_;
+  double mu_;
   int nv_;
   MatX M_, Minv_, Jc_, N_kin_, N_dyn_;
   VecX h_, dq_, qd_cmd_, qdd_;

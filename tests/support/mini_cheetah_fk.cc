@@ -1,11 +1,9 @@
-#include "model/kinematics.h"
+#include "support/mini_cheetah_fk.h"
 
 #include <cmath>
 
-#include "model/mujoco_ptr.h"
-#include "model/robot_index.h"
 
-namespace mmc::model {
+namespace mmc::support {
 
 Vec3 AbadPositionInBody(int leg) {
   return {LegFront(leg) * LegGeometry::kAbadX, LegSide(leg) * LegGeometry::kAbadY, 0.0};
@@ -46,15 +44,4 @@ Mat3 FootJacobianInBody(int leg, const Vec3& q) {
   return J;
 }
 
-Vec3 CenterOfMassInBody(const mjModel* m, const Vec3& leg_q) {
-  const RobotIndex index = RobotIndex::Build(m);
-  DataPtr d = MakeData(m);
-  for (int k = 0; k < kNumJoints; ++k) d->qpos[index.qpos_adr[k]] = leg_q[k % kJointsPerLeg];
-  mj_kinematics(m, d.get());
-  mj_comPos(m, d.get());
-  const Vec3 c_W(d->subtree_com + 3 * index.body_id), p_W(d->xpos + 3 * index.body_id);
-  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WB(d->xmat + 9 * index.body_id);
-  return R_WB.transpose() * (c_W - p_W);
-}
-
-}  // namespace mmc::model
+}  // namespace mmc::support

@@ -1,12 +1,10 @@
-// Closed-form leg kinematics of the Mini Cheetah (MINI_CHEETAH.md), used as an oracle
-// for the MJCF and by controllers that want the analytic leg.
+// Closed-form leg kinematics of the Mini Cheetah (docs/MODEL.md): a test oracle for the
+// MJCF and for the robot description's generic leg chains. Never used by the controller.
 #pragma once
-
-#include <mujoco/mujoco.h>
 
 #include "common/types.h"
 
-namespace mmc::model {
+namespace mmc::support {
 
 struct LegGeometry {
   static constexpr double kAbadX = 0.19;    // m, ab/ad joint from body COM, x
@@ -35,8 +33,9 @@ Vec3 FootPositionInBody(int leg, const Vec3& q);
 // relative to the body is J qd, and a force f at the foot (in B) maps to J^T f.
 Mat3 FootJacobianInBody(int leg, const Vec3& q);
 
-// The whole robot's centre of mass in B (relative to the body origin), m, for the pose
-// with every leg at leg_q, computed by MuJoCo on model m.
-Vec3 CenterOfMassInBody(const mjModel* m, const Vec3& leg_q);
+// -1 for right legs (FR, HR), +1 for left legs.
+inline double LegSide(int leg) { return (leg == kFR || leg == kHR) ? -1.0 : 1.0; }
+// +1 for front legs, -1 for hind legs.
+inline double LegFront(int leg) { return leg <= kFL ? 1.0 : -1.0; }
 
-}  // namespace mmc::model
+}  // namespace mmc::support

@@ -1,0 +1,47 @@
+// MIT's speed-gated roll/pitch integral, as their Mini Cheetah MPC has it: a baseline.
+// Every period dt, with v the body velocity in the yaw frame:
+//   I_pitch += dt (0 - pitch) / v_x   when |v_x| > min_vx,   clamped to +-limit
+//   I_roll  += dt (0 - roll)  / v_y   when |v_y| > min_vy,   clamped to +-limit
+// and the MPC's orientation reference is offset by (v_y I_roll, v_x I_pitch, 0). The
+// correction scales with speed: in place it does nothing, by design.
+#pragma once
+
+#include "common/config.h"
+#include "control/controller.h"
+
+namespace mmc::control {
+
+struct MitIntegralParams {
+  bool enabled = false;
+  double period_s = 0.026;       // MIT runs it with the MPC
+  double limit = 0.25;           // rad s / m
+  double min_vx_mps = 0.2;
+  double min_vy_mps = 0.1;
+
+  template <class V>
+  void Visit(V& v) {
+    v("enabled", enabled);
+    v("period_s", period_s, Range{1e-4, 1.0});
+    v("limit", limit, Range{0.0, 1.0});
+    v("min_vx_mps", min_vx_mps, Range{0.0, 10.0});
+    v("min_vy_mps", min_vy_mps, Range{0.0, 10.0});
+  }
+};
+
+class MitIntegral final : public Compensator {
+ public:
+  explicit MitIntegral(const MitIntegralParams& params);
+
+  const char* name() const override { return "mit_integral"; }
+  void Reset(const RobotState&) override { roll_int_ = pitch_int_ = 0.0; }
+  double period_s() const override { return params_.period_s; }
+  void Update(const RobotState& estimate, const CompensatorContext& context,
+              CompensatorOutput* out) override;
+  std::unique_ptr<Compensator> Clone() const override { return std::make_unique<MitIntegral>(*this); }
+
+ private:
+  MitIntegralParams params_;
+  double roll_int_ = 0.0, pitch_int_ = 0.0;
+};
+
+}  // namespace mmc::control

@@ -1,0 +1,28 @@
+// Every compensator the stack can run, each switched on by its own scenario section.
+// A new method is a new file, a section here and one entry in the table in registry.cc.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "control/compensators/mit_integral.h"
+#include "control/controller.h"
+#include "control/mmc/pitch_motor_map.h"
+
+namespace mmc::control {
+
+struct CompensatorParams {
+  PitchMotorMapParams motor_map;   // on unless motor_map.mode is off
+  MitIntegralParams mit_integral;  // on with mit_integral.enabled
+
+  template <class V>
+  void Visit(V& v) {
+    v.Section("motor_map", motor_map);
+    v.Section("mit_integral", mit_integral);
+  }
+};
+
+// The compensators that `p` switches on, in the table's order.
+std::vector<std::unique_ptr<Compensator>> MakeCompensators(const CompensatorParams& p);
+
+}  // namespace mmc::control

@@ -1,0 +1,74 @@
+// The two small interfaces the control layer is built from.
+//
+// A Controller turns the estimate into joint torques. The owner of the clock calls
+// Update at every physics step with the tick; the controller runs each of its stages
+// when the tick says that stage's declared Rate is due, and holds its output between.
+//
+// A Compensator adds to what the locomotion stack commands, at its own declared period:
+// a force per stance leg (mapped to joint torques as J^T f by the leg controller), an
+// offset of the body's roll/pitch/yaw reference, or both. The motor map and the
+// baselines are compensators; the stack sums what they return.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "common/clock.h"
+#include "common/robot_state.h"
+#include "control/gait/gait.h"
+
+namespace mmc::control {
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // Starts from the state `s` (the clock restarts at s.time_s).
+  virtual void Reset(const RobotState& s) = 0;
+  // The joint torque command for this physics step, N m.
+  virtual Vec12 Update(const Tick& now, const RobotState& estimate) = 0;
+  // The feet the controller believes are firmly on the ground: an estimator's cue.
+  virtual std::array<bool, kNumLegs> TrustedFeet() const {
+    std::array<bool, kNumLegs> all;
+    all.fill(true);
+    return all;
+  }
+  // A copy with its own state and workspace, sharing only constant model data.
+  virtual std::unique_ptr<Controller> Clone() const = 0;
+};
+
+// What the stack tells a compensator besides the estimate.
+struct CompensatorContext {
+  const GaitPhase* gait = nullptr;  // which legs are in stance
+  Vec3 v_cmd = Vec3::Zero();        // filtered command: forward, left (m/s), yaw rate (rad/s)
+};
+
+struct CompensatorOutput {
+  // per leg, in B, the force the foot applies to the ground, N; used on stance legs only
+  LegVectors f_B = ZeroLegVectors();
+  Vec3 rpy_ref_offset = Vec3::Zero();  // added to the body's orientation reference, rad
+
+  void SetZero() {
+    for (auto& f : f_B) f.setZero();
+    rpy_ref_offset.setZero();
+  }
+  CompensatorOutput& operator+=(const CompensatorOutput& o) {
+    for (int leg = 0; leg < kNumLegs; ++leg) f_B[leg] += o.f_B[leg];
+    rpy_ref_offset += o.rpy_ref_offset;
+    return *this;
+  }
+};
+
+class Compensator {
+ public:
+  virtual ~Compensator() = default;
+  virtual const char* name() const = 0;
+  virtual void Reset(const RobotState& s) = 0;
+  // Update is called every period_s(); the output is held in between.
+  virtual double period_s() const = 0;
+  virtual void Update(const RobotState& estimate, const CompensatorContext& context,
+                      CompensatorOutput* out) = 0;
+  virtual std::unique_ptr<Compensator> Clone() const = 0;
+};
+
+}  // namespace mmc::control

@@ -1,0 +1,84 @@
+#include "experiment/signals.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace mmc::experiment {
+
+std::vector<Signal> StandardSignals(const model::RobotDescription& robot) {
+  std::vector<Signal> c;
+  auto add = [&](std::string name, std::string unit, std::function<double(const ClosedLoop&)> f) {
+    c.push_back({std::move(name), std::move(unit), std::move(f)});
+  };
+  add("t", "s", [](const ClosedLoop& sim) { return sim.truth().time_s; });
+  const char* kAngles[] = {"roll", "pitch", "yaw"};
+  const char* kAxes[] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) add(kAngles[k], "rad", [k](const ClosedLoop& sim) { return sim.truth().rpy[k]; });
+  for (int k = 0; k < 3; ++k) add(kAxes[k], "m", [k](const ClosedLoop& sim) { return sim.truth().p_WB[k]; });
+  for (int k = 0; k < 3; ++k) {
+    add(std::string("v") + kAxes[k], "m/s", [k](const ClosedLoop& sim) { return sim.truth().v_WB[k]; });
+  }
+  add("pitch_rate", "rad/s", [](const ClosedLoop& sim) { return sim.truth().w_B.y(); });
+  const struct {
+    const char* kind;
+    const char* unit;
+    Vec12 RobotState::*field;
+  } joints[] = {{"q", "rad", &RobotState::q}, {"qd", "rad/s", &RobotState::qd}, {"tau", "N m", &RobotState::tau}};
+  for (const auto& j : joints) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      for (int k = 0; k < kJointsPerLeg; ++k) {
+        const int i = kJointsPerLeg * leg + k;
+        const auto field = j.field;
+        add(std::string(j.kind) + "_" + robot.params.leg_names[leg] + "_" + robot.params.joint_names[k],
+            j.unit, [field, i](const ClosedLoop& sim) { return (sim.truth().*field)[i]; });
+      }
+    }
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    add("contact_" + robot.params.leg_names[leg], "1",
+        [leg](const ClosedLoop& sim) { return sim.truth().contact[leg] ? 1.0 : 0.0; });
+  }
+  add("mm_on", "1", [](const ClosedLoop& sim) {
+    const auto* mm = sim.motor_map();
+    return mm && mm->enabled_at(sim.truth().time_s) ? 1.0 : 0.0;
+  });
+  add("mm_reward", "1", [](const ClosedLoop& sim) {
+    const auto* mm = sim.motor_map();
+    return mm ? mm->last_reward() : 0.0;
+  });
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    for (int k : {0, 2}) {
+      add(std::string("mm_f") + kAxes[k] + "_" + robot.params.leg_names[leg], "N",
+          [leg, k](const ClosedLoop& sim) {
+            const auto* loco = sim.locomotion();
+            return loco ? loco->compensation().f_B[leg][k] : 0.0;
+          });
+    }
+  }
+  return c;
+}
+
+LogObserver::LogObserver(const std::string& dir, std::vector<Signal> signals, double period_s,
+                         double physics_dt_s)
+    : signals_(std::move(signals)), rate_("log.period_s", period_s, physics_dt_s) {
+  std::vector<std::string> names;
+  nlohmann::json units = nlohmann::json::object();
+  for (const Signal& s : signals_) {
+    names.push_back(s.name);
+    units[s.name] = s.unit;
+  }
+  log_ = std::make_unique<sim::CsvLog>(dir + "/log.csv", names);
+  std::ofstream(dir + "/log.units.json") << units.dump(2) << "\n";
+  row_.resize(signals_.size());
+}
+
+void LogObserver::OnStep(const ClosedLoop& sim, const RunResult&) {
+  if (sim.now().Due(rate_)) Write(sim);
+}
+
+void LogObserver::Write(const ClosedLoop& sim) {
+  for (std::size_t i = 0; i < signals_.size(); ++i) row_[i] = signals_[i].read(sim);
+  log_->Write(row_);
+}
+
+}  // namespace mmc::experiment
