@@ -34,6 +34,25 @@ void BM_MpcBuildAndSolve(benchmark::State& st) {
 }
 BENCHMARK(BM_MpcBuildAndSolve)->Unit(benchmark::kMicrosecond);
 
+// the WBIC alone, on a copy of the running one, with the stack's current command
+void BM_WbicUpdate(benchmark::State& st) {
+  auto sim = TrottingRobot();
+  const control::LocomotionController& loco = *sim->locomotion();
+  control::Wbic wbic = *loco.wbic();
+  control::WbicCommand cmd;
+  const auto& ref = loco.mpc().reference(0);
+  cmd.rpy_des = ref.segment<3>(0);
+  cmd.p_des_W = ref.segment<3>(3) - sim->estimate().R_WB * loco.mpc().com_offset_B();
+  cmd.w_des_W = ref.segment<3>(6);
+  cmd.v_des_W = ref.segment<3>(9);
+  cmd.stance = loco.gait_phase().Stance();
+  cmd.f_mpc_W = loco.mpc_forces();
+  control::WbicOutput out;
+  for (auto _ : st) wbic.Update(sim->estimate(), cmd, &out);
+  st.counters["stance_feet"] = cmd.stance[0] + cmd.stance[1] + cmd.stance[2] + cmd.stance[3];
+}
+BENCHMARK(BM_WbicUpdate)->Unit(benchmark::kMicrosecond);
+
 // one control tick without the MPC, on a clone of the running controller: gait,
 // footsteps, WBIC (dynamics on the nominal model, task passes, QP), leg commands and torques
 void BM_WbicTick(benchmark::State& st) {

@@ -2,10 +2,14 @@ include(GoogleTest)
 
 # What the tests and the benchmarks share: an allocation counter, QP generators and the
 # recorded-QP reader, the shell runner and the Mini Cheetah's closed-form kinematics.
-add_library(mmc_test_support STATIC support/alloc_counter.cc support/mini_cheetah_fk.cc)
+add_library(mmc_test_support STATIC support/mini_cheetah_fk.cc)
 target_include_directories(mmc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mmc_test_support PUBLIC mmc_qp mmc_common)
 target_compile_definitions(mmc_test_support PUBLIC MMC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# counts every heap allocation of the binary that links it: the no-allocation tests only
+add_library(mmc_alloc_counter STATIC support/alloc_counter.cc)
+target_include_directories(mmc_alloc_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # One test binary per layer; each source file mirrors one in src/.
 function(mmc_test name)
@@ -29,16 +33,16 @@ target_compile_definitions(app_test PRIVATE MMC_CLI="$<TARGET_FILE:cheetah-mmc>"
                            MMC_BUILD_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(app_test cheetah-mmc)
 mmc_test(motormap_test SOURCES motormap/motor_map_test.cc LIBS mmc_motormap)
-mmc_test(motormap_no_alloc_test SOURCES motormap/no_alloc_test.cc LIBS mmc_motormap)
+mmc_test(motormap_no_alloc_test SOURCES motormap/no_alloc_test.cc LIBS mmc_motormap mmc_alloc_counter)
 if(MMC_WITH_ALGLIB)
   mmc_test(qp_test SOURCES qp/qp_test.cc LIBS mmc_qp mmc_qp_alglib)
 endif()
-mmc_test(qp_no_alloc_test SOURCES qp/no_alloc_test.cc LIBS mmc_qp)
+mmc_test(qp_no_alloc_test SOURCES qp/no_alloc_test.cc LIBS mmc_qp mmc_alloc_counter)
 mmc_test(control_test SOURCES control/gait_test.cc control/swing_test.cc control/mpc_test.cc
          control/wbic_test.cc control/leg_controller_test.cc control/kalman_test.cc
          control/ground_plane_test.cc control/pitch_motor_map_test.cc
-         control/locomotion_test.cc LIBS mmc_control)
-mmc_test(control_no_alloc_test SOURCES control/no_alloc_test.cc LIBS mmc_control)
+         control/locomotion_test.cc LIBS mmc_control mmc_sim)
+mmc_test(control_no_alloc_test SOURCES control/no_alloc_test.cc LIBS mmc_control mmc_alloc_counter)
 add_executable(record_qps qp/record_qps.cc)
 target_link_libraries(record_qps PRIVATE mmc_experiment mmc_test_support)
 mmc_test(viewer_test SOURCES app/viewer_test.cc LIBS mmc_render)

@@ -132,6 +132,11 @@ RobotDescription RobotDescription::Build(const mjModel* m, const RobotParams& pa
   CheckParams(params, source);
   RobotDescription r;
   r.params = params;
+  if (m->nv != 6 + kNumJoints) {
+    throw ConfigError(source + " (" + params.mjcf + "): the model has " + std::to_string(m->nv) +
+                      " degrees of freedom; a robot has a free torso and " +
+                      std::to_string(kNumJoints) + " joints, " + std::to_string(6 + kNumJoints));
+  }
   try {
     r.index = RobotIndex::Build(m, params.torso_body, params.root_joint, params.leg_names,
                                 params.joint_names);

@@ -1,4 +1,4 @@
-// Closed-loop acceptance of the MPC-WBIC trot on the full MuJoCo model (issue 4).
+// Closed-loop acceptance of the MPC-WBIC trot on the full MuJoCo model.
 #include <gtest/gtest.h>
 
 #include "common/resources.h"
@@ -17,9 +17,10 @@ TEST(LocomotionTest, NominalTrotInPlaceFor30s) {
   ASSERT_EQ(s.duration_s, 30.0);
   const RunResult r = RunScenario(s, "");
   ASSERT_EQ(r.status, "completed") << r.fall_reason;
+  // measured: |pitch| 0.33 deg, height 0.288 m, drift 0.3 mm over the last 25 s
   EXPECT_LT(r.steady.abs_pitch_deg.mean(), 0.5);
-  EXPECT_NEAR(r.steady.height_m.mean(), 0.29, 0.02);
-  EXPECT_LT((r.final_state.p_WB - r.initial_state.p_WB).head<2>().norm(), 0.3);
+  EXPECT_NEAR(r.steady.height_m.mean(), 0.29, 0.005);
+  EXPECT_LT((r.steady.p_end - r.steady.p_start).head<2>().norm(), 0.001);
   EXPECT_EQ(r.mpc_failures, 0);
   EXPECT_EQ(r.wbic_failures, 0);
 }
@@ -29,8 +30,9 @@ TEST(LocomotionTest, NominalWalkAtOneMetrePerSecond) {
   ASSERT_EQ(s.log.metrics_start_s, 4.0);  // the last 8 s of 12
   const RunResult r = RunScenario(s, "");
   ASSERT_EQ(r.status, "completed") << r.fall_reason;
-  EXPECT_NEAR(r.steady.vx_mps.mean(), 1.0, 0.1);
-  EXPECT_LT(std::abs(r.final_state.p_WB.y() - r.initial_state.p_WB.y()), 0.5);
+  // measured: 1.0003 m/s, 0.8 mm sideways over 8 m
+  EXPECT_NEAR(r.steady.vx_mps.mean(), 1.0, 0.01);
+  EXPECT_LT(std::abs(r.final_state.p_WB.y() - r.initial_state.p_WB.y()), 0.003);
 }
 
 TEST(LocomotionTest, FrontLoadLeansTheNoseDownWithoutAFall) {
@@ -39,8 +41,10 @@ TEST(LocomotionTest, FrontLoadLeansTheNoseDownWithoutAFall) {
     const Scenario loaded = Load(file, {"duration_s=10", "load.front_leg_mass_scale=2"});
     const RunResult rn = RunScenario(nominal, ""), rl = RunScenario(loaded, "");
     ASSERT_EQ(rl.status, "completed") << file << ": " << rl.fall_reason;
-    // several degrees nose-down, far beyond the nominal robot's lean
+    // several degrees nose-down (measured 3.2 in place, 5.2 walking), far beyond the
+    // nominal robot's lean
     EXPECT_GT(rl.steady.pitch_deg.mean(), 2.0) << file;
+    EXPECT_LT(rl.steady.pitch_deg.mean(), 7.0) << file;
     EXPECT_GT(rl.steady.pitch_deg.mean() - rn.steady.pitch_deg.mean(), 2.0) << file;
   }
 }

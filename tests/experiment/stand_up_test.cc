@@ -22,7 +22,8 @@ TEST(StandUpTest, StandsAtTheKinematicHeightAndLevel) {
   EXPECT_NEAR(r.final_state.p_WB.z(), stand_height, 0.01);
   EXPECT_LT(std::abs(r.final_state.rpy.x()) * kDegPerRad, 0.5);
   EXPECT_LT(std::abs(r.final_state.rpy.y()) * kDegPerRad, 0.5);
-  // it started lying on its folded legs, well below that
+  // it started lying on its folded legs, well below that, and rose to it
+  EXPECT_LT(r.initial_state.p_WB.z(), 0.12);
   EXPECT_GT(r.steady.height_m.mean(), 0.27);
 }
 

@@ -18,7 +18,6 @@ TEST(ActuatorTest, TorqueSpeedEnvelope) {
   // the torque available vanishes at V / (2 KT G): 40 rad/s (ab/ad, hip), 25.7 (knee)
   EXPECT_NEAR(a.Torque(1, 100.0, 40.0), 0.0, 1e-9);
   EXPECT_NEAR(a.Torque(2, 100.0, 24.0 / (0.1 * 9.33)), 0.0, 1e-9);
-  EXPECT_NEAR(24.0 / (0.1 * 9.33), 25.72, 0.01);
   // at 30 rad/s the hip has G 1.5 KT (V - 2 KT G qd) / R = 6 * 0.075 * 6 / 0.173 N m
   EXPECT_NEAR(a.Torque(1, 100.0, 30.0), 6 * 0.075 * (24.0 - 18.0) / 0.173, 1e-9);
   // monotone in speed, and braking (torque against the motion) keeps the full cap

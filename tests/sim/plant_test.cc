@@ -56,7 +56,10 @@ TEST_F(PlantTest, FeetReportContactWhenStanding) {
   // standing still, the motors are far from their limits: the plant applied the command
   EXPECT_LT(tau.cwiseAbs().maxCoeff(), 17.0);
   EXPECT_LT((plant.applied_torque() - tau).norm(), 1e-9);
-  EXPECT_EQ(s.tau, plant.applied_torque());
+  // and the state reports what MuJoCo's motors applied
+  for (int k = 0; k < kNumJoints; ++k) {
+    EXPECT_EQ(s.tau[k], plant.data()->actuator_force[robot_.index.actuator_id[k]]) << k;
+  }
 }
 
 TEST_F(PlantTest, PhysicsStepIsConfigurable) {

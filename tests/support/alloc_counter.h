@@ -1,4 +1,5 @@
-// Counts heap allocations: linking alloc_counter.cc replaces the global operator new.
+// Counts heap allocations: linking alloc_counter.cc puts a counting malloc in front of
+// glibc's, which operator new, Eigen and C code all use.
 #pragma once
 
 namespace mmc::testing {

@@ -1,6 +1,5 @@
 #include "control/wbc/wbic.h"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include "common/rotation.h"
@@ -9,38 +8,38 @@
 namespace mmc::control {
 namespace {
 
-using RowJac = Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>>;
+// The pseudo-inverse of a symmetric PSD matrix: the inverse when it is well conditioned,
+// else by its eigen-decomposition with the eigenvalues below 1e-9 of the largest dropped,
+// robust near singular legs. Fixed (or fixed-maximum) sizes, so nothing is allocated.
+template <class M>
+M SymPinv(const M& A) {
+  // a well-conditioned matrix (every stance leg away from its singularity): Cholesky
+  Eigen::LLT<M> llt(A);
+  if (llt.info() == Eigen::Success) {
+    const auto d = llt.matrixLLT().diagonal();
+    if (d.minCoeff() > 1e-3 * d.maxCoeff()) {
+      M inv = M::Identity(A.rows(), A.cols());
+      llt.solveInPlace(inv);
+      return inv;
+    }
+  }
+  Eigen::SelfAdjointEigenSolver<M> eig(A);
+  const auto& l = eig.eigenvalues();
+  const double tol = 1e-9 * std::max(1.0, l.cwiseAbs().maxCoeff());
+  auto inv = l;
+  for (int i = 0; i < l.size(); ++i) inv[i] = l[i] > tol ? 1.0 / l[i] : 0.0;
+  const M V = eig.eigenvectors();
+  return (V * inv.asDiagonal()).lazyProduct(V.transpose());
+}
 
 }  // namespace
 
 Wbic::Wbic(const mjModel* nominal, const model::RobotDescription& robot, const WbicParams& params,
            double mu)
-    : model_(nominal),
-      data_(nominal),
-      index_(&robot.index),
-      params_(params),
-      mu_(mu),
-      nv_(nominal->nv) {
+    : model_(nominal), index_(&robot.index), params_(params), mu_(mu), data_(nominal) {
   CheckParams(params_, "wbic");
-  M_.resize(nv_, nv_);
-  h_.resize(nv_);
-  jacp_.resize(3 * nv_);
-  jacr_.resize(3 * nv_);
-  for (auto& J : J_foot_) J.resize(3, nv_);
-  J_body_pos_.resize(3, nv_);
-  J_body_ori_.resize(3, nv_);
-}
-
-Wbic::MatX Wbic::SymPinv(const MatX& A) const {
-  // eigen-decomposition with small eigenvalues dropped: robust near singular legs
-  Eigen::SelfAdjointEigenSolver<MatX> eig(A);
-  const VecX& l = eig.eigenvalues();
-  const double tol = 1e-9 * std::max(1.0, l.cwiseAbs().maxCoeff());
-  VecX inv = VecX::Zero(l.size());
-  for (int i = 0; i < l.size(); ++i) {
-    if (l[i] > tol) inv[i] = 1.0 / l[i];
-  }
-  return eig.eigenvectors() * inv.asDiagonal() * eig.eigenvectors().transpose();
+  jacp_.resize(3, kNv);
+  jacr_.resize(3, kNv);
 }
 
 void Wbic::Evaluate(const RobotState& s) {
@@ -60,54 +59,71 @@ void Wbic::Evaluate(const RobotState& s) {
   mj_comVel(model_, d);
   mj_fullM(model_, M_.data(), d->qM);  // symmetric: row- or column-major alike
   mj_rne(model_, d, 0, h_.data());
-  Minv_ = M_.llt().solve(MatX::Identity(nv_, nv_));
+  // M^-1 once per tick: Cholesky, then L^-1 by substitution, M^-1 = L^-T L^-1
+  const Eigen::LLT<MatN> llt(M_);
+  const MatN& L = llt.matrixLLT();  // lower triangle
+  MatN Linv = MatN::Zero();
+  for (int j = 0; j < kNv; ++j) {
+    Linv(j, j) = 1.0 / L(j, j);
+    for (int i = j + 1; i < kNv; ++i) {
+      double sum = 0.0;
+      for (int k = j; k < i; ++k) sum += L(i, k) * Linv(k, j);
+      Linv(i, j) = -sum / L(i, i);
+    }
+  }
+  Minv_ = Linv.transpose().lazyProduct(Linv);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     mj_jacSite(model_, d, jacp_.data(), nullptr, index_->foot_site[leg]);
-    J_foot_[leg] = RowJac(jacp_.data(), 3, nv_);
+    J_foot_[leg] = jacp_;
   }
   mj_jacBody(model_, d, jacp_.data(), jacr_.data(), index_->body_id);
-  J_body_pos_ = RowJac(jacp_.data(), 3, nv_);
-  J_body_ori_ = RowJac(jacr_.data(), 3, nv_);
+  J_body_pos_ = jacp_;
+  J_body_ori_ = jacr_;
 }
 
-void Wbic::AddTask(const MatX& J, const VecX& e, const VecX& xd_des, const VecX& xdd_cmd) {
-  const MatX I = MatX::Identity(nv_, nv_);
-  // kinematic pass
-  const MatX Jk = J * N_kin_;
-  const MatX Jk_pinv = Jk.transpose() * SymPinv(Jk * Jk.transpose());
+void Wbic::AddTask(const Jac3& J, const Vec3& e, const Vec3& xd_des, const Vec3& xdd_cmd) {
+  // kinematic pass: N <- N (I - Jk^+ Jk) = N - (N Jk^+) Jk
+  const Jac3 Jk = J.lazyProduct(N_kin_);
+  const Eigen::Matrix<double, kNv, 3> Jk_pinv = Jk.transpose().lazyProduct(SymPinv<Mat3>(Jk.lazyProduct(Jk.transpose())));
   dq_ += Jk_pinv * (e - J * dq_);
   qd_cmd_ += Jk_pinv * (xd_des - J * qd_cmd_);
-  N_kin_ = N_kin_ * (I - Jk_pinv * Jk);
-  // acceleration pass, dynamically consistent
-  const MatX Jd = J * N_dyn_;
-  const MatX Jd_bar = Minv_ * Jd.transpose() * SymPinv(Jd * Minv_ * Jd.transpose());
+  const Eigen::Matrix<double, kNv, 3> NJk_pinv = N_kin_.lazyProduct(Jk_pinv);
+  N_kin_ -= NJk_pinv.lazyProduct(Jk);
+  // acceleration pass, dynamically consistent: J_bar = M^-1 Jd^T (Jd M^-1 Jd^T)^+
+  const Jac3 Jd = J.lazyProduct(N_dyn_);
+  const Eigen::Matrix<double, kNv, 3> MinvJt = Minv_.lazyProduct(Jd.transpose());
+  const Eigen::Matrix<double, kNv, 3> Jd_bar = MinvJt.lazyProduct(SymPinv<Mat3>(Jd.lazyProduct(MinvJt)));
   qdd_ += Jd_bar * (xdd_cmd - J * qdd_);
-  N_dyn_ = N_dyn_ * (I - Jd_bar * Jd);
+  const Eigen::Matrix<double, kNv, 3> NJd_bar = N_dyn_.lazyProduct(Jd_bar);
+  N_dyn_ -= NJd_bar.lazyProduct(Jd);
 }
 
 void Wbic::Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out) {
   Evaluate(s);
-  const VecX qvel = Eigen::Map<const VecX>(data_->qvel, nv_);
+  const Eigen::Map<const VecN> qvel(data_->qvel);
 
   // contact: the first priority, whose null space the tasks live in
   int nc = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) nc += cmd.stance[leg];
-  Jc_.resize(3 * nc, nv_);
+  Jc_.resize(3 * nc, kNv);
   for (int leg = 0, i = 0; leg < kNumLegs; ++leg) {
     if (cmd.stance[leg]) Jc_.middleRows<3>(3 * i++) = J_foot_[leg];
   }
-  const MatX I = MatX::Identity(nv_, nv_);
-  dq_.setZero(nv_);
-  qd_cmd_.setZero(nv_);
-  qdd_.setZero(nv_);
+  dq_.setZero();
+  qd_cmd_.setZero();
+  qdd_.setZero();
+  N_kin_.setIdentity();
+  N_dyn_.setIdentity();
   if (nc > 0) {
-    const MatX Jc_pinv = Jc_.transpose() * SymPinv(Jc_ * Jc_.transpose());
-    N_kin_ = I - Jc_pinv * Jc_;
-    const MatX Jc_bar = Minv_ * Jc_.transpose() * SymPinv(Jc_ * Minv_ * Jc_.transpose());
-    N_dyn_ = I - Jc_bar * Jc_;
-  } else {
-    N_kin_ = I;
-    N_dyn_ = I;
+    using MatC = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxC, kMaxC>;
+    using JacCt = Eigen::Matrix<double, kNv, Eigen::Dynamic, 0, kNv, kMaxC>;
+    const MatC JJt = Jc_.lazyProduct(Jc_.transpose());
+    const JacCt Jc_pinv = Jc_.transpose().lazyProduct(SymPinv<MatC>(JJt));
+    N_kin_ -= Jc_pinv.lazyProduct(Jc_);
+    const JacCt MinvJt = Minv_.lazyProduct(Jc_.transpose());
+    const MatC JMJt = Jc_.lazyProduct(MinvJt);
+    const JacCt Jc_bar = MinvJt.lazyProduct(SymPinv<MatC>(JMJt));
+    N_dyn_ -= Jc_bar.lazyProduct(Jc_);
   }
 
   // body orientation: the error as a rotation vector in W
@@ -131,18 +147,20 @@ void Wbic::Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out) 
   // QP: relax the base acceleration and the MPC forces to satisfy the base dynamics
   const int n = 6 + 3 * nc;
   qp_.Resize(n, 6 + 4 * nc);
-  VecX f_mpc(3 * nc);
+  VecC f_mpc(3 * nc);
   for (int leg = 0, i = 0; leg < kNumLegs; ++leg) {
     if (cmd.stance[leg]) f_mpc.segment<3>(3 * i++) = cmd.f_mpc_W[leg];
   }
   for (int i = 0; i < 6; ++i) qp_.H(i, i) = 2.0 * params_.w_base;
   for (int i = 6; i < n; ++i) qp_.H(i, i) = 2.0 * params_.w_force;
-  qp_.A.topLeftCorner(6, 6) = M_.topLeftCorner(6, 6);
-  if (nc > 0) qp_.A.topRightCorner(6, 3 * nc) = -Jc_.leftCols(6).transpose();
-  VecX rhs = -(M_.topRows(6) * qdd_ + h_.head(6));
-  if (nc > 0) rhs += Jc_.leftCols(6).transpose() * f_mpc;
-  qp_.lb.head(6) = rhs;
-  qp_.ub.head(6) = rhs;
+  qp_.A.topLeftCorner(6, 6) = M_.topLeftCorner<6, 6>();
+  Eigen::Matrix<double, 6, 1> rhs = -(M_.topRows<6>() * qdd_ + h_.head<6>());
+  if (nc > 0) {
+    qp_.A.topRightCorner(6, 3 * nc) = -Jc_.leftCols<6>().transpose();
+    rhs.noalias() += Jc_.leftCols<6>().transpose() * f_mpc;
+  }
+  qp_.lb.head<6>() = rhs;
+  qp_.ub.head<6>() = rhs;
   for (int i = 0; i < nc; ++i) {
     const int row = 6 + 4 * i, col = 6 + 3 * i;
     qp::SetFrictionPyramid(&qp_, row, col, mu_, params_.fz_max_n);
@@ -156,14 +174,18 @@ void Wbic::Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out) 
     qp_.xu[col + 2] -= f_mpc[3 * i + 2];
   }
   out->qp_ok = solver_.Solve(qp_, &qp_result_) == qp::QpStatus::kOptimal;
-  VecX delta = VecX::Zero(n);
+  VecQ delta = VecQ::Zero(n);
   if (out->qp_ok) delta = qp_result_.x;
 
-  VecX qdd = qdd_;
-  qdd.head(6) += delta.head(6);
-  const VecX f = f_mpc + delta.tail(3 * nc);
-  VecX tau = M_ * qdd + h_;
-  if (nc > 0) tau -= Jc_.transpose() * f;
+  out->dq = dq_;
+  out->qd_cmd = qd_cmd_;
+  out->qdd_cmd = qdd_;
+  VecN& qdd = out->qdd;
+  qdd = qdd_;
+  qdd.head<6>() += delta.head<6>();
+  const VecC f = f_mpc + delta.tail(3 * nc);
+  VecN tau = M_ * qdd + h_;
+  if (nc > 0) tau.noalias() -= Jc_.transpose() * f;
   for (int k = 0; k < kNumJoints; ++k) {
     const int dof = index_->dof_adr[k];
     out->tau_ff[k] = tau[dof];

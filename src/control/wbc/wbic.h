@@ -1,9 +1,11 @@
 // Whole-body impulse control (Kim et al. 2019) on the NOMINAL MuJoCo model.
 //
-// Generalised coordinates are MuJoCo's: qd = [v_W (3), w_B (3), joint rates (12)], nv = 18.
+// Generalised coordinates are MuJoCo's: qd = [v_W (3), w_B (3), joint rates (12)], nv = 18
+// (the robot description checks that the model has no other degree of freedom).
 // Tasks, by priority: stance-foot contact (J_c), body orientation, body position, swing
 // feet. With N_0 = I and J_pre,i = J_i N_(i-1):
-//   kinematic pass (pseudo-inverse J^+ = J^T (J J^T)^+), starting from the contact null space:
+//   kinematic pass (pseudo-inverse J^+ = J^T (J J^T)^+), starting from the contact null space
+//   (N_i = N_(i-1) (I - J_pre,i^+ J_pre,i)):
 //     dq_i  = dq_(i-1) + J_pre,i^+ (e_i - J_i dq_(i-1)),   qd_i = qd_(i-1) + J_pre,i^+ (xd_i - J_i qd_(i-1))
 //   acceleration pass (dynamically consistent J_bar = M^-1 J^T (J M^-1 J^T)^+):
 //     qdd_i = qdd_(i-1) + J_bar_pre,i (xdd_cmd,i - J_i qdd_(i-1)),  xdd_cmd = a + Kp e + Kd (xd_des - xd)
@@ -18,6 +20,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <array>
 
@@ -65,10 +68,16 @@ struct WbicCommand {
 };
 
 struct WbicOutput {
+  using VecN = Eigen::Matrix<double, 6 + kNumJoints, 1>;
   Vec12 tau_ff = Vec12::Zero();   // joint torques, N m
   Vec12 q_des = Vec12::Zero();    // joint position targets, rad
   Vec12 qd_des = Vec12::Zero();   // joint velocity targets, rad/s
   LegVectors f_W = ZeroLegVectors();  // reaction forces after the QP, N
+  // the passes' results, in MuJoCo's generalised coordinates
+  VecN dq = VecN::Zero();         // position step of the kinematic pass
+  VecN qd_cmd = VecN::Zero();     // velocity of the kinematic pass
+  VecN qdd_cmd = VecN::Zero();    // acceleration of the task hierarchy, before the QP
+  VecN qdd = VecN::Zero();        // after the QP's base relaxation: M qdd + h = S^T tau + J_c^T f
   bool qp_ok = false;
 };
 
@@ -79,30 +88,40 @@ class Wbic {
   Wbic(const mjModel* nominal, const model::RobotDescription& robot, const WbicParams& params,
        double mu);
 
+  // Allocates nothing once the contact count has been seen.
   void Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out);
 
   double period_s() const { return params_.period_s; }
   const qp::QpProblem& qp_problem() const { return qp_; }
 
+  static constexpr int kNv = 6 + kNumJoints;  // generalised velocities of the floating base
+  using MatN = Eigen::Matrix<double, kNv, kNv>;
+  using VecN = Eigen::Matrix<double, kNv, 1>;
+  using Jac3 = Eigen::Matrix<double, 3, kNv>;
+
  private:
-  using MatX = Eigen::MatrixXd;
-  using VecX = Eigen::VectorXd;
+  static constexpr int kMaxC = 3 * kNumLegs;  // contact rows at most
+  using JacC = Eigen::Matrix<double, Eigen::Dynamic, kNv, 0, kMaxC, kNv>;
+  using VecC = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxC, 1>;
+  using VecQ = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6 + kMaxC, 1>;
+
   void Evaluate(const RobotState& s);
   // Adds one task to both passes and updates the null-space projectors.
-  void AddTask(const MatX& J, const VecX& e, const VecX& xd_des, const VecX& xdd_cmd);
-  MatX SymPinv(const MatX& A) const;
+  void AddTask(const Jac3& J, const Vec3& e, const Vec3& xd_des, const Vec3& xdd_cmd);
 
+  // constant after construction
   const mjModel* model_;
-  model::ScratchData data_;
   const model::RobotIndex* index_;
   WbicParams params_;
   double mu_;
-  int nv_;
-  MatX M_, Minv_, Jc_, N_kin_, N_dyn_;
-  VecX h_, dq_, qd_cmd_, qdd_;
-  std::array<MatX, kNumLegs> J_foot_;   // 3 x nv, W
-  MatX J_body_pos_, J_body_ori_;        // 3 x nv, W
-  std::vector<mjtNum> jacp_, jacr_;
+  // workspace: the nominal model's data and the passes' matrices
+  model::ScratchData data_;
+  MatN M_, Minv_, N_kin_, N_dyn_;
+  VecN h_, dq_, qd_cmd_, qdd_;
+  std::array<Jac3, kNumLegs> J_foot_;   // W
+  Jac3 J_body_pos_, J_body_ori_;        // W
+  JacC Jc_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor, 3, kNv> jacp_, jacr_;
   qp::DualActiveSetSolver solver_;
   qp::QpProblem qp_;
   qp::QpResult qp_result_;
