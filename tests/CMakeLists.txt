@@ -50,3 +50,18 @@ target_compile_definitions(control_test PRIVATE MMC_WITH_ALGLIB=$<BOOL:${MMC_WIT
 if(MMC_WITH_ALGLIB)
   target_link_libraries(control_test PRIVATE mmc_qp_alglib)
 endif()
+
+# The layers are enforced by the include folders: control cannot see experiment/.
+set(MMC_CONTROL_INCLUDES "$<TARGET_PROPERTY:mmc_control,INTERFACE_INCLUDE_DIRECTORIES>")
+foreach(name upward_include own_include)
+  add_test(NAME LayeringTest.${name}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only
+                   "-I$<JOIN:${MMC_CONTROL_INCLUDES},;-I>" ${CMAKE_CURRENT_SOURCE_DIR}/build/${name}.cc
+           COMMAND_EXPAND_LISTS)
+endforeach()
+set_tests_properties(LayeringTest.upward_include PROPERTIES
+                     PASS_REGULAR_EXPRESSION "experiment/runner.h: No such file")
+
+# An installed cheetah-mmc runs from anywhere.
+add_test(NAME InstallTest.RunsFromAnotherFolder
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/install_test.sh ${CMAKE_BINARY_DIR})
