@@ -24,7 +24,7 @@ baselines() {  # SETTING SCENARIO [--set ...]: MPC-WBIC alone, MIT's integral, t
   shift 2
   run "${setting}_mpc" "$scenario" "$@" --set motor_map.mode=off
   run "${setting}_integral" "$scenario" "$@" --set motor_map.mode=off \
-    --set locomotion.mpc.attitude_integral=true
+    --set mit_integral.enabled=true
   run "${setting}_oracle" "$scenario" "$@" --set motor_map.mode=off \
     --set controller_knows_load=true
 }

@@ -1,4 +1,4 @@
-<!-- Mini Cheetah, written from the facts in shared/spec/MINI_CHEETAH.md.
+<!-- Mini Cheetah, written from the published facts restated in docs/MODEL.md.
      Leg order FR, FL, HR, HL; right legs mirror the left ones in y.
      Rotors (0.055 kg each) are welded child bodies of the link that carries them, so they
      move with it (lumped); their reflected inertia I_rotor * gear^2 is the joint armature.

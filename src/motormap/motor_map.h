@@ -1,5 +1,5 @@
 // The Motor Map Controller: a Kohonen self-organising map with an output layer
-// learned from reward (Arena et al.; shared/spec/PAPER.md section 2). Robot-agnostic:
+// learned from reward (Arena et al.; docs/METHOD.md). Robot-agnostic:
 // inputs and outputs are plain vectors.
 //
 // The lattice has rows x cols neurons; neuron i at lattice cell (r_i, c_i) holds
