@@ -51,6 +51,15 @@ nlohmann::json InfoJson(const Scenario& s) {
   }
   j["total_mass_kg"] = {{"nominal", mmc::model::TotalMass(nominal.get())},
                         {"plant", mmc::model::TotalMass(plant.get())}};
+  const auto& I = robot.inertia_stand_B;
+  j["description"] = {
+      {"robot", robot_params.name},
+      {"legs", robot_params.leg_names},
+      {"stand_q_rad", robot_params.stand_q_rad},
+      {"com_stand_B_m", {robot.com_stand_B.x(), robot.com_stand_B.y(), robot.com_stand_B.z()}},
+      {"inertia_stand_B_kg_m2", {{I(0, 0), I(0, 1), I(0, 2)}, {I(1, 0), I(1, 1), I(1, 2)}, {I(2, 0), I(2, 1), I(2, 2)}}},
+      {"mpc_mass_kg", robot.mpc_mass_kg},
+      {"mpc_inertia_B_kg_m2", {robot.mpc_inertia_B.x(), robot.mpc_inertia_B.y(), robot.mpc_inertia_B.z()}}};
   j["load"] = {{"front_leg_mass_scale", s.load.front_leg_mass_scale},
                {"rear_leg_mass_scale", s.load.rear_leg_mass_scale},
                {"payload_kg", s.load.payload_kg}};
@@ -134,7 +143,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::vector<std::string> overrides;
-  auto* info = app.add_subcommand("info", "Print the model's masses as JSON (nominal and plant)");
+  auto* info = app.add_subcommand("info", "Print the robot's description and masses as JSON (nominal and plant)");
   info->add_option("--set", overrides, "Override a scenario field, e.g. load.front_leg_mass_scale=2")
       ->type_name("KEY=VALUE");
 

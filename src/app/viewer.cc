@@ -199,9 +199,9 @@ int RunViewer(const experiment::Scenario& scenario) {
     // overlay: time, attitude, speed, the map's state, the load
     const auto* mm = sim.motor_map();
     const char* map_state = !mm || !mm->enabled_at(s.time_s) ? "off"
-                            : mm->params().mode == "deploy" ? "deployed" : "learning";
+                            : mm->deployed() ? "deployed" : "learning";
     const experiment::RunResult& run = v.driver->result();
-    const std::string status = run.status == "fell" ? "FELL: " + run.fall_reason + " (Backspace resets)"
+    const std::string status = !run.fall_reason.empty() ? "FELL: " + run.fall_reason + " (Backspace resets)"
                                : v.driver->ended() ? "ENDED (Backspace resets)"
                                : v.paused          ? "PAUSED"
                                                    : "";

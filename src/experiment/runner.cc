@@ -89,7 +89,7 @@ bool RunDriver::Step() {
     if (!result_.fall_reason.empty()) result_.status = "fell";
   }
   for (Observer* o : observers_) o->OnStep(*sim_, result_);
-  ended_ = result_.status != "completed" || result_.physics_steps >= steps_;
+  ended_ = !result_.fall_reason.empty() || result_.physics_steps >= steps_;
   return true;
 }
 

@@ -33,8 +33,8 @@ struct RobotParams {
   std::vector<std::string> joint_names = {"abad", "hip", "knee"};  // torso outwards
   std::array<double, 3> stand_q_rad = {0.0, 0.0, 0.0};  // every leg, in joint order
   double body_height_m = 0.3;          // trotting height of the torso origin over the ground
-  // The MPC's single rigid body. Zero: the whole robot's mass, and its inertia about
-  // its centre of mass at the stand pose, both from the MJCF.
+  // The MPC's single rigid body. Zero: the whole robot's mass, and the diagonal of its
+  // inertia about its centre of mass at the stand pose, both from the MJCF.
   double mpc_mass_kg = 0.0;
   std::array<double, 3> mpc_inertia_kg_m2 = {0.0, 0.0, 0.0};  // diagonal, in B
 

@@ -114,8 +114,8 @@ void BlockDistances(const double* w, int stride, const double* x, int n_in, int 
   }
 }
 
-double Schedule(const std::string& shape, double v0, double v1, double progress) {
-  if (shape == "exponential" && v0 > 0 && v1 > 0) return v0 * std::pow(v1 / v0, progress);
+double Schedule(bool exponential, double v0, double v1, double progress) {
+  if (exponential && v0 > 0 && v1 > 0) return v0 * std::pow(v1 / v0, progress);
   return v0 + (v1 - v0) * progress;
 }
 
@@ -151,6 +151,7 @@ double PaperReward(double e_deg, double edot_deg_s, double beta) {
 MotorMap::MotorMap(const MotorMapParams& params) : params_(params), rng_(params.seed) {
   ValidateParams(params_, "motor_map");
   euclidean_ = params_.lattice_metric == "euclidean";
+  exponential_ = params_.schedule == "exponential";
   baseline_always_ = params_.baseline_update == "always";
   const int n = size();
   w_in_.resize(n, params_.n_in);
@@ -285,9 +286,9 @@ void MotorMap::Learn(ConstRef input, double reward, Ref output) {
 void MotorMap::AdvanceSchedule() {
   ++epoch_;
   const double p = std::min(1.0, static_cast<double>(epoch_) / params_.epochs);
-  eta_in_now_ = Schedule(params_.schedule, params_.eta_in, params_.eta_in_final, p);
-  eta_out_now_ = Schedule(params_.schedule, params_.eta_out, params_.eta_out_final, p);
-  radius_now_ = Schedule(params_.schedule, params_.radius, params_.radius_final, p);
+  eta_in_now_ = Schedule(exponential_, params_.eta_in, params_.eta_in_final, p);
+  eta_out_now_ = Schedule(exponential_, params_.eta_out, params_.eta_out_final, p);
+  radius_now_ = Schedule(exponential_, params_.radius, params_.radius_final, p);
   if (mode_ == Mode::kNeverEnding) {
     eta_in_now_ = std::max(eta_in_now_, params_.floor_eta_in);
     eta_out_now_ = std::max(eta_out_now_, params_.floor_eta_out);

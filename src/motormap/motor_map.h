@@ -182,6 +182,7 @@ class MotorMap {
   MotorMapParams params_;
   // the string choices of params_, decided once rather than per neighbour
   bool euclidean_ = false;
+  bool exponential_ = true;
   bool baseline_always_ = true;
   Mode mode_ = Mode::kLearn;
   Matrix w_in_;   // size x n_in, neuron-major

@@ -14,16 +14,19 @@ using MatN = Wbic::MatN;
 
 // A trot's double support: FR and HL in stance, FL and HR swinging toward targets that
 // lie 3 cm from where they are, the body 1 cm low and tilted 2 deg.
-struct TrotFixture {
+struct TrotFixture : ::testing::Test {
   const support::LoadedRobot& mc = support::MiniCheetah();
+  Wbic wbic{mc.model.get(), mc.robot, WbicParams{}, 0.4};
   RobotState s = support::StateAt(mc.robot, Vec3(0.0, -0.8, 1.6), Vec3(0.0, 0.0, 0.28), Vec3(0.0, 0.035, 0.0));
   WbicCommand cmd;
+  WbicOutput out;
   TrotFixture() {
     cmd.rpy_des.setZero();
     cmd.p_des_W = Vec3(0.0, 0.0, 0.29);
     cmd.stance = {true, false, false, true};
     for (int leg : {kFR, kHL}) cmd.f_mpc_W[leg] = Vec3(0.0, 0.0, 9.0 * 9.81 / 2);
     for (int leg : {kFL, kHR}) cmd.swing[leg].p = s.p_WF[leg] + Vec3(0.03, 0.0, 0.03);
+    wbic.Update(s, cmd, &out);
   }
 };
 
@@ -59,11 +62,10 @@ Dynamics Evaluate(const support::LoadedRobot& mc, const RobotState& s) {
   return dyn;
 }
 
-TEST(WbicTest, ContactIsTheFirstPriorityAndOrientationTheSecond) {
-  TrotFixture f;
-  Wbic wbic(f.mc.model.get(), f.mc.robot, WbicParams{}, 0.4);
-  WbicOutput out;
-  wbic.Update(f.s, f.cmd, &out);
+using WbicTrotTest = TrotFixture;
+
+TEST_F(WbicTrotTest, ContactIsTheFirstPriorityAndOrientationTheSecond) {
+  TrotFixture& f = *this;
   ASSERT_TRUE(out.qp_ok);
   const Dynamics dyn = Evaluate(f.mc, f.s);
   // the stance feet do not move in any of the passes
@@ -86,11 +88,8 @@ TEST(WbicTest, ContactIsTheFirstPriorityAndOrientationTheSecond) {
   EXPECT_GT((dyn.J[kFL] * (out.qdd_cmd - out2.qdd_cmd)).norm(), 7.0);  // Kp 500 x 4.2 cm: 21 m/s^2
 }
 
-TEST(WbicTest, TheTorquesSatisfyTheFloatingBaseDynamics) {
-  TrotFixture f;
-  Wbic wbic(f.mc.model.get(), f.mc.robot, WbicParams{}, 0.4);
-  WbicOutput out;
-  wbic.Update(f.s, f.cmd, &out);
+TEST_F(WbicTrotTest, TheTorquesSatisfyTheFloatingBaseDynamics) {
+  TrotFixture& f = *this;
   ASSERT_TRUE(out.qp_ok);
   const Dynamics dyn = Evaluate(f.mc, f.s);
   VecN residual = dyn.M * out.qdd + dyn.h;
@@ -129,8 +128,8 @@ TEST(WbicTest, StandingForcesAndTorquesStayWithinTheLimits) {
   EXPECT_LT(out.tau_ff.cwiseAbs().maxCoeff(), 8.0);
 }
 
-TEST(WbicTest, ACopyIsAnIndependentController) {
-  TrotFixture f;
+TEST_F(WbicTrotTest, ACopyIsAnIndependentController) {
+  TrotFixture& f = *this;
   Wbic a(f.mc.model.get(), f.mc.robot, WbicParams{}, 0.4);
   WbicOutput out_a, out_b;
   a.Update(f.s, f.cmd, &out_a);

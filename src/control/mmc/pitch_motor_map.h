@@ -106,6 +106,8 @@ class PitchMotorMap final : public Compensator {
   const motormap::MotorMap& map() const { return map_; }
   motormap::MotorMap& map() { return map_; }
   const PitchMotorMapParams& params() const { return params_; }
+  // A static lookup (mode deploy), rather than learning.
+  bool deployed() const { return deploy_; }
   double last_reward() const { return reward_; }
 
  private:
