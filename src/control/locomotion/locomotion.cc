@@ -47,32 +47,11 @@ LocomotionController::LocomotionController(const mjModel* nominal,
       leg_(robot) {
   CheckParams(params_, "locomotion");
   ground_.set_foot_radius(robot.foot_radius_m);
-  if (params_.mode == "wbic") wbic_ = std::make_unique<Wbic>(nominal, robot, params_.wbic, params_.friction_mu);
+  if (params_.mode == "wbic") wbic_.emplace(nominal, robot, params_.wbic, params_.friction_mu);
   for (auto& c : compensators) {
     const Rate rate(std::string(c->name()) + " period", c->period_s(), physics_dt_s);
-    compensators_.push_back({std::move(c), rate, {}});
+    compensators_.emplace_back(std::move(c), rate);
   }
-}
-
-LocomotionController::LocomotionController(const LocomotionController& o)
-    : robot_(o.robot_),
-      params_(o.params_),
-      control_rate_(o.control_rate_),
-      mpc_rate_(o.mpc_rate_),
-      gait_(o.gait_),
-      mpc_(o.mpc_),
-      swing_(o.swing_),
-      wbic_(o.wbic_ ? std::make_unique<Wbic>(*o.wbic_) : nullptr),
-      leg_(o.leg_),
-      ground_(o.ground_),
-      gait_phase_(o.gait_phase_),
-      v_cmd_(o.v_cmd_),
-      wbic_out_(o.wbic_out_),
-      leg_cmd_(o.leg_cmd_),
-      compensation_(o.compensation_),
-      mpc_failures_(o.mpc_failures_),
-      wbic_failures_(o.wbic_failures_) {
-  for (const Running& c : o.compensators_) compensators_.push_back({c.comp->Clone(), c.rate, c.out});
 }
 
 void LocomotionController::Reset(const RobotState& s) {

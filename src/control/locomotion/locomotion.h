@@ -14,6 +14,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -97,8 +98,8 @@ struct LocomotionParams {
   }
 };
 
-// What the MPC is told about the body, for a robot description and the mass the
-// controller believes in (the oracle adds the load's).
+// The MPC's body for a robot: the description's MPC mass and inertia, its COM at the
+// stand pose and its trotting height; mu the friction coefficient believed in.
 MpcBody MpcBodyFor(const model::RobotDescription& robot, double mu);
 
 class LocomotionController final : public Controller {
@@ -108,7 +109,6 @@ class LocomotionController final : public Controller {
   LocomotionController(const mjModel* nominal, const model::RobotDescription& robot,
                        const LocomotionParams& params, const MpcBody& body,
                        std::vector<std::unique_ptr<Compensator>> compensators, double physics_dt_s);
-  LocomotionController(const LocomotionController& other);
 
   void Reset(const RobotState& s) override;
   Vec12 Update(const Tick& now, const RobotState& estimate) override;
@@ -125,7 +125,7 @@ class LocomotionController final : public Controller {
   const LegVectors& mpc_forces() const { return mpc_.forces(); }
   const ConvexMpc& mpc() const { return mpc_; }
   const GroundPlane& ground() const { return ground_; }
-  const Wbic* wbic() const { return wbic_.get(); }
+  const Wbic* wbic() const { return wbic_ ? &*wbic_ : nullptr; }
   // The compensators' summed output, as applied at the last tick.
   const CompensatorOutput& compensation() const { return compensation_; }
   // The first compensator of type C, or null.
@@ -140,10 +140,20 @@ class LocomotionController final : public Controller {
   int wbic_failures() const { return wbic_failures_; }
 
  private:
+  // A compensator with its rate and its held output; it copies by cloning.
   struct Running {
     std::unique_ptr<Compensator> comp;
     Rate rate;
     CompensatorOutput out;
+
+    Running(std::unique_ptr<Compensator> c, Rate r) : comp(std::move(c)), rate(r) {}
+    Running(const Running& o) : comp(o.comp->Clone()), rate(o.rate), out(o.out) {}
+    Running& operator=(const Running& o) {
+      if (this != &o) *this = Running(o);
+      return *this;
+    }
+    Running(Running&&) = default;
+    Running& operator=(Running&&) = default;
   };
   void WholeBodyCommands(const RobotState& s);
   void MpcOnlyCommands(const RobotState& s);
@@ -156,7 +166,7 @@ class LocomotionController final : public Controller {
   GaitScheduler gait_;
   ConvexMpc mpc_;
   SwingPlanner swing_;
-  std::unique_ptr<Wbic> wbic_;   // null in mpc_only mode
+  std::optional<Wbic> wbic_;     // none in mpc_only mode
   LegController leg_;
   GroundPlane ground_;
   std::vector<Running> compensators_;
