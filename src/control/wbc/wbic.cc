@@ -1,6 +1,8 @@
 #include "control/wbc/wbic.h"
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
 
 #include "common/rotation.h"
 #include "qp/friction.h"
@@ -8,28 +10,57 @@
 namespace mmc::control {
 namespace {
 
-// The pseudo-inverse of a symmetric PSD matrix: the inverse when it is well conditioned,
-// else by its eigen-decomposition with the eigenvalues below 1e-9 of the largest dropped,
-// robust near singular legs. Fixed (or fixed-maximum) sizes, so nothing is allocated.
+// The inverse of a symmetric positive definite matrix by its Cholesky factor, A = L L^T,
+// A^-1 = L^-T L^-1, in plain loops (the matrices are at most 18 x 18, where Eigen's
+// blocked solvers cost more than they save). False, and *inv untouched, unless every
+// pivot is above min_ratio of the largest.
 template <class M>
-M SymPinv(const M& A) {
-  // a well-conditioned matrix (every stance leg away from its singularity): Cholesky
-  Eigen::LLT<M> llt(A);
-  if (llt.info() == Eigen::Success) {
-    const auto d = llt.matrixLLT().diagonal();
-    if (d.minCoeff() > 1e-3 * d.maxCoeff()) {
-      M inv = M::Identity(A.rows(), A.cols());
-      llt.solveInPlace(inv);
-      return inv;
+bool InvertSpd(const M& A, double min_ratio, M* inv) {
+  const int n = static_cast<int>(A.rows());
+  M L = M::Zero(n, n);
+  double dmin = std::numeric_limits<double>::infinity(), dmax = 0.0;
+  for (int j = 0; j < n; ++j) {
+    double d = A(j, j);
+    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+    if (!(d > 0.0)) return false;
+    L(j, j) = std::sqrt(d);
+    dmin = std::min(dmin, L(j, j));
+    dmax = std::max(dmax, L(j, j));
+    for (int i = j + 1; i < n; ++i) {
+      double v = A(i, j);
+      for (int k = 0; k < j; ++k) v -= L(i, k) * L(j, k);
+      L(i, j) = v / L(j, j);
     }
   }
+  if (dmin <= min_ratio * dmax) return false;
+  M Linv = M::Zero(n, n);
+  for (int j = 0; j < n; ++j) {
+    Linv(j, j) = 1.0 / L(j, j);
+    for (int i = j + 1; i < n; ++i) {
+      double sum = 0.0;
+      for (int k = j; k < i; ++k) sum += L(i, k) * Linv(k, j);
+      Linv(i, j) = -sum / L(i, i);
+    }
+  }
+  *inv = Linv.transpose().lazyProduct(Linv);
+  return true;
+}
+
+// The pseudo-inverse of a symmetric PSD matrix: the inverse when it is well conditioned
+// (every stance leg away from its singularity), else by its eigen-decomposition with the
+// eigenvalues below 1e-9 of the largest dropped. Fixed (or fixed-maximum) sizes, so
+// nothing is allocated.
+template <class M>
+M SymPinv(const M& A) {
+  M inv;
+  if (InvertSpd(A, 1e-3, &inv)) return inv;
   Eigen::SelfAdjointEigenSolver<M> eig(A);
   const auto& l = eig.eigenvalues();
   const double tol = 1e-9 * std::max(1.0, l.cwiseAbs().maxCoeff());
-  auto inv = l;
-  for (int i = 0; i < l.size(); ++i) inv[i] = l[i] > tol ? 1.0 / l[i] : 0.0;
+  auto inv_l = l;
+  for (int i = 0; i < l.size(); ++i) inv_l[i] = l[i] > tol ? 1.0 / l[i] : 0.0;
   const M V = eig.eigenvectors();
-  return (V * inv.asDiagonal()).lazyProduct(V.transpose());
+  return (V * inv_l.asDiagonal()).lazyProduct(V.transpose());
 }
 
 }  // namespace
@@ -59,19 +90,8 @@ void Wbic::Evaluate(const RobotState& s) {
   mj_comVel(model_, d);
   mj_fullM(model_, M_.data(), d->qM);  // symmetric: row- or column-major alike
   mj_rne(model_, d, 0, h_.data());
-  // M^-1 once per tick: Cholesky, then L^-1 by substitution, M^-1 = L^-T L^-1
-  const Eigen::LLT<MatN> llt(M_);
-  const MatN& L = llt.matrixLLT();  // lower triangle
-  MatN Linv = MatN::Zero();
-  for (int j = 0; j < kNv; ++j) {
-    Linv(j, j) = 1.0 / L(j, j);
-    for (int i = j + 1; i < kNv; ++i) {
-      double sum = 0.0;
-      for (int k = j; k < i; ++k) sum += L(i, k) * Linv(k, j);
-      Linv(i, j) = -sum / L(i, i);
-    }
-  }
-  Minv_ = Linv.transpose().lazyProduct(Linv);
+  // M^-1 once per tick; M is positive definite (armature on every joint)
+  InvertSpd(M_, 0.0, &Minv_);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     mj_jacSite(model_, d, jacp_.data(), nullptr, index_->foot_site[leg]);
     J_foot_[leg] = jacp_;
