@@ -64,22 +64,22 @@ TEST(MotorMapLoopTest, DeployingAtTenKilohertzKeepsTheTrot) {
   EXPECT_LT(std::abs(r.windows[1].vx_mps.mean()), 0.05);  // still trotting in place
 }
 
-TEST(MotorMapLoopTest, OnTheNominalRobotTheMapDoesNotHurtOnAverage) {
-  // A map learned for 20 s is still noisy: one seed may overshoot the trot's own 0.3 deg
-  // lean (seeds 1-4 measured -0.39, +0.42, +0.10, -0.21 deg), so the claim is over seeds.
+TEST(MotorMapLoopTest, OnTheNominalRobotTheMapDoesNotHurt) {
+  // 20 s of learning leaves a noisy map (seeds 1-6 measured from -0.80 to +0.93 deg against
+  // the trot's own 0.32 deg): learn 60 s, after which seeds 1-6 gave 0.02 to 0.16 deg.
   double sum_abs_on = 0.0, off = 0.0;
-  const int kSeeds = 4;
+  const int kSeeds = 3;
   for (int seed = 1; seed <= kSeeds; ++seed) {
-    const std::string map = LearnMap("nominal_" + std::to_string(seed), 1.0, 20.0, seed);
+    const std::string map = LearnMap("nominal_" + std::to_string(seed), 1.0, 60.0, seed);
     const RunResult r = Deploy(map, 1.0);
     ASSERT_EQ(r.status, "completed") << r.fall_reason;
     off = r.windows[0].pitch_deg.mean();
     const double on = r.windows[1].pitch_deg.mean();
-    EXPECT_LT(std::abs(on), 0.6) << "seed " << seed << ": off " << off << " on " << on;
+    EXPECT_LT(std::abs(on), 0.4) << "seed " << seed << ": off " << off << " on " << on;
     sum_abs_on += std::abs(on);
   }
-  // measured: 0.28 deg on average with the map, 0.32 without
-  EXPECT_LT(sum_abs_on / kSeeds, std::abs(off) + 0.05);
+  // it removes at least half the nominal trot's own lean on average (measured 0.08 of 0.32)
+  EXPECT_LT(sum_abs_on / kSeeds, 0.5 * std::abs(off));
 }
 
 TEST(MotorMapLoopTest, ASavedMapReloadsToIdenticalBehaviour) {
