@@ -78,8 +78,9 @@ struct RenderOptions {
 // (out_dir/snapshot_<t>s.png), as an observer of the run.
 class RenderObserver final : public mmc::experiment::Observer {
  public:
-  RenderObserver(const mmc::experiment::ClosedLoop& sim, const RenderOptions& o)
-      : o_(o), renderer_(sim.plant().model(), o.params), shots_(o.snapshots) {
+  // `sim` must outlive the observer: its plant's data is what is drawn.
+  RenderObserver(mmc::experiment::ClosedLoop& sim, const RenderOptions& o)
+      : o_(o), plant_(&sim.plant()), renderer_(sim.plant().model(), o.params), shots_(o.snapshots) {
     if (!o.video.empty()) {
       video_ = std::make_unique<mmc::app::FfmpegWriter>(o.video, renderer_.width(), renderer_.height(), o.fps);
     }
@@ -99,8 +100,7 @@ class RenderObserver final : public mmc::experiment::Observer {
 
  private:
   void Draw(const mmc::experiment::ClosedLoop& sim) {
-    // MuJoCo's visualiser writes scratch fields of the data it draws
-    mjData* d = const_cast<mmc::sim::Plant&>(sim.plant()).data_for_rendering();
+    mjData* d = plant_->data_for_rendering();
     const double t = sim.truth().time_s;
     if (video_ && frame_ < frames_ && t + 0.5 * dt_ >= frame_ / o_.fps) {
       renderer_.Render(d, &rgb_);
@@ -118,6 +118,7 @@ class RenderObserver final : public mmc::experiment::Observer {
   }
 
   RenderOptions o_;
+  mmc::sim::Plant* plant_;
   mmc::app::OffscreenRenderer renderer_;
   std::unique_ptr<mmc::app::FfmpegWriter> video_;
   std::vector<double> shots_;

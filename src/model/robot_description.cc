@@ -39,12 +39,12 @@ LegChain::LegChain(const mjModel* m, int torso_body, int foot_site, const std::a
     if (b == 0) throw std::runtime_error("the foot site is not on a body below the torso");
     path.push_back(b);
   }
-  std::vector<int> hinge_bodies;
-  for (auto it = path.rbegin(); it != path.rend(); ++it) {
-    if (m->body_jntnum[*it] > 1) throw std::runtime_error("a leg body has more than one joint");
-    if (m->body_jntnum[*it] == 1) hinge_bodies.push_back(*it);
+  int jointed = 0;
+  for (int b : path) {
+    if (m->body_jntnum[b] > 1) throw std::runtime_error("a leg body has more than one joint");
+    jointed += m->body_jntnum[b];
   }
-  if (hinge_bodies.size() != 3) throw std::runtime_error("a leg needs exactly three hinge joints");
+  if (jointed != 3) throw std::runtime_error("a leg needs exactly three hinge joints");
   // fold the bodies without joints into the pose of the next link (or the foot)
   Mat3 R = Mat3::Identity();
   Vec3 p = Vec3::Zero();

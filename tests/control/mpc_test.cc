@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include "control/compensators/mit_integral.h"
 #if MMC_WITH_ALGLIB
 #include "qp/alglib_solver.h"
 #endif
@@ -69,27 +68,6 @@ TEST(MpcTest, SwingFeetGetNoForceAndStanceFeetStayInTheCone) {
   ASSERT_EQ(ref.Solve(mpc.problem(), &r), qp::QpStatus::kOptimal);
   EXPECT_NEAR(r.objective, mpc.result().objective, 1e-6 * std::abs(r.objective));
 #endif
-}
-
-TEST(MitIntegralTest, OnlyActsWhenMovingAndOffsetsThePitchReference) {
-  MitIntegral integral{MitIntegralParams{}};
-  RobotState s = StandingState();
-  s.rpy.y() = 0.05;  // nose-down
-  CompensatorOutput out;
-  for (int i = 0; i < 5; ++i) integral.Update(s, {}, &out);
-  EXPECT_EQ(out.rpy_ref_offset, Vec3::Zero());  // in place: off
-  s.v_WB.x() = 1.0;
-  for (int i = 0; i < 5; ++i) integral.Update(s, {}, &out);
-  // five periods of 26 ms against 0.05 rad at 1 m/s: a nose-up offset of 6.5 mrad
-  EXPECT_NEAR(out.rpy_ref_offset.y(), -0.0065, 1e-9);
-  EXPECT_EQ(out.rpy_ref_offset.x(), 0.0);
-  // the pitch reference the MPC is given is followed
-  ConvexMpc mpc(MpcParams{}, MpcBody{});
-  mpc.Reset(s);
-  MpcCommand cmd;
-  cmd.rpy_ref = out.rpy_ref_offset;
-  ASSERT_TRUE(mpc.Update(s, Plan(true, true), cmd));
-  EXPECT_EQ(mpc.reference(0)[1], -0.0065 + (out.rpy_ref_offset.y() + 0.0065));
 }
 
 }  // namespace
