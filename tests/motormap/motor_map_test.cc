@@ -330,7 +330,8 @@ TEST(MotorMapTest, SameSeedAndInputsGiveBitIdenticalWeights) {
 class MotorMapFileTest : public testing::Test {
  protected:
   void SetUp() override {
-    path_ = testing::TempDir() + "/map.bin";
+    // one file per test: ctest runs the cases of this binary in parallel processes
+    path_ = testing::TempDir() + "/map_" + testing::UnitTest::GetInstance()->current_test_info()->name() + ".bin";
     ToyPlant plant;
     plant.Settle();
     map_ = std::make_unique<MotorMap>(ToyParams(5, 300));
@@ -415,7 +416,7 @@ TEST_F(MotorMapFileTest, WrongDimensionsLeaveTheMapUntouched) {
 }
 
 TEST_F(MotorMapFileTest, CsvExportHasOneRowPerNeuron) {
-  const std::string csv = testing::TempDir() + "/map.csv";
+  const std::string csv = path_ + ".csv";
   map_->ExportCsv(csv);
   std::ifstream f(csv);
   std::string header, line;
