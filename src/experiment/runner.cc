@@ -50,6 +50,17 @@ std::string FallReason(const SafetyParams& p, const RobotState& s, double height
   return r.str();
 }
 
+// Creates `dir` and checks that files can be written there: an unusable output folder is
+// bad input, found before the run rather than after it.
+void PrepareOutputFolder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw ConfigError("--out '" + dir + "': cannot create the folder: " + ec.message());
+  const std::string probe = dir + "/.write_test";
+  if (!std::ofstream(probe)) throw ConfigError("--out '" + dir + "': the folder is not writable");
+  std::filesystem::remove(probe, ec);
+}
+
 }  // namespace
 
 RunDriver::RunDriver(const Scenario& s)
@@ -117,7 +128,7 @@ RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
   RunDriver driver(s);
   std::unique_ptr<LogObserver> log;
   if (!out_dir.empty()) {
-    std::filesystem::create_directories(out_dir);
+    PrepareOutputFolder(out_dir);
     SaveScenario(s, out_dir + "/scenario.resolved.yaml");
     SaveRobot(driver.sim().robot().params, out_dir + "/robot.resolved.yaml");
     log = std::make_unique<LogObserver>(out_dir, StandardSignals(driver.sim().robot()),

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "common/resources.h"
 #include "support/shell.h"
@@ -64,6 +65,31 @@ TEST(CliTest, BadInputIsExitCodeTwoWithAClearMessage) {
   o = RunCli("info --set load.payload_kg=-3");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.text.find("'load.payload_kg' is -3, allowed range [0, 20]"), std::string::npos) << o.text;
+}
+
+TEST(CliTest, AnUnusableRobotOrOutputFolderIsBadInput) {
+  // a model that compiles but has no torso of the YAML's name
+  const std::string dir = testing::TempDir() + "/cli_bad_robot";
+  std::filesystem::create_directories(dir);
+  {
+    std::ifstream in(mmc::DataPath("models/mini_cheetah/mini_cheetah.xml"));
+    std::stringstream xml;
+    xml << in.rdbuf();
+    std::string text = xml.str();
+    text.replace(text.find("name=\"body\""), 11, "name=\"torso\"");
+    std::ofstream(dir + "/robot.xml") << text;
+    std::ofstream(dir + "/robot.yaml") << "mjcf: robot.xml\n";
+  }
+  Output o = RunCli("run " + kStandUp + " --set robot=" + dir + "/robot.yaml --out " + dir + "/out");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.text.find(dir + "/robot.yaml"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("no body 'body'"), std::string::npos) << o.text;
+  // an output folder that cannot exist: below a regular file
+  std::ofstream(dir + "/a_file") << "x";
+  o = RunCli("run " + kStandUp + " --set duration_s=0.1 --out " + dir + "/a_file/out");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.text.find("--out '" + dir + "/a_file/out': cannot create the folder"), std::string::npos)
+      << o.text;
 }
 
 TEST(CliTest, EverySubcommandHasHelp) {
