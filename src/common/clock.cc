@@ -7,7 +7,7 @@
 
 namespace mmc {
 
-Rate::Rate(const std::string& name, double period_s, double step_s) : period_s_(period_s) {
+Rate::Rate(const std::string& name, double period_s, double step_s) {
   const double ratio = period_s / step_s;
   const double n = std::round(ratio);
   if (!(n >= 1) || std::abs(ratio - n) > 1e-9 * n) {

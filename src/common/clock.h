@@ -13,16 +13,13 @@ namespace mmc {
 
 class Rate {
  public:
-  Rate() = default;
   // Throws ConfigError naming `name` unless period_s is a whole number of step_s.
   Rate(const std::string& name, double period_s, double step_s);
 
   std::int64_t period_ticks() const { return period_ticks_; }
-  double period_s() const { return period_s_; }
 
  private:
   std::int64_t period_ticks_ = 1;
-  double period_s_ = 0.0;
 };
 
 // One physics step of the clock.
@@ -39,7 +36,6 @@ class Clock {
 
   Tick Now() const { return {index_, static_cast<double>(index_) * step_s_}; }
   void Advance() { ++index_; }
-  void Reset() { index_ = 0; }
   double step_s() const { return step_s_; }
 
  private:

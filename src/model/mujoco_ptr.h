@@ -34,7 +34,6 @@ class ScratchData {
 
   mjData* get() const { return d_.get(); }
   mjData* operator->() const { return d_.get(); }
-  const mjModel* model() const { return m_; }
 
  private:
   const mjModel* m_;

@@ -31,8 +31,6 @@ TEST(ClockTest, TimeIsExactlyStepsTimesTheStep) {
   Clock clock(0.0001);
   for (int i = 0; i < 123456; ++i) clock.Advance();
   EXPECT_EQ(clock.Now().time_s, 123456 * 0.0001);
-  clock.Reset();
-  EXPECT_EQ(clock.Now().index, 0);
 }
 
 TEST(ClockTest, RejectsPeriodsThatAreNotWholeSteps) {

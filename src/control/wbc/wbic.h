@@ -91,7 +91,6 @@ class Wbic {
   // Allocates nothing once the contact count has been seen.
   void Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out);
 
-  double period_s() const { return params_.period_s; }
   const qp::QpProblem& qp_problem() const { return qp_; }
 
   static constexpr int kNv = 6 + kNumJoints;  // generalised velocities of the floating base
