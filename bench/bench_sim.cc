@@ -10,10 +10,8 @@ namespace mmc {
 namespace {
 
 struct Standing {
-  model::RobotParams params = model::LoadRobotParams(model::DefaultRobotPath());
-  model::ModelPtr nominal = model::LoadScene(params.mjcf, {});
-  model::RobotDescription robot = model::RobotDescription::Build(nominal.get(), params, "robot");
-  sim::Plant plant{nominal.get(), robot, {}, {}, sim::PlantParams{}};
+  model::LoadedRobot nominal = model::LoadRobot(model::DefaultRobotPath(), {});
+  sim::Plant plant{nominal.model.get(), nominal.robot, {}, {}, sim::PlantParams{}};
   Standing() {
     sim::InitialPose pose;
     pose.p_WB_m = {0, 0, 0.3};

@@ -27,11 +27,12 @@ namespace {
 using mmc::experiment::Scenario;
 
 nlohmann::json InfoJson(const Scenario& s) {
-  const mmc::model::RobotParams robot_params = mmc::model::LoadRobotParams(s.robot);
-  const mmc::model::ModelPtr nominal = mmc::model::LoadScene(robot_params.mjcf, s.terrain);
-  const auto robot = mmc::model::RobotDescription::Build(nominal.get(), robot_params, s.robot);
+  const mmc::model::LoadedRobot loaded = mmc::model::LoadRobot(s.robot, s.terrain);
+  const mjModel* nominal = loaded.model.get();
+  const mmc::model::RobotDescription& robot = loaded.robot;
+  const mmc::model::RobotParams& robot_params = robot.params;
   const auto& index = robot.index;
-  mmc::model::ModelPtr plant = mmc::model::CopyModel(nominal.get());
+  mmc::model::ModelPtr plant = mmc::model::CopyModel(nominal);
   mmc::model::ApplyLoad(s.load, robot, plant.get());
 
   nlohmann::json j;
@@ -39,17 +40,17 @@ nlohmann::json InfoJson(const Scenario& s) {
   j["model"] = robot_params.mjcf;
   j["bodies"] = nlohmann::json::array();
   for (int b = 1; b < nominal->nbody; ++b) {
-    nlohmann::json e = {{"name", mj_id2name(nominal.get(), mjOBJ_BODY, b)},
+    nlohmann::json e = {{"name", mj_id2name(nominal, mjOBJ_BODY, b)},
                         {"mass_kg", nominal->body_mass[b]}};
     if (plant->body_mass[b] != nominal->body_mass[b]) e["plant_mass_kg"] = plant->body_mass[b];
     j["bodies"].push_back(e);
   }
   for (int leg = 0; leg < mmc::kNumLegs; ++leg) {
     j["leg_link_mass_kg"][robot_params.leg_names[leg]] = {
-        {"nominal", mmc::model::LegLinkMass(nominal.get(), index, leg)},
+        {"nominal", mmc::model::LegLinkMass(nominal, index, leg)},
         {"plant", mmc::model::LegLinkMass(plant.get(), index, leg)}};
   }
-  j["total_mass_kg"] = {{"nominal", mmc::model::TotalMass(nominal.get())},
+  j["total_mass_kg"] = {{"nominal", mmc::model::TotalMass(nominal)},
                         {"plant", mmc::model::TotalMass(plant.get())}};
   const auto& I = robot.inertia_stand_B;
   j["description"] = {

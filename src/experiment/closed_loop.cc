@@ -4,21 +4,13 @@
 #include "model/load.h"
 
 namespace mmc::experiment {
-namespace {
-
-model::RobotDescription Describe(const mjModel* m, const std::string& robot_yaml) {
-  return model::RobotDescription::Build(m, model::LoadRobotParams(robot_yaml), robot_yaml);
-}
-
-}  // namespace
 
 ClosedLoop::ClosedLoop(const Scenario& s)
     : scenario_(s),
-      nominal_(model::LoadScene(model::LoadRobotParams(s.robot).mjcf, s.terrain)),
-      robot_(Describe(nominal_.get(), s.robot)),
-      controller_model_(model::CopyModel(nominal_.get())),
+      nominal_(model::LoadRobot(s.robot, s.terrain)),
+      controller_model_(model::CopyModel(nominal_.model.get())),
       terrain_(s.terrain),
-      plant_(nominal_.get(), robot_, s.load, s.actuator, s.plant, s.seed),
+      plant_(nominal_.model.get(), robot_, s.load, s.actuator, s.plant, s.seed),
       clock_(s.plant.physics_dt_s) {
   CheckParams(scenario_, "scenario '" + s.name + "'");
   if (s.compensators.motor_map.mode != "off" && s.controller != "locomotion") {
@@ -41,7 +33,7 @@ ClosedLoop::ClosedLoop(const Scenario& s)
     if (s.controller_knows_load) {
       // the oracle: the controller's model carries the load, the MPC its mass and COM
       model::ApplyLoad(s.load, robot_, controller_model_.get());
-      body.mass_kg += model::TotalMass(controller_model_.get()) - model::TotalMass(nominal_.get());
+      body.mass_kg += model::TotalMass(controller_model_.get()) - model::TotalMass(nominal_.model.get());
       Mat3 inertia;
       model::WholeBodyInertia(controller_model_.get(), robot_.index, robot_.StandPose(), &body.com_B, &inertia);
     }

@@ -52,8 +52,8 @@ class ClosedLoop {
   void Estimate();
 
   Scenario scenario_;
-  model::ModelPtr nominal_;           // the MJCF as written: the plant is built from it
-  model::RobotDescription robot_;
+  model::LoadedRobot nominal_;        // the MJCF as written: the plant is built from it
+  const model::RobotDescription& robot_ = nominal_.robot;
   model::ModelPtr controller_model_;  // what the controllers believe: nominal_, or the oracle's
   model::TerrainProfile terrain_;
   sim::Plant plant_;

@@ -17,13 +17,6 @@ Mat3 RotationOf(const mjtNum* quat) { return Quat(quat[0], quat[1], quat[2], qua
 RobotParams LoadRobotParams(const std::string& path) {
   RobotParams p = LoadParams<RobotParams>(LoadYamlFile(path), path);
   if (p.mjcf.empty()) throw ConfigError(path + ": field 'mjcf' must name the robot's MJCF file");
-  if (p.leg_names.size() != kNumLegs) {
-    throw ConfigError(path + ": field 'leg_names' must list " + std::to_string(kNumLegs) + " legs");
-  }
-  if (p.joint_names.size() != kJointsPerLeg) {
-    throw ConfigError(path + ": field 'joint_names' must list " + std::to_string(kJointsPerLeg) +
-                      " joints per leg");
-  }
   const std::filesystem::path mjcf(p.mjcf);
   if (mjcf.is_relative()) p.mjcf = (std::filesystem::path(path).parent_path() / mjcf).string();
   p.mjcf = std::filesystem::absolute(p.mjcf).lexically_normal().string();
@@ -101,6 +94,13 @@ Vec3 LegChain::FootPosition(const Vec3& q) const {
   return p;
 }
 
+LoadedRobot LoadRobot(const std::string& robot_yaml, const TerrainParams& terrain) {
+  const RobotParams params = LoadRobotParams(robot_yaml);
+  LoadedRobot r{LoadScene(params.mjcf, terrain), {}};
+  r.robot = RobotDescription::Build(r.model.get(), params, robot_yaml);
+  return r;
+}
+
 void WholeBodyInertia(const mjModel* m, const RobotIndex& index, const Vec3& leg_q, Vec3* com_B,
                       Mat3* inertia_B) {
   DataPtr d = MakeData(m);
@@ -130,6 +130,13 @@ void WholeBodyInertia(const mjModel* m, const RobotIndex& index, const Vec3& leg
 RobotDescription RobotDescription::Build(const mjModel* m, const RobotParams& params,
                                          const std::string& source) {
   CheckParams(params, source);
+  if (params.leg_names.size() != kNumLegs) {
+    throw ConfigError(source + ": field 'leg_names' must list " + std::to_string(kNumLegs) + " legs");
+  }
+  if (params.joint_names.size() != kJointsPerLeg) {
+    throw ConfigError(source + ": field 'joint_names' must list " + std::to_string(kJointsPerLeg) +
+                      " joints per leg");
+  }
   RobotDescription r;
   r.params = params;
   if (m->nv != 6 + kNumJoints) {

@@ -15,7 +15,9 @@
 
 #include "common/config.h"
 #include "common/types.h"
+#include "model/mujoco_ptr.h"
 #include "model/robot_index.h"
+#include "model/scene.h"
 
 namespace mmc::model {
 
@@ -115,6 +117,14 @@ struct RobotDescription {
 
   Vec3 StandPose() const { return {params.stand_q_rad[0], params.stand_q_rad[1], params.stand_q_rad[2]}; }
 };
+
+// A robot loaded from its YAML: its nominal model compiled in a terrain's scene, and the
+// description of that model. Any problem is a ConfigError naming the file.
+struct LoadedRobot {
+  ModelPtr model;
+  RobotDescription robot;
+};
+LoadedRobot LoadRobot(const std::string& robot_yaml, const TerrainParams& terrain);
 
 // The whole robot's centre of mass in B and its inertia about it (in B), for every leg
 // at leg_q, computed by MuJoCo on model m.

@@ -17,10 +17,6 @@ int Id(const mjModel* m, mjtObj type, const std::string& name) {
 RobotIndex RobotIndex::Build(const mjModel* m, const std::string& torso_body,
                              const std::string& root_joint, const std::vector<std::string>& legs,
                              const std::vector<std::string>& joints) {
-  if (legs.size() != kNumLegs || joints.size() != kJointsPerLeg) {
-    throw std::runtime_error("a robot has " + std::to_string(kNumLegs) + " legs of " +
-                             std::to_string(kJointsPerLeg) + " joints");
-  }
   RobotIndex r;
   r.body_id = Id(m, mjOBJ_BODY, torso_body);
   const int root = Id(m, mjOBJ_JOINT, root_joint);

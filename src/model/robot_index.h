@@ -26,7 +26,8 @@ struct RobotIndex {
   std::array<int, kNumLegs> touch_adr{};            // sensordata address of the foot touch
   int gyro_adr = -1, accel_adr = -1, quat_adr = -1;
 
-  // Resolves every name; throws std::runtime_error naming the first one missing.
+  // Resolves every name (legs: kNumLegs names, joints: kJointsPerLeg); throws
+  // std::runtime_error naming the first one missing.
   static RobotIndex Build(const mjModel* m, const std::string& torso_body,
                           const std::string& root_joint, const std::vector<std::string>& legs,
                           const std::vector<std::string>& joints);

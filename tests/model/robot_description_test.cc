@@ -59,9 +59,7 @@ class BadRobotTest : public ::testing::Test {
   std::string Error(const std::string& yaml) {
     const std::string path = Write(yaml);
     try {
-      const RobotParams p = LoadRobotParams(path);
-      ModelPtr m = LoadScene(p.mjcf, {});
-      RobotDescription::Build(m.get(), p, path);
+      LoadRobot(path, {});
     } catch (const ConfigError& e) {
       return e.what();
     }

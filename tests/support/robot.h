@@ -8,16 +8,7 @@
 
 namespace mmc::support {
 
-struct LoadedRobot {
-  model::RobotParams params;
-  model::ModelPtr model;
-  model::RobotDescription robot;
-
-  explicit LoadedRobot(const std::string& yaml, const model::TerrainParams& terrain = {})
-      : params(model::LoadRobotParams(yaml)),
-        model(model::LoadScene(params.mjcf, terrain)),
-        robot(model::RobotDescription::Build(model.get(), params, yaml)) {}
-};
+using LoadedRobot = model::LoadedRobot;
 
 // A state at rest with every leg at leg_q, the feet where the leg chains put them.
 inline RobotState StateAt(const model::RobotDescription& robot, const Vec3& leg_q, const Vec3& p_WB,
@@ -36,7 +27,7 @@ inline RobotState StateAt(const model::RobotDescription& robot, const Vec3& leg_
 }
 
 inline const LoadedRobot& MiniCheetah() {
-  static const LoadedRobot r(model::DefaultRobotPath());
+  static const LoadedRobot r = model::LoadRobot(model::DefaultRobotPath(), {});
   return r;
 }
 
