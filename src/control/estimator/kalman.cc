@@ -50,7 +50,7 @@ void KalmanEstimator::Update(const SensorData& m, const std::array<bool, kNumLeg
   Eigen::Matrix<double, 28, 1> y, r;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vec3 ql = m.q.segment<3>(3 * leg), qdl = m.qd.segment<3>(3 * leg);
-    Vec3 p_BF;
+    Vec3& p_BF = p_BF_[leg];
     Mat3 J;
     robot_->legs[leg].FootPositionAndJacobian(ql, &p_BF, &J);
     const Vec3 v_rel = m.gyro_B.cross(p_BF) + J * qdl;
@@ -87,7 +87,7 @@ void KalmanEstimator::Update(const SensorData& m, const std::array<bool, kNumLeg
   out->qd = m.qd;
   out->tau = m.tau;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    out->p_WF[leg] = out->p_WB + R * robot_->legs[leg].FootPosition(m.q.segment<3>(3 * leg));
+    out->p_WF[leg] = out->p_WB + R * p_BF_[leg];
     out->contact[leg] = m.contact[leg];
   }
 }

@@ -59,6 +59,7 @@ class KalmanEstimator {
  private:
   KalmanParams params_;
   const model::RobotDescription* robot_;
+  LegVectors p_BF_ = ZeroLegVectors();  // this step's leg kinematics, for the measurement and the output
   Eigen::Matrix<double, 18, 1> x_;
   Eigen::Matrix<double, 18, 18> P_;
   double ground_z_ = 0.0;
