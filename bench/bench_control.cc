@@ -27,8 +27,7 @@ void BM_MpcBuildAndSolve(benchmark::State& st) {
   control::GaitScheduler gait(control::NamedGait("trot"));
   control::ContactPlan plan;
   gait.ContactSchedule<control::kMaxHorizon>(sim->time_s(), mpc.period_s(), mpc.params().horizon, &plan);
-  control::MpcCommand cmd;
-  cmd.v_des.x() = 1.0;
+  const control::MpcCommand cmd = loco.mpc_command();
   for (auto _ : st) mpc.Update(sim->estimate(), plan, cmd);
   st.counters["qp_vars"] = mpc.problem().num_vars();
 }

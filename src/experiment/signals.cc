@@ -55,6 +55,19 @@ std::vector<Signal> StandardSignals(const model::RobotDescription& robot) {
           });
     }
   }
+  // the pitch moment about the COM, in B: what the ground applied, and what the MPC planned
+  add("ground_my_B", "N m", [](const ClosedLoop& sim) {
+    return (sim.truth().R_WB.transpose() * sim.plant().ground_moment_W()).y();
+  });
+  add("mpc_my_B", "N m", [](const ClosedLoop& sim) {
+    const auto* loco = sim.locomotion();
+    if (!loco) return 0.0;
+    const RobotState& s = sim.estimate();
+    const Vec3 p_com = s.p_WB + s.R_WB * loco->mpc().com_offset_B();
+    Vec3 m_W = Vec3::Zero();
+    for (int leg = 0; leg < kNumLegs; ++leg) m_W += (s.p_WF[leg] - p_com).cross(loco->mpc().forces()[leg]);
+    return (s.R_WB.transpose() * m_W).y();
+  });
   return c;
 }
 

@@ -61,6 +61,8 @@ void Plant::Reset(const InitialPose& pose) {
   }
   tau_cmd_.setZero();
   tau_applied_.setZero();
+  ground_force_W_.setZero();
+  ground_moment_W_.setZero();
   steps_ = 0;
   // step1 computes positions, velocities and collisions for the current state
   mj_step1(model_.get(), data_.get());
@@ -74,7 +76,28 @@ void Plant::Step() {
   }
   mj_step2(model_.get(), data_.get());
   ++steps_;
+  SumGroundWrench();
   mj_step1(model_.get(), data_.get());
+}
+
+void Plant::SumGroundWrench() {
+  // between step2 and the next step1, the contacts and their forces belong together
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  const Vec3 p_com(d->subtree_com + 3 * index_.body_id);
+  ground_force_W_.setZero();
+  ground_moment_W_.setZero();
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    mjtNum f_C[6];
+    mj_contactForce(m, d, c, f_C);
+    // the contact frame's rows are its axes in W; the force acts on geom2's body
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_CW(con.frame);
+    Vec3 f_W = R_CW.transpose() * Vec3(f_C[0], f_C[1], f_C[2]);
+    if (m->geom_bodyid[con.geom2] == 0) f_W = -f_W;
+    ground_force_W_ += f_W;
+    ground_moment_W_ += (Vec3(con.pos) - p_com).cross(f_W);
+  }
 }
 
 void Plant::ReadState(RobotState* s) const {

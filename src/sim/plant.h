@@ -80,6 +80,11 @@ class Plant {
   // Exact simulated time: steps x dt, not MuJoCo's accumulated sum.
   double time() const { return static_cast<double>(steps_) * params_.physics_dt_s; }
   const Vec12& applied_torque() const { return tau_applied_; }
+  // The ground's force on the robot over the last step, N, in W, and its moment about
+  // the robot's whole-body centre of mass, N m, in W: the truth that a single-rigid-body
+  // plan is checked against (sum r_i x f_i of all contacts).
+  const Vec3& ground_force_W() const { return ground_force_W_; }
+  const Vec3& ground_moment_W() const { return ground_moment_W_; }
   const model::RobotIndex& index() const { return index_; }
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
@@ -88,6 +93,8 @@ class Plant {
   const PlantParams& params() const { return params_; }
 
  private:
+  void SumGroundWrench();
+
   const model::RobotDescription* robot_;
   model::ModelPtr model_;
   model::ModelPtr unloaded_;  // the nominal masses, to start each load from
@@ -99,6 +106,7 @@ class Plant {
   std::int64_t steps_ = 0;
   Vec12 tau_cmd_ = Vec12::Zero();
   Vec12 tau_applied_ = Vec12::Zero();
+  Vec3 ground_force_W_ = Vec3::Zero(), ground_moment_W_ = Vec3::Zero();
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
 };

@@ -41,6 +41,7 @@ LocomotionController::LocomotionController(const mjModel* nominal,
       params_(params),
       control_rate_("locomotion.wbic.period_s", params.wbic.period_s, physics_dt_s),
       mpc_rate_("locomotion.mpc.period_s", params.mpc.period_s, physics_dt_s),
+      damp_to_expected_(params.leg.stance_damping == "expected"),
       gait_(MakeGait(params)),
       mpc_(params.mpc, body),
       swing_(params.swing, robot),
@@ -61,6 +62,7 @@ void LocomotionController::Reset(const RobotState& s) {
   swing_.Reset(s);
   ground_.Reset(s);
   v_cmd_.setZero();
+  mpc_cmd_ = MpcCommand{};
   leg_cmd_ = LegCommands{};
   compensation_.SetZero();
   for (Running& c : compensators_) {
@@ -84,11 +86,15 @@ Vec12 LocomotionController::Update(const Tick& now, const RobotState& s) {
   if (now.Due(mpc_rate_)) {
     ContactPlan plan;
     gait_.ContactSchedule<kMaxHorizon>(t, params_.mpc.period_s, params_.mpc.horizon, &plan);
-    MpcCommand cmd;
+    MpcCommand& cmd = mpc_cmd_;
     cmd.v_des = Vec3(v_cmd_.x(), v_cmd_.y(), 0.0);
     cmd.yaw_rate = v_cmd_.z();
     cmd.ground_z_m = ground_.Height(s.p_WB.x(), s.p_WB.y());
     cmd.rpy_ref = compensation_.rpy_ref_offset;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      cmd.foothold_W[leg] = gait_phase_.stance(leg) ? s.p_WF[leg] : swing_.footstep(leg);
+    }
+    cmd.gait_period_s = params_.gait_period_s;
     if (!mpc_.Update(s, plan, cmd)) ++mpc_failures_;
   }
   // swing-foot targets, then the whole-body controller's leg commands
@@ -133,7 +139,7 @@ void LocomotionController::WholeBodyCommands(const RobotState& s) {
     lc.tau_ff = wbic_out_.tau_ff.segment<3>(3 * leg);
     lc.kp_joint = ToVec(g.kp_joint);
     lc.kd_joint = ToVec(g.kd_joint);
-    if (c.stance[leg]) lc.kd_cart.setConstant(g.kd_stance_cartesian);
+    if (c.stance[leg]) StanceDamping(s, leg, &lc);
   }
 }
 
@@ -146,7 +152,7 @@ void LocomotionController::MpcOnlyCommands(const RobotState& s) {
     lc = LegCommand{};
     if (gait_phase_.stance(leg)) {
       lc.f_ff_B = -R_BW * mpc_.forces()[leg];
-      lc.kd_cart.setConstant(g.kd_stance_cartesian);
+      StanceDamping(s, leg, &lc);
     } else {
       const FootTarget& t = swing_.target(leg);
       lc.p_des_B = R_BW * (t.p - s.p_WB);
@@ -155,6 +161,15 @@ void LocomotionController::MpcOnlyCommands(const RobotState& s) {
       lc.kd_cart.setConstant(g.kd_swing_cartesian);
     }
   }
+}
+
+void LocomotionController::StanceDamping(const RobotState& s, int leg, LegCommand* lc) const {
+  lc->kd_cart.setConstant(params_.leg.kd_stance_cartesian);
+  if (!damp_to_expected_) return;
+  // a foot that stays put while the body moves with the MPC's reference twist
+  const auto& ref = mpc_.reference(0);
+  const Vec3 w_W = ref.segment<3>(6), v_W = ref.segment<3>(9);
+  lc->v_des_B = -s.R_WB.transpose() * (v_W + w_W.cross(s.p_WF[leg] - s.p_WB));
 }
 
 }  // namespace mmc::control

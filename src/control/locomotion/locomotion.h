@@ -56,6 +56,9 @@ struct LegGains {
   std::array<double, 3> kp_joint = {3.0, 3.0, 3.0};     // N m / rad, around the WBIC targets
   std::array<double, 3> kd_joint = {1.0, 0.2, 0.2};     // N m s / rad
   double kd_stance_cartesian = 7.0;                     // N s / m
+  // what stance damping damps towards: the foot's velocity relative to the body if the
+  // body moved as commanded (expected), or zero, which drags a walking robot (held)
+  std::string stance_damping = "expected";              // expected | zero
   std::array<double, 3> kp_swing_cartesian = {700.0, 700.0, 150.0};  // MPC-only mode
   double kd_swing_cartesian = 7.0;
 
@@ -64,6 +67,7 @@ struct LegGains {
     v("kp_joint", kp_joint, Range{0.0, 1000.0});
     v("kd_joint", kd_joint, Range{0.0, 100.0});
     v("kd_stance_cartesian", kd_stance_cartesian, Range{0.0, 1000.0});
+    v("stance_damping", stance_damping, Choices{"expected", "zero"});
     v("kp_swing_cartesian", kp_swing_cartesian, Range{0.0, 1e4});
     v("kd_swing_cartesian", kd_swing_cartesian, Range{0.0, 1000.0});
   }
@@ -124,6 +128,8 @@ class LocomotionController final : public Controller {
   const GaitPhase& gait_phase() const { return gait_phase_; }
   const LegVectors& mpc_forces() const { return mpc_.forces(); }
   const ConvexMpc& mpc() const { return mpc_; }
+  // The MPC's last command (velocities, references, footholds).
+  const MpcCommand& mpc_command() const { return mpc_cmd_; }
   const GroundPlane& ground() const { return ground_; }
   const Wbic* wbic() const { return wbic_ ? &*wbic_ : nullptr; }
   // The compensators' summed output, as applied at the last tick.
@@ -157,11 +163,14 @@ class LocomotionController final : public Controller {
   };
   void WholeBodyCommands(const RobotState& s);
   void MpcOnlyCommands(const RobotState& s);
+  // The Cartesian damping of a stance leg: gain and target velocity.
+  void StanceDamping(const RobotState& s, int leg, LegCommand* lc) const;
 
   // constant after construction
   const model::RobotDescription* robot_;
   LocomotionParams params_;
   Rate control_rate_, mpc_rate_;
+  bool damp_to_expected_;        // params_.leg.stance_damping, decided once
   // components, each with its own state
   GaitScheduler gait_;
   ConvexMpc mpc_;
@@ -173,6 +182,7 @@ class LocomotionController final : public Controller {
   // what the stages pass on
   GaitPhase gait_phase_;
   Vec3 v_cmd_ = Vec3::Zero();    // filtered (vx, vy, yaw rate), yaw frame
+  MpcCommand mpc_cmd_;
   WbicOutput wbic_out_;
   LegCommands leg_cmd_{};
   CompensatorOutput compensation_;

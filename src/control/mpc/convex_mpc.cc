@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "common/rotation.h"
 #include "qp/friction.h"
@@ -14,7 +13,8 @@ double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 }  // namespace
 
-ConvexMpc::ConvexMpc(const MpcParams& params, const MpcBody& body) : params_(params), body_(body) {
+ConvexMpc::ConvexMpc(const MpcParams& params, const MpcBody& body)
+    : params_(params), body_(body), predicted_arms_(params.lever_arms == "predicted") {
   CheckParams(params_, "mpc");
   const int n = params_.horizon;
   s_diag_.resize(13 * n);
@@ -31,33 +31,54 @@ void ConvexMpc::Reset(const RobotState& s) {
   for (auto& f : f_W_) f.setZero();
 }
 
-void ConvexMpc::Discretise(const RobotState& s, const Vec3& p_com) {
+void ConvexMpc::Discretise(const RobotState& s, const Vec3& p_com, const ContactPlan& contact,
+                           const MpcCommand& cmd, const Vec3& v_des_W) {
+  const double dt = params_.period_s;
   const Mat3 Rz = Eigen::AngleAxisd(s.rpy.z(), Vec3::UnitZ()).toRotationMatrix();
-  const Mat3 I_W = Rz * body_.inertia_B.asDiagonal() * Rz.transpose();
-  const Mat3 I_W_inv = I_W.inverse();
-  Eigen::Matrix<double, 25, 25> M = Eigen::Matrix<double, 25, 25>::Zero();
-  M.block<3, 3>(0, 6) = Rz.transpose();
-  M.block<3, 3>(3, 9) = Mat3::Identity();
-  M(11, 12) = 1.0;
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Vec3 r = s.p_WF[leg] - p_com;
-    M.block<3, 3>(6, 13 + 3 * leg) = I_W_inv * Skew(r);
-    M.block<3, 3>(9, 13 + 3 * leg) = Mat3::Identity() / body_.mass_kg;
+  const Mat3 I_W_inv = (Rz * body_.inertia_B.asDiagonal() * Rz.transpose()).inverse();
+  Ad_.setIdentity();
+  Ad_.block<3, 3>(0, 6) = Rz.transpose() * dt;
+  Ad_.block<3, 3>(3, 9) = Mat3::Identity() * dt;
+  Ad_(11, 12) = dt;
+  Ad_(5, 12) = 0.5 * dt * dt;
+  LegVectors p_F = s.p_WF;
+  if (predicted_arms_) p_F = cmd.foothold_W;
+  // a foot in the air at step 0 first lands on its footstep; every other touchdown in the
+  // horizon lands a stride beyond the foot's last foothold
+  std::array<bool, kNumLegs> on_footstep_next{};
+  for (int leg = 0; leg < kNumLegs; ++leg) on_footstep_next[leg] = !contact[0][leg];
+  const Vec3 stride_W = v_des_W * cmd.gait_period_s;
+  for (int k = 0; k < params_.horizon; ++k) {
+    Vec3 p_k = p_com;
+    if (predicted_arms_) p_k += v_des_W * ((k + 0.5) * dt);
+    auto& Bd = Bd_[k];
+    Bd.setZero();
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (predicted_arms_ && k > 0 && contact[k][leg] && !contact[k - 1][leg]) {
+        if (on_footstep_next[leg]) {
+          on_footstep_next[leg] = false;
+        } else {
+          p_F[leg] += stride_W;
+        }
+      }
+      const Mat3 dw = I_W_inv * Skew(p_F[leg] - p_k) * dt;  // rotational velocity per N
+      Bd.block<3, 3>(6, 3 * leg) = dw;
+      Bd.block<3, 3>(0, 3 * leg) = 0.5 * dt * Rz.transpose() * dw;
+      Bd.block<3, 3>(9, 3 * leg) = Mat3::Identity() * (dt / body_.mass_kg);
+      Bd.block<3, 3>(3, 3 * leg) = Mat3::Identity() * (0.5 * dt * dt / body_.mass_kg);
+    }
   }
-  const Eigen::Matrix<double, 25, 25> E = (M * params_.period_s).exp();
-  Ad_ = E.block<13, 13>(0, 0);
-  Bd_ = E.block<13, 12>(0, 13);
 }
 
 bool ConvexMpc::Update(const RobotState& s, const ContactPlan& contact, const MpcCommand& cmd) {
   const int n = params_.horizon;
   const double dt = params_.period_s;
   const Vec3 p_com = s.p_WB + s.R_WB * body_.com_B;
-  Discretise(s, p_com);
-
-  // reference: integrate the command from a start that stays near the body
   const Mat3 Rz = Eigen::AngleAxisd(s.rpy.z(), Vec3::UnitZ()).toRotationMatrix();
   const Vec3 v_des_W = Rz * cmd.v_des;
+  Discretise(s, p_com, contact, cmd, v_des_W);
+
+  // reference: integrate the command from a start that stays near the body
   yaw_des_ = s.rpy.z() + WrapAngle(yaw_des_ + cmd.yaw_rate * dt - s.rpy.z());
   p_des_ += v_des_W * dt;
   for (int k = 0; k < 2; ++k) {
@@ -94,7 +115,7 @@ bool ConvexMpc::Update(const RobotState& s, const ContactPlan& contact, const Mp
       const int c = column_[k * kNumLegs + leg];
       if (c < 0) continue;
       for (int i = k; i < n; ++i) {
-        Bqp_.block<13, 3>(13 * i, c).noalias() = Apow_[i - k] * Bd_.middleCols<3>(3 * leg);
+        Bqp_.block<13, 3>(13 * i, c).noalias() = Apow_[i - k] * Bd_[k].middleCols<3>(3 * leg);
       }
     }
   }

@@ -2,12 +2,23 @@
 //
 // State x (13) = [roll, pitch, yaw, p_W (3), w_W (3), v_W (3), -g], with p_W the centre of
 // mass, p_WB + R_WB c_B for the nominal model's COM offset c_B; inputs are the
-// ground-reaction forces f_i (3 per foot, in W, on the robot). Continuous dynamics, with
-// the yaw psi and the foot lever arms r_i = p_WF_i - p_W held over the horizon:
+// ground-reaction forces f_i (3 per foot, in W, on the robot). Continuous dynamics over
+// step k of the horizon, with the yaw psi held:
 //   d(rpy)/dt = Rz(psi)^T w,  dp/dt = v,
-//   dw/dt = I_W^-1 sum r_i x f_i  (I_W = Rz I_B Rz^T),  dv/dt = sum f_i / m + g.
-// Zero-order hold: [A_d B_d] from exp([[A B] [0 0]] dt). Condensed over N steps,
-//   X = A_qp x0 + B_qp U,  H = 2 (B_qp^T S B_qp + alpha I),  g = 2 B_qp^T S (A_qp x0 - X_ref)
+//   dw/dt = I_W^-1 sum r_i(k) x f_i  (I_W = Rz I_B Rz^T),  dv/dt = sum f_i / m + g.
+// Lever arms r_i(k) = p_i(k) - p(k), by `lever_arms`:
+//   held       r_i(k) = p_WF_i - p_W now, for every step (Di Carlo et al.; MIT's code)
+//   predicted  p(k) = p_W + v_des (k + 1/2) dt, the COM moving with the command, and
+//              p_i(k) the foothold the foot pushes on during step k: where it stands, the
+//              swing planner's footstep for a foot in the air, and one stride
+//              (v_des T_gait) beyond that for each later touchdown in the horizon.
+// Held lever arms misplace a walking robot's feet in the prediction (planted feet stay
+// ahead of a body that moves on; a foot in the air counts where it is, not where it will
+// land), which biased the plan nose-down with speed (docs/WALKING.md).
+// Zero-order hold, exact because A^3 = 0 and A^2 B = 0:
+//   A_d = I + A dt + A^2 dt^2 / 2,  B_d(k) = B(k) dt + A B(k) dt^2 / 2.
+// Condensed over N steps, X = A_qp x0 + B_qp U with block (i, k) of B_qp = A_d^(i-k) B_d(k),
+//   H = 2 (B_qp^T S B_qp + alpha I),  g = 2 B_qp^T S (A_qp x0 - X_ref)
 // with S = diag(Q) per step. Forces of feet in swing at a step are removed from U. Each
 // stance foot and step has the friction pyramid |f_x|, |f_y| <= mu f_z and
 // 0 <= f_z <= f_max. The object copies as a whole: a copy is an independent MPC.
@@ -16,6 +27,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <memory>
+#include <string>
 
 #include "common/config.h"
 #include "common/robot_state.h"
@@ -36,6 +48,7 @@ struct MpcParams {
   double alpha = 1e-5;       // force regularisation
   double f_max_n = 120.0;
   double max_lead_m = 0.1;   // the reference start stays this close to the body
+  std::string lever_arms = "predicted";  // held | predicted (see above)
 
   template <class V>
   void Visit(V& v) {
@@ -45,6 +58,7 @@ struct MpcParams {
     v("alpha", alpha, Range{0.0, 1.0});
     v("f_max_n", f_max_n, Range{1.0, 2000.0});
     v("max_lead_m", max_lead_m, Range{0.0, 10.0});
+    v("lever_arms", lever_arms, Choices{"held", "predicted"});
   }
 };
 
@@ -63,6 +77,10 @@ struct MpcCommand {
   double yaw_rate = 0.0;       // rad/s
   double ground_z_m = 0.0;     // ground height under the body
   Vec3 rpy_ref = Vec3::Zero(); // roll and pitch references (+ nose-down), rad; yaw unused
+  // for predicted lever arms: where each foot pushes next (its position in stance, its
+  // footstep in swing), in W, and the gait period that spaces later footholds
+  LegVectors foothold_W = ZeroLegVectors();
+  double gait_period_s = 0.0;
 };
 
 class ConvexMpc {
@@ -85,11 +103,14 @@ class ConvexMpc {
   const Vec3& com_offset_B() const { return body_.com_B; }
 
  private:
-  void Discretise(const RobotState& s, const Vec3& p_com);
+  // A_d, and B_d(k) for every step from the lever arms of the plan.
+  void Discretise(const RobotState& s, const Vec3& p_com, const ContactPlan& contact,
+                  const MpcCommand& cmd, const Vec3& v_des_W);
 
   // constant after construction
   MpcParams params_;
   MpcBody body_;
+  bool predicted_arms_ = true;   // params_.lever_arms, decided once
   Eigen::VectorXd s_diag_;
   // state
   Vec3 p_des_ = Vec3::Zero();    // integrated reference position
@@ -101,7 +122,7 @@ class ConvexMpc {
   qp::QpProblem qp_;
   qp::QpResult result_;
   Eigen::Matrix<double, 13, 13> Ad_;
-  Eigen::Matrix<double, 13, 12> Bd_;
+  std::array<Eigen::Matrix<double, 13, 12>, kMaxHorizon> Bd_;
   std::array<Eigen::Matrix<double, 13, 13>, kMaxHorizon + 1> Apow_;
   Eigen::MatrixXd Bqp_;          // 13 N x (3 stance feet-steps)
   Eigen::VectorXd err_;
