@@ -5,7 +5,7 @@ usage: plot_run.py RUN_DIR [RUN_DIR ...]
   pitch.png    pitch (and forward speed when walking) against time, map-on windows shaded
   learning.png the map's reward and the pitch while learning (learn runs)
   kohonen.png  input weights over the visited inputs (Fig. 5), when the map was saved
-  outputs.png  the vertical output force of each leg over the input weights (Fig. 6)
+  outputs.png  the applied f_x and f_z of each leg over the input weights (Fig. 6)
 """
 import csv
 import json
@@ -91,20 +91,25 @@ def plot(run):
         fig.savefig(os.path.join(run, "kohonen.png"), dpi=120)
         plt.close(fig)
 
-        fig, axes = plt.subplots(2, 2, figsize=(8, 6.5), sharex=True, sharey=True)
-        for leg, name_leg in enumerate(["FR", "FL", "HR", "HL"]):
-            ax = axes[leg // 2][leg % 2]
-            fz = w["out_%d" % (3 * leg + 2)]
-            sc = ax.scatter(w["in_0"], w["in_1"], c=fz, s=10, cmap="coolwarm", vmin=-30, vmax=30)
-            ax.set_title(name_leg + ": f_z [N]")
-            if leg >= 2:
-                ax.set_xlabel("pitch error [deg]")
-            if leg % 2 == 0:
-                ax.set_ylabel("pitch rate [deg/s]")
-        fig.colorbar(sc, ax=axes, shrink=0.8)
-        fig.savefig(os.path.join(run, "outputs.png"), dpi=120)
+    applied = os.path.join(run, "map_applied.csv")
+    if os.path.exists(applied):
+        a = read_csv(applied)
+        legs = ["FR", "FL", "HR", "HL"]
+        fig, axes = plt.subplots(2, 4, figsize=(13, 6), sharex=True, sharey=True)
+        for row, comp in enumerate(["fx", "fz"]):
+            top = max(1.0, max(abs(v) for leg in legs for v in a["%s_%s" % (comp, leg)]))
+            for col, leg in enumerate(legs):
+                ax = axes[row][col]
+                sc = ax.scatter(a["in_0"], a["in_1"], c=a["%s_%s" % (comp, leg)], s=8, cmap="coolwarm",
+                                vmin=-top, vmax=top)
+                ax.set_title("%s: applied %s_%s [N]" % (leg, comp[0], comp[1]))
+                if row == 1:
+                    ax.set_xlabel("pitch error [deg]")
+                if col == 0:
+                    ax.set_ylabel("pitch rate [deg/s]")
+            fig.colorbar(sc, ax=list(axes[row]), shrink=0.9)
+        fig.savefig(os.path.join(run, "outputs.png"), dpi=110)
         plt.close(fig)
-
 
 if __name__ == "__main__":
     if len(sys.argv) < 2:

@@ -61,6 +61,26 @@ void PrepareOutputFolder(const std::string& dir) {
   std::filesystem::remove(probe, ec);
 }
 
+// What each neuron's output applies, per leg (Fig. 6 shows applied forces, not weights).
+void ExportAppliedForces(const control::PitchMotorMap& mm, const model::RobotDescription& robot,
+                         const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  f.precision(9);
+  const auto& map = mm.map();
+  f << "neuron";
+  for (int k = 0; k < map.params().n_in; ++k) f << ",in_" << k;
+  for (const std::string& leg : robot.params.leg_names) f << ",fx_" << leg << ",fy_" << leg << ",fz_" << leg;
+  f << "\n";
+  for (int i = 0; i < map.size(); ++i) {
+    f << i;
+    for (int k = 0; k < map.params().n_in; ++k) f << "," << map.input_weights()(i, k);
+    const LegVectors applied = mm.Applied(map.output_weights().row(i).transpose());
+    for (const Vec3& force : applied) f << "," << force.x() << "," << force.y() << "," << force.z();
+    f << "\n";
+  }
+}
+
 }  // namespace
 
 RunDriver::RunDriver(const Scenario& s)
@@ -86,11 +106,15 @@ bool RunDriver::Step() {
   const LogParams& log = scenario_.log;
   if (state.time_s >= log.metrics_start_s) {
     result_.steady.Add(state, height);
-    if (const auto* mm = sim_->motor_map()) result_.reward.Add(mm->last_reward());
+    if (const auto* mm = sim_->motor_map()) {
+      result_.reward.Add(mm->last_reward());
+      if (mm->enabled_at(state.time_s)) mm->map().Measure(mm->input(), &result_.coverage);
+    }
   }
   for (Window& w : result_.windows) {
     if (state.time_s >= w.from_s + log.window_settle_s && state.time_s < w.to_s) {
       w.pitch_deg.Add(state.rpy.y() * kDegPerRad);
+      w.roll_deg.Add(state.rpy.x() * kDegPerRad);
       w.vx_mps.Add(state.v_WB.x());
     }
   }
@@ -143,7 +167,10 @@ RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
       save = out_dir + "/" + save;
     }
     if (!save.empty()) mm->map().Save(save);
-    if (!out_dir.empty()) mm->map().ExportCsv(out_dir + "/map_weights.csv");
+    if (!out_dir.empty()) {
+      mm->map().ExportCsv(out_dir + "/map_weights.csv");
+      ExportAppliedForces(*mm, driver.sim().robot(), out_dir + "/map_applied.csv");
+    }
   }
   if (!out_dir.empty()) {
     std::ofstream f(out_dir + "/summary.json");
@@ -182,7 +209,10 @@ nlohmann::json SummaryJson(const Scenario& s, const RunResult& r) {
   j["distance_x_m"] = r.final_state.p_WB.x() - r.initial_state.p_WB.x();
   j["mpc_failures"] = r.mpc_failures;
   if (!r.windows.empty()) {
-    j["motor_map"] = {{"mode", s.compensators.motor_map.mode}, {"mean_reward", num(r.reward.mean())}};
+    j["motor_map"] = {{"mode", s.compensators.motor_map.mode},
+                      {"mean_reward", num(r.reward.mean())},
+                      {"coverage", num(r.coverage.inputs ? r.coverage.fraction() : NAN)},
+                      {"quantisation_error", num(r.coverage.inputs ? r.coverage.mean_quantisation() : NAN)}};
     for (const Window& w : r.windows) {
       j["windows"].push_back({{"from_s", w.from_s},
                               {"to_s", w.to_s},
@@ -190,6 +220,7 @@ nlohmann::json SummaryJson(const Scenario& s, const RunResult& r) {
                               {"mean_pitch_deg", num(w.pitch_deg.mean())},
                               {"std_pitch_deg", num(w.pitch_deg.stddev())},
                               {"rms_pitch_deg", num(w.pitch_deg.rms())},
+                              {"mean_roll_deg", num(w.roll_deg.mean())},
                               {"mean_vx_mps", num(w.vx_mps.mean())}});
     }
   }

@@ -12,6 +12,7 @@
 #include "experiment/closed_loop.h"
 #include "experiment/metrics.h"
 #include "experiment/scenario.h"
+#include "motormap/motor_map.h"
 
 namespace mmc::experiment {
 
@@ -19,7 +20,7 @@ namespace mmc::experiment {
 struct Window {
   double from_s = 0.0, to_s = 0.0;
   bool map_on = false;
-  RunningStat pitch_deg, vx_mps;
+  RunningStat pitch_deg, roll_deg, vx_mps;
 };
 
 struct RunResult {
@@ -33,6 +34,7 @@ struct RunResult {
   int mpc_failures = 0, wbic_failures = 0;
   std::vector<Window> windows;       // with a motor map configured
   RunningStat reward;                // the map's reward, over the steady window
+  motormap::Coverage coverage;       // of the map's inputs, over the steady window while on
 };
 
 class Observer {

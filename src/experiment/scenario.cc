@@ -1,12 +1,25 @@
 #include "experiment/scenario.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
+#include "common/resources.h"
 #include "model/robot_description.h"
 
 namespace mmc::experiment {
 namespace {
+
+std::string ProfileNames() {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(DataPath("experiments/profiles"))) {
+    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
 
 // A relative path names a file beside the scenario file.
 void ResolveBeside(const std::filesystem::path& dir, std::string* path) {
@@ -15,9 +28,42 @@ void ResolveBeside(const std::filesystem::path& dir, std::string* path) {
   }
 }
 
+// `over` written onto a deep copy of `base`: maps merge key by key, anything else replaces.
+YAML::Node Merged(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    out[key] = out[key] ? Merged(out[key], kv.second) : YAML::Clone(kv.second);
+  }
+  return out;
+}
+
+// A named profile (experiments/profiles/NAME.yaml) under the scenario's own fields.
+YAML::Node WithProfile(const YAML::Node& root, const std::string& source) {
+  const YAML::Node name = root["profile"];
+  if (!name) return root;
+  std::string profile;
+  try {
+    profile = name.as<std::string>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(source + ": field 'profile' must be a name");
+  }
+  if (profile.empty()) return root;
+  const std::string path = DataPath("experiments/profiles/" + profile + ".yaml");
+  if (!std::filesystem::is_regular_file(path)) {
+    throw ConfigError(source + ": field 'profile': no profile '" + profile + "' (" + path +
+                      "); allowed: " + ProfileNames());
+  }
+  const YAML::Node overlay = LoadYamlFile(path);
+  if (overlay["profile"]) throw ConfigError(path + ": a profile cannot name a profile");
+  return Merged(overlay, root);
+}
+
 Scenario FromYaml(YAML::Node root, const std::string& source,
                   const std::vector<std::string>& overrides, const std::filesystem::path& dir) {
   ApplyOverrides(root, overrides);
+  root = WithProfile(root, source);
   Scenario s = LoadParams<Scenario>(root, source);
   if (s.robot.empty()) s.robot = model::DefaultRobotPath();
   ResolveBeside(dir, &s.robot);

@@ -61,6 +61,9 @@ struct LogParams {
 
 struct Scenario {
   std::string name = "unnamed";
+  // A named set of defaults under this file's fields (experiments/profiles/NAME.yaml):
+  // paper (the paper's method as written) or tuned (this project's choices); "" none.
+  std::string profile;
   std::uint64_t seed = 1;
   double duration_s = 5.0;
   std::string robot;               // robot YAML; relative to the scenario file; empty: shipped
@@ -83,6 +86,7 @@ struct Scenario {
   template <class V>
   void Visit(V& v) {
     v("name", name);
+    v("profile", profile);
     v("seed", seed);
     v("duration_s", duration_s, Range{0.0, 1e5});
     v("robot", robot);

@@ -228,6 +228,30 @@ void MotorMap::Lookup(ConstRef input, Ref output) const {
   output = w_out_.row(Winner(input)).transpose();
 }
 
+void MotorMap::Measure(ConstRef input, Coverage* coverage) const {
+  const int s = Winner(input);
+  auto scaled_distance = [&](int i, const auto& x) {
+    double d2 = 0.0;
+    for (int k = 0; k < params_.n_in; ++k) {
+      const double d = (x[k] - w_in_(i, k)) * inv_scale_[k];
+      d2 += d * d;
+    }
+    return std::sqrt(d2);
+  };
+  const int r = s / params_.cols, c = s % params_.cols;
+  double spacing = 0.0;
+  int neighbours = 0;
+  for (const auto& [dr, dc] : {std::pair{-1, 0}, std::pair{1, 0}, std::pair{0, -1}, std::pair{0, 1}}) {
+    if (r + dr < 0 || r + dr >= params_.rows || c + dc < 0 || c + dc >= params_.cols) continue;
+    spacing += scaled_distance((r + dr) * params_.cols + c + dc, w_in_.row(s));
+    ++neighbours;
+  }
+  const double q = scaled_distance(s, input);
+  ++coverage->inputs;
+  coverage->covered += neighbours > 0 && q <= spacing / neighbours;
+  coverage->sum_quantisation += q;
+}
+
 double MotorMap::LatticeDistance(int a, int b) const {
   const int dr = std::abs(a / params_.cols - b / params_.cols);
   const int dc = std::abs(a % params_.cols - b % params_.cols);

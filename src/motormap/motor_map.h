@@ -117,6 +117,22 @@ double PaperReward(double e_deg, double edot_deg_s, double beta = 0.001);
 
 enum class Mode { kLearn, kDeploy, kNeverEnding };
 
+// How well the input layer spans the inputs it is shown. For an input I with winner s,
+// in the winner search's scaled units:
+//   quantisation error  q = |I - w_in,s|
+//   local spacing       h = mean over s's lattice neighbours n (4-neighbourhood) of
+//                           |w_in,n - w_in,s|
+// and I is covered when q <= h: it falls within one lattice spacing of the layer. A
+// layer collapsed onto a small region leaves the inputs outside it uncovered.
+struct Coverage {
+  std::int64_t inputs = 0;
+  std::int64_t covered = 0;
+  double sum_quantisation = 0.0;
+
+  double fraction() const { return inputs ? double(covered) / double(inputs) : 0.0; }
+  double mean_quantisation() const { return inputs ? sum_quantisation / double(inputs) : 0.0; }
+};
+
 class MotorMap {
  public:
   using Vector = Eigen::VectorXd;
@@ -141,6 +157,8 @@ class MotorMap {
   void ClearPending() { has_pending_ = false; }
 
   int Winner(ConstRef input) const;
+  // Adds `input` to `coverage` (see Coverage). Allocates nothing.
+  void Measure(ConstRef input, Coverage* coverage) const;
 
   void set_mode(Mode m) { mode_ = m; }
   Mode mode() const { return mode_; }

@@ -52,6 +52,25 @@ TEST(PitchMotorMapTest, WithoutMirroringTheClampLimitsEveryComponent) {
   EXPECT_EQ(out.f_B[kHR], Vec3(-2.0, 0.0, 8.0));
 }
 
+TEST(PitchMotorMapTest, TheClampLimitsTheMirroredForceNotTheStoredOnes) {
+  PitchMotorMapParams p = Deployed();
+  p.max_force_n = 60.0;
+  PitchMotorMap mm(p);
+  Eigen::VectorXd o = Eigen::VectorXd::Zero(12);
+  o[2] = -34.0;   // FR f_z: stored left and right weights that wandered apart
+  o[5] = 90.0;    // FL f_z
+  o[8] = 100.0;   // HR f_z
+  o[11] = 40.0;   // HL f_z
+  FillOutputs(&mm, o);
+  CompensatorOutput out;
+  mm.Update(RobotState{}, {}, &out);
+  // the mean of the stored pair, within the clamp; clamping first would give 13 and 50
+  EXPECT_EQ(out.f_B[kFR].z(), 28.0);
+  EXPECT_EQ(out.f_B[kFL].z(), 28.0);
+  EXPECT_EQ(out.f_B[kHR].z(), 60.0);  // the mean, 70, clamped
+  EXPECT_EQ(out.f_B[kHL].z(), 60.0);
+}
+
 TEST(PitchMotorMapTest, TogglesSwitchItOffAndOn) {
   PitchMotorMapParams p = Deployed();
   p.toggle_times_s = {1.0, 2.0};

@@ -280,6 +280,32 @@ TEST(MotorMapToyTest, InputWeightsOrderOverTheVisitedRegion) {
   EXPECT_LT(neighbour, 0.5 * random);
 }
 
+TEST(MotorMapTest, CoverageCountsInputsWithinOneLatticeSpacingOfTheirWinner) {
+  // a 5 x 6 layer on a regular grid of spacing 1 x 2 (input 1 in units of 2: scale 2)
+  MotorMapParams p = SmallParams();
+  p.input_scale = {1.0, 2.0};
+  MotorMap m(p);
+  for (int i = 0; i < m.size(); ++i) {
+    Vector w_in(2);
+    w_in << i / p.cols, 2.0 * (i % p.cols);
+    m.SetNeuron(i, w_in, m.output_weights().row(i).transpose());
+  }
+  Coverage c;
+  Vector in(2);
+  in << 2.3, 4.6;  // 0.3 from neuron (2, 2) in x, 0.6 / 2 = 0.3 in y: q = 0.42 <= spacing 1
+  m.Measure(in, &c);
+  in << 4.5, 10.0;  // past the last row by 0.5: still within a spacing
+  m.Measure(in, &c);
+  in << 7.0, 4.0;  // 3 spacings beyond the layer's edge
+  m.Measure(in, &c);
+  in << 2.0, 30.0;  // 10 spacings beyond, in the scaled input
+  m.Measure(in, &c);
+  EXPECT_EQ(c.inputs, 4);
+  EXPECT_EQ(c.covered, 2);
+  EXPECT_DOUBLE_EQ(c.fraction(), 0.5);
+  EXPECT_NEAR(c.mean_quantisation(), (std::hypot(0.3, 0.3) + 0.5 + 3.0 + 10.0) / 4.0, 1e-12);
+}
+
 TEST(MotorMapToyTest, WithoutABiasTheOutputStaysNearZero) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     ToyPlant plant;

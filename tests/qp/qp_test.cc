@@ -42,7 +42,7 @@ void Compare(const QpProblem& p, Agreement* a, const std::string& label) {
   a->worst_kkt = std::max({a->worst_kkt, r_ours.primal_residual, r_ours.dual_residual});
 }
 
-// The bounds: objective within 1e-6 relative, x within 1e-5, KKT <= 1e-8.
+// The agreement bounds: objective within 1e-6 relative, x within 1e-5, KKT <= 1e-8.
 void ExpectAgreement(const Agreement& a, const char* label) {
   std::printf("%s: worst objective rel diff %.2e, worst |dx| %.2e over %d, worst KKT %.2e\n",
               label, a.worst_objective, a.worst_x, a.checked_x, a.worst_kkt);

@@ -1,7 +1,5 @@
 #include "control/mmc/pitch_motor_map.h"
 
-#include <algorithm>
-
 namespace mmc::control {
 namespace {
 
@@ -80,20 +78,24 @@ void PitchMotorMap::Update(const RobotState& s, const CompensatorContext&, Compe
   } else {
     map_.Learn(input_, reward_, output_);
   }
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    for (int k = 0; k < 3; ++k) {
-      (*f_B)[leg][k] = std::clamp(output_[3 * leg + k], -params_.max_force_n, params_.max_force_n);
-    }
-  }
+  *f_B = Applied(output_);
+}
+
+LegVectors PitchMotorMap::Applied(const motormap::MotorMap::Vector& output) const {
+  LegVectors f_B;
+  for (int leg = 0; leg < kNumLegs; ++leg) f_B[leg] = output.segment<3>(3 * leg);
   if (params_.mirror_symmetric) {
     for (const auto& [right, left] : {std::pair{kFR, kFL}, std::pair{kHR, kHL}}) {
-      Vec3& r = (*f_B)[right];
-      Vec3& l = (*f_B)[left];
+      Vec3& r = f_B[right];
+      Vec3& l = f_B[left];
       const Vec3 a(0.5 * (r.x() + l.x()), 0.5 * (l.y() - r.y()), 0.5 * (r.z() + l.z()));
       l = a;
       r = Vec3(a.x(), -a.y(), a.z());
     }
   }
+  // the clamp limits what is applied, after the projection
+  for (Vec3& f : f_B) f = f.cwiseMax(-params_.max_force_n).cwiseMin(params_.max_force_n);
+  return f_B;
 }
 
 }  // namespace mmc::control

@@ -12,7 +12,8 @@
 // a left and a right leg of the same pair are the mirror images of their mean,
 //   f_R = (a_x, -a_y, a_z),  f_L = (a_x, a_y, a_z),  a = ((O_R + O_L)_x, (O_L - O_R)_y, (O_R + O_L)_z) / 2,
 // so the map acts in the sagittal plane only: a pitch-only reward says nothing about roll,
-// and left-right differences would otherwise wander and tip the robot over.
+// and left-right differences would otherwise wander and tip the robot over. The clamp
+// at max_force_n limits each applied component, after that projection.
 // `toggle_times_s` switches the map off and on
 // at the given times (it starts `enabled`); while off it outputs zero and does not learn.
 #pragma once
@@ -109,6 +110,10 @@ class PitchMotorMap final : public Compensator {
   // A static lookup (mode deploy), rather than learning.
   bool deployed() const { return deploy_; }
   double last_reward() const { return reward_; }
+  // The forces applied for a map output: the mirror projection, then the clamp.
+  LegVectors Applied(const motormap::MotorMap::Vector& output) const;
+  // The input of the last update: (pitch error deg, pitch rate deg/s).
+  const motormap::MotorMap::Vector& input() const { return input_; }
 
  private:
   PitchMotorMapParams params_;
