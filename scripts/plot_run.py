@@ -51,6 +51,13 @@ def plot(run):
     shade_map_on(ax, t, log["mm_on"])
     ax.plot(t, [p * DEG for p in log["pitch"]], lw=0.8, color="tab:blue")
     ax.axhline(0, color="k", lw=0.5)
+    # the plant's load changes (the scenario's load events)
+    applied = log.get("load_events", [])
+    events = [t[i] for i in range(1, len(applied)) if applied[i] > applied[i - 1]]
+    for k, te in enumerate(events):
+        ax.axvline(te, color="tab:red", ls="--", lw=0.8, label="load event" if k == 0 else None)
+    if events:
+        ax.legend(loc="best", fontsize=8)
     ax.set_ylabel("pitch [deg] (+ nose-down)")
     ax.set_title(name)
     if walking:

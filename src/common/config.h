@@ -80,6 +80,19 @@ class YamlReader {
     s.Visit(sub);
     sub.Finish();
   }
+  // A list of sections, each a map of S's fields ("key[i].field" in errors).
+  template <class S>
+  void List(const char* key, std::vector<S>& list) {
+    if (!Take(key)) return;
+    const YAML::Node seq = node_[key];
+    if (!seq.IsSequence()) throw ConfigError(source_ + ": field '" + Path(key) + "' must be a list");
+    list.assign(seq.size(), S{});
+    for (std::size_t i = 0; i < seq.size(); ++i) {
+      YamlReader sub(seq[i], source_, Path(key) + "[" + std::to_string(i) + "].");
+      list[i].Visit(sub);
+      sub.Finish();
+    }
+  }
 
   // Throws on any key of the map that no field took.
   void Finish() const;
@@ -124,6 +137,17 @@ class YamlWriter {
     s.Visit(sub);
     node_[key] = child;
   }
+  template <class S>
+  void List(const char* key, std::vector<S>& list) {
+    YAML::Node seq(YAML::NodeType::Sequence);
+    for (S& s : list) {
+      YAML::Node child(YAML::NodeType::Map);
+      YamlWriter sub(child);
+      s.Visit(sub);
+      seq.push_back(child);
+    }
+    node_[key] = seq;
+  }
 
  private:
   YAML::Node node_;
@@ -156,6 +180,13 @@ class ParamChecker {
   void Section(const char* key, S& s) {
     ParamChecker sub(source_, prefix_ + key + ".");
     s.Visit(sub);
+  }
+  template <class S>
+  void List(const char* key, std::vector<S>& list) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      ParamChecker sub(source_, prefix_ + key + "[" + std::to_string(i) + "].");
+      list[i].Visit(sub);
+    }
   }
 
  private:

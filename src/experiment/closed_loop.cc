@@ -1,5 +1,7 @@
 #include "experiment/closed_loop.h"
 
+#include <cmath>
+
 #include "control/stand_up/stand_up.h"
 #include "model/load.h"
 
@@ -17,6 +19,9 @@ ClosedLoop::ClosedLoop(const Scenario& s)
     throw ConfigError("scenario '" + s.name + "': field 'motor_map.mode' is '" +
                       s.compensators.motor_map.mode + "', which needs controller: locomotion (it is '" +
                       s.controller + "')");
+  }
+  for (const model::LoadEvent& e : s.load_events) {
+    event_steps_.push_back(std::llround(e.t_s / s.plant.physics_dt_s));
   }
   plant_.Reset(s.initial);
   plant_.ReadState(&truth_);
@@ -48,6 +53,11 @@ ClosedLoop::ClosedLoop(const Scenario& s)
 
 void ClosedLoop::Step() {
   const Tick now = clock_.Now();
+  // the plant's load changes at its events' steps; the controller is not told
+  while (next_event_ < event_steps_.size() && now.index >= event_steps_[next_event_]) {
+    plant_.SetLoad(scenario_.load_events[next_event_].load);
+    ++next_event_;
+  }
   // what the controller believes: the estimate from the last sensor reading
   Estimate();
   // the controller's tick: every stage whose rate is due now

@@ -7,6 +7,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "common/clock.h"
 #include "control/controller.h"
@@ -45,6 +46,9 @@ class ClosedLoop {
     return loco_ ? loco_->Find<control::PitchMotorMap>() : nullptr;
   }
 
+  // How many of the scenario's load events the plant has taken so far.
+  int load_events_applied() const { return static_cast<int>(next_event_); }
+
   // Torso height above the true terrain: for metrics and safety, never the controller.
   double HeightAboveGround() const { return truth_.p_WB.z() - terrain_.Height(truth_.p_WB.x()); }
 
@@ -63,6 +67,8 @@ class ClosedLoop {
   std::unique_ptr<control::KalmanEstimator> kalman_;
   std::unique_ptr<control::Controller> controller_;  // null: no torque (passive)
   control::LocomotionController* loco_ = nullptr;     // controller_, when it is that
+  std::vector<std::int64_t> event_steps_;            // the physics step of each load event
+  std::size_t next_event_ = 0;
 };
 
 }  // namespace mmc::experiment

@@ -65,6 +65,16 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
   ApplyOverrides(root, overrides);
   root = WithProfile(root, source);
   Scenario s = LoadParams<Scenario>(root, source);
+  for (std::size_t i = 1; i < s.load_events.size(); ++i) {
+    if (s.load_events[i].t_s <= s.load_events[i - 1].t_s) {
+      throw ConfigError(source + ": field 'load_events[" + std::to_string(i) +
+                        "].t_s' must be later than the event before it");
+    }
+  }
+  if (s.controller_knows_load && !s.load_events.empty()) {
+    throw ConfigError(source + ": field 'load_events': the oracle (controller_knows_load) knows "
+                      "one load; it cannot follow load events");
+  }
   if (s.robot.empty()) s.robot = model::DefaultRobotPath();
   ResolveBeside(dir, &s.robot);
   ResolveBeside(dir, &s.compensators.motor_map.load_file);

@@ -75,6 +75,9 @@ struct Scenario {
   sim::ActuatorParams actuator;
   model::TerrainParams terrain;
   model::LoadParams load;
+  // The plant's load changes during the run: each event's load replaces the one before,
+  // at its time (increasing). The controller never sees them.
+  std::vector<model::LoadEvent> load_events;
   sim::InitialPose initial;
   control::StandUpParams stand_up;
   control::LocomotionParams locomotion;
@@ -96,6 +99,7 @@ struct Scenario {
     v.Section("actuator", actuator);
     v.Section("terrain", terrain);
     v.Section("load", load);
+    v.List("load_events", load_events);
     v.Section("initial", initial);
     v.Section("stand_up", stand_up);
     v.Section("locomotion", locomotion);

@@ -38,6 +38,7 @@ std::vector<Signal> StandardSignals(const model::RobotDescription& robot) {
     add("contact_" + robot.params.leg_names[leg], "1",
         [leg](const ClosedLoop& sim) { return sim.truth().contact[leg] ? 1.0 : 0.0; });
   }
+  add("load_events", "1", [](const ClosedLoop& sim) { return double(sim.load_events_applied()); });
   add("mm_on", "1", [](const ClosedLoop& sim) {
     const auto* mm = sim.motor_map();
     return mm && mm->enabled_at(sim.truth().time_s) ? 1.0 : 0.0;

@@ -60,7 +60,8 @@ void ApplyLoad(const LoadParams& load, const RobotDescription& robot, mjModel* p
   CheckParams(load, "load");
   const RobotIndex& index = robot.index;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const double scale = robot.front[leg] > 0 ? load.front_leg_mass_scale : load.rear_leg_mass_scale;
+    const double scale = (robot.front[leg] > 0 ? load.front_leg_mass_scale : load.rear_leg_mass_scale) *
+                         load.leg_mass_scale[leg];
     for (int body : index.link_body[leg]) ScaleBody(plant, body, scale);
   }
   if (load.payload_kg > 0) {

@@ -15,6 +15,9 @@ struct LoadParams {
   // not scaled). The paper's case is 2: 1.238 -> 2.476 kg a leg.
   double front_leg_mass_scale = 1.0;
   double rear_leg_mass_scale = 1.0;   // the same for HR and HL
+  // a further scale per leg, in the robot's leg order (FR, FL, HR, HL for the Mini
+  // Cheetah): one heavy leg is an asymmetric load
+  std::array<double, 4> leg_mass_scale = {1.0, 1.0, 1.0, 1.0};
   double payload_kg = 0.0;            // a point mass rigidly fixed to the torso
   std::array<double, 3> payload_pos_m = {0.0, 0.0, 0.0};  // its position in B, m
 
@@ -22,12 +25,26 @@ struct LoadParams {
   void Visit(V& v) {
     v("front_leg_mass_scale", front_leg_mass_scale, Range{0.1, 10.0});
     v("rear_leg_mass_scale", rear_leg_mass_scale, Range{0.1, 10.0});
+    v("leg_mass_scale", leg_mass_scale, Range{0.1, 10.0});
     v("payload_kg", payload_kg, Range{0.0, 20.0});
     v("payload_pos_m", payload_pos_m, Range{-0.5, 0.5});
   }
 };
 
-// Scales leg links and merges the payload into the torso's mass, COM and inertia
+// A change of the plant's load during a run: from t_s on, the plant carries `load`
+// (which replaces the one before it, from the nominal masses up).
+struct LoadEvent {
+  double t_s = 0.0;
+  LoadParams load;
+
+  template <class V>
+  void Visit(V& v) {
+    v("t_s", t_s, Range{0.0, 1e5});
+    v.Section("load", load);
+  }
+};
+
+// Scales leg links (by the front or rear scale times the leg's own) and merges the payload into the torso's mass, COM and inertia
 // (parallel-axis theorem, re-diagonalised into body_iquat), then recomputes MuJoCo's
 // derived constants. Validates `load` first.
 void ApplyLoad(const LoadParams& load, const RobotDescription& robot, mjModel* plant);

@@ -1,10 +1,11 @@
-// Several closed loops in one process share nothing: interleaved, each runs exactly as
-// it does alone.
+// The closed loop: several in one process share nothing (interleaved, each runs exactly
+// as it does alone), and load events change the plant during a run.
 #include "experiment/closed_loop.h"
 
 #include <gtest/gtest.h>
 
 #include "common/resources.h"
+#include "model/load.h"
 
 namespace mmc::experiment {
 namespace {
@@ -26,6 +27,59 @@ TEST(ClosedLoopTest, TwoLoopsSideBySideRunAsTheyDoAlone) {
   EXPECT_EQ(a.truth().q, alone.truth().q);
   EXPECT_NE(b.truth().p_WB, alone.truth().p_WB);  // and the other one did run
   EXPECT_EQ(a.time_s(), 1.0);
+}
+
+// The mean pitch, deg, over [from_s, to_s) of a loop stepped to to_s.
+double MeanPitch(ClosedLoop* sim, double from_s, double to_s) {
+  double sum = 0;
+  int n = 0;
+  while (sim->time_s() < to_s - 1e-9) {
+    sim->Step();
+    if (sim->time_s() >= from_s) sum += sim->truth().rpy.y() * kDegPerRad, ++n;
+  }
+  return sum / n;
+}
+
+TEST(ClosedLoopTest, LoadEventsChangeThePlantAtTheirTimes) {
+  const Scenario s = LoadScenario(
+      DataPath("experiments/trot_in_place.yaml"),
+      {"duration_s=9", "load_events=[{t_s: 3.0, load: {front_leg_mass_scale: 2}}, {t_s: 6.0, load: {}}]"});
+  ASSERT_EQ(s.load_events.size(), 2u);
+  ClosedLoop sim(s);
+  const double nominal_kg = model::TotalMass(sim.plant().model());
+  // measured: 0.33 deg nominal, 3.0 deg with the front legs x2 (as from the start), and
+  // back once the load is removed (0.35 deg)
+  EXPECT_LT(MeanPitch(&sim, 2.0, 3.0), 0.6);
+  EXPECT_EQ(sim.load_events_applied(), 0);
+  const double loaded = MeanPitch(&sim, 5.0, 6.0);
+  EXPECT_GT(loaded, 2.0);
+  EXPECT_LT(loaded, 4.0);
+  EXPECT_EQ(sim.load_events_applied(), 1);
+  EXPECT_NEAR(model::TotalMass(sim.plant().model()), nominal_kg + 2 * 1.238, 1e-9);
+  EXPECT_LT(MeanPitch(&sim, 8.0, 9.0), 0.6);
+  EXPECT_EQ(sim.load_events_applied(), 2);
+  EXPECT_NEAR(model::TotalMass(sim.plant().model()), nominal_kg, 1e-9);
+}
+
+TEST(ClosedLoopTest, LoadEventsAreCheckedWhenTheScenarioLoads) {
+  const std::string file = DataPath("experiments/trot_in_place.yaml");
+  auto error = [&](const std::string& events, const std::vector<std::string>& more = {}) {
+    std::vector<std::string> o = {"load_events=" + events};
+    o.insert(o.end(), more.begin(), more.end());
+    try {
+      LoadScenario(file, o);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("[{t_s: 1, load: {payload_kgg: 2}}]").find("unknown key 'load_events[0].load.payload_kgg'"),
+            std::string::npos);
+  EXPECT_NE(error("[{t_s: 2}, {t_s: 1}]").find("'load_events[1].t_s' must be later"), std::string::npos);
+  EXPECT_NE(error("{t_s: 1}").find("'load_events' must be a list"), std::string::npos);
+  EXPECT_NE(error("[{t_s: 1}]", {"controller_knows_load=true"}).find("the oracle"), std::string::npos);
+  EXPECT_NE(error("[{t_s: 1, load: {leg_mass_scale: [1, 1, 1, 30]}}]").find("leg_mass_scale"),
+            std::string::npos);
 }
 
 }  // namespace

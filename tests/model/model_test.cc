@@ -118,6 +118,18 @@ TEST_F(ModelTest, FrontLoadChangesThePlantOnly) {
   EXPECT_NEAR(plant->body_subtreemass[index_.body_id], 8.912 + 2 * 1.238, 1e-12);
 }
 
+TEST_F(ModelTest, APerLegScaleLoadsThatLegAlone) {
+  ModelPtr plant = CopyModel(nominal_.get());
+  LoadParams load;
+  load.front_leg_mass_scale = 2.0;
+  load.leg_mass_scale = {3.0, 1.0, 1.0, 0.5};  // FR, FL, HR, HL
+  ApplyLoad(load, robot_, plant.get());
+  EXPECT_NEAR(LegLinkMass(plant.get(), index_, kFR), 6 * 1.238, 1e-12);  // front x2, then x3
+  EXPECT_NEAR(LegLinkMass(plant.get(), index_, kFL), 2 * 1.238, 1e-12);
+  EXPECT_NEAR(LegLinkMass(plant.get(), index_, kHR), 1.238, 1e-12);
+  EXPECT_NEAR(LegLinkMass(plant.get(), index_, kHL), 0.5 * 1.238, 1e-12);
+}
+
 TEST_F(ModelTest, PayloadMovesTheCentreOfMass) {
   ModelPtr plant = CopyModel(nominal_.get());
   LoadParams load;
