@@ -1,6 +1,7 @@
 // Running statistics of a run's steady window.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -46,6 +47,31 @@ struct Metrics {
     vx_mps.Add(s.v_WB.x());
     vy_mps.Add(s.v_WB.y());
   }
+};
+
+// The attitude's answer to a load event at t_s: the largest |roll| and |pitch| after it
+// (deg), and the settle time, from the event until both stay within `band_deg` of zero
+// for `hold_s` (NaN while they have not).
+struct LoadResponse {
+  double t_s = 0.0;
+  double peak_abs_pitch_deg = 0.0, peak_abs_roll_deg = 0.0;
+  double settle_s = NAN;
+
+  void Add(const RobotState& s, double band_deg, double hold_s) {
+    const double pitch = std::abs(s.rpy.y()) * kDegPerRad, roll = std::abs(s.rpy.x()) * kDegPerRad;
+    peak_abs_pitch_deg = std::max(peak_abs_pitch_deg, pitch);
+    peak_abs_roll_deg = std::max(peak_abs_roll_deg, roll);
+    if (!std::isnan(settle_s)) return;
+    if (pitch > band_deg || roll > band_deg) {
+      inside_since_s_ = NAN;
+      return;
+    }
+    if (std::isnan(inside_since_s_)) inside_since_s_ = s.time_s;
+    if (s.time_s - inside_since_s_ >= hold_s) settle_s = inside_since_s_ - t_s;
+  }
+
+ private:
+  double inside_since_s_ = NAN;  // when both last entered the band
 };
 
 }  // namespace mmc::experiment

@@ -118,6 +118,13 @@ bool RunDriver::Step() {
       w.vx_mps.Add(state.v_WB.x());
     }
   }
+  // the answer to the latest load event, until the next one
+  if (const int k = sim_->load_events_applied(); k > 0) {
+    if (static_cast<int>(result_.load_responses.size()) < k) {
+      result_.load_responses.emplace_back().t_s = scenario_.load_events[k - 1].t_s;
+    }
+    result_.load_responses.back().Add(state, log.settle_band_deg, log.settle_hold_s);
+  }
   // safety
   if (state.time_s >= scenario_.safety.arm_after_s) {
     result_.fall_reason = FallReason(scenario_.safety, state, height);
@@ -223,6 +230,12 @@ nlohmann::json SummaryJson(const Scenario& s, const RunResult& r) {
                               {"mean_roll_deg", num(w.roll_deg.mean())},
                               {"mean_vx_mps", num(w.vx_mps.mean())}});
     }
+  }
+  for (const LoadResponse& e : r.load_responses) {
+    j["load_events"].push_back({{"t_s", e.t_s},
+                                {"peak_abs_pitch_deg", e.peak_abs_pitch_deg},
+                                {"peak_abs_roll_deg", e.peak_abs_roll_deg},
+                                {"settle_s", num(e.settle_s)}});
   }
   j["wbic_failures"] = r.wbic_failures;
   return j;

@@ -35,6 +35,7 @@ struct RunResult {
   std::vector<Window> windows;       // with a motor map configured
   RunningStat reward;                // the map's reward, over the steady window
   motormap::Coverage coverage;       // of the map's inputs, over the steady window while on
+  std::vector<LoadResponse> load_responses;  // one per load event applied
 };
 
 class Observer {

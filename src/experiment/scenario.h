@@ -50,12 +50,18 @@ struct LogParams {
   double period_s = 0.002;        // log.csv row period
   double metrics_start_s = 0.0;   // steady-state metrics average over [this, end]
   double window_settle_s = 1.0;   // per on/off window of the motor map, skip this much
+  // a load event's response has settled when |roll| and |pitch| stay within this band
+  // for this long
+  double settle_band_deg = 0.5;
+  double settle_hold_s = 2.0;
 
   template <class V>
   void Visit(V& v) {
     v("period_s", period_s, Range{1e-5, 10.0});
     v("metrics_start_s", metrics_start_s, Range{0.0, 1e5});
     v("window_settle_s", window_settle_s, Range{0.0, 1e5});
+    v("settle_band_deg", settle_band_deg, Range{0.0, 90.0});
+    v("settle_hold_s", settle_hold_s, Range{0.0, 1e5});
   }
 };
 

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/resources.h"
+#include "experiment/runner.h"
 #include "model/load.h"
 
 namespace mmc::experiment {
@@ -59,6 +62,23 @@ TEST(ClosedLoopTest, LoadEventsChangeThePlantAtTheirTimes) {
   EXPECT_LT(MeanPitch(&sim, 8.0, 9.0), 0.6);
   EXPECT_EQ(sim.load_events_applied(), 2);
   EXPECT_NEAR(model::TotalMass(sim.plant().model()), nominal_kg, 1e-9);
+}
+
+TEST(ClosedLoopTest, EachLoadEventHasItsPeakAndSettleTime) {
+  const RunResult r = RunScenario(
+      LoadScenario(DataPath("experiments/trot_in_place.yaml"),
+                   {"duration_s=12", "load_events=[{t_s: 3.0, load: {front_leg_mass_scale: 2}}, {t_s: 6.0, load: {}}]"}),
+      "");
+  ASSERT_EQ(r.load_responses.size(), 2u);
+  // measured: the front load leans the robot to a 3.31 deg peak and it never comes back
+  // within 0.5 deg without a compensator; removed, the lean is gone in 0.24 s
+  EXPECT_EQ(r.load_responses[0].t_s, 3.0);
+  EXPECT_GT(r.load_responses[0].peak_abs_pitch_deg, 2.5);
+  EXPECT_LT(r.load_responses[0].peak_abs_pitch_deg, 4.5);
+  EXPECT_TRUE(std::isnan(r.load_responses[0].settle_s));
+  EXPECT_EQ(r.load_responses[1].t_s, 6.0);
+  EXPECT_GT(r.load_responses[1].settle_s, 0.08);
+  EXPECT_LT(r.load_responses[1].settle_s, 0.7);
 }
 
 TEST(ClosedLoopTest, LoadEventsAreCheckedWhenTheScenarioLoads) {
