@@ -108,7 +108,11 @@ bool RunDriver::Step() {
     result_.steady.Add(state, height);
     if (const auto* mm = sim_->motor_map()) {
       result_.reward.Add(mm->last_reward());
-      if (mm->enabled_at(state.time_s)) mm->map().Measure(mm->input(), &result_.coverage);
+      // each input the map acted on, once: between updates it holds the same one
+      if (mm->updates() != measured_updates_) {
+        measured_updates_ = mm->updates();
+        mm->map().Measure(mm->input(), &result_.coverage);
+      }
     }
   }
   for (Window& w : result_.windows) {

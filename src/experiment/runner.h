@@ -77,6 +77,7 @@ class RunDriver {
   RunResult result_;
   std::int64_t steps_;
   bool started_ = false, ended_ = false, finished_ = false;
+  std::int64_t measured_updates_ = 0;  // the map updates whose input coverage has counted
   double wall_start_s_;
 };
 

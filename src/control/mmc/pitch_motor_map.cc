@@ -78,6 +78,7 @@ void PitchMotorMap::Update(const RobotState& s, const CompensatorContext&, Compe
   } else {
     map_.Learn(input_, reward_, output_);
   }
+  ++updates_;
   *f_B = Applied(output_);
 }
 

@@ -18,6 +18,7 @@
 // at the given times (it starts `enabled`); while off it outputs zero and does not learn.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -114,6 +115,8 @@ class PitchMotorMap final : public Compensator {
   LegVectors Applied(const motormap::MotorMap::Vector& output) const;
   // The input of the last update: (pitch error deg, pitch rate deg/s).
   const motormap::MotorMap::Vector& input() const { return input_; }
+  // Lookups and learning iterations so far, while on.
+  std::int64_t updates() const { return updates_; }
 
  private:
   PitchMotorMapParams params_;
@@ -121,6 +124,7 @@ class PitchMotorMap final : public Compensator {
   motormap::MotorMap map_;
   motormap::MotorMap::Vector input_, output_;
   double reward_ = 0.0;
+  std::int64_t updates_ = 0;
   bool was_enabled_ = false;
   std::optional<bool> override_;
 };
