@@ -359,8 +359,14 @@ def main(root, md_path):
     lines += profile_section(root) + roll_section(root) + ablation_section(root) + slopes_section(root)
     plot_learning(root, os.path.join(os.path.dirname(md_path), "learning_seeds.png"))
     os.makedirs(os.path.dirname(md_path), exist_ok=True)
-    with open(md_path, "w") as f:
+    # scripts/load_grid.py owns the block between its markers: keep it
+    begin, end = "<!-- load_grid:begin -->", "<!-- load_grid:end -->"
+    old = open(md_path).read() if os.path.exists(md_path) else ""
+    if begin in old and end in old:
+        lines += [old[old.index(begin):old.index(end) + len(end)]]
+    with open(md_path + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")
+    os.replace(md_path + ".tmp", md_path)
     print("\n".join(lines))
 
 

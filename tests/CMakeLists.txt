@@ -40,8 +40,9 @@ endif()
 mmc_test(qp_no_alloc_test SOURCES qp/no_alloc_test.cc LIBS mmc_qp mmc_alloc_counter)
 mmc_test(control_test SOURCES control/gait_test.cc control/swing_test.cc control/mpc_test.cc
          control/wbic_test.cc control/leg_controller_test.cc control/kalman_test.cc
-         control/ground_plane_test.cc control/pitch_motor_map_test.cc
-         control/locomotion_test.cc control/mit_integral_test.cc LIBS mmc_control mmc_sim)
+         control/ground_plane_test.cc control/attitude_motor_map_test.cc
+         control/locomotion_test.cc control/mit_integral_test.cc control/attitude_pi_test.cc
+         LIBS mmc_control mmc_sim)
 mmc_test(control_no_alloc_test SOURCES control/no_alloc_test.cc LIBS mmc_control mmc_alloc_counter)
 add_executable(record_qps qp/record_qps.cc)
 target_link_libraries(record_qps PRIVATE mmc_experiment mmc_test_support)

@@ -13,6 +13,12 @@ std::string FormatRange(const Range& r) {
   return s.str();
 }
 
+std::string Entry(const std::string& field, std::size_t i, const Labels& labels) {
+  std::string e = field + "[" + std::to_string(i) + "]";
+  if (i < labels.size()) e += " (" + labels[i] + ")";
+  return e;
+}
+
 void CheckValue(const std::string& source, const std::string& field, double x, const Range& r) {
   if (std::isnan(x) || x < r.lo || x > r.hi) {
     std::ostringstream s;
@@ -101,7 +107,8 @@ void YamlReader::operator()(const char* key, std::vector<std::string>& x) {
   x = std::move(v);
 }
 
-void YamlReader::ReadVector(const char* key, std::vector<double>& x, Range r, std::size_t size) {
+void YamlReader::ReadVector(const char* key, std::vector<double>& x, Range r, std::size_t size,
+                            const Labels& labels) {
   const YAML::Node n = node_[key];
   const std::string field = Path(key);
   if (!n.IsSequence() || (size > 0 && n.size() != size)) {
@@ -111,7 +118,7 @@ void YamlReader::ReadVector(const char* key, std::vector<double>& x, Range r, st
   }
   std::vector<double> v;
   for (std::size_t i = 0; i < n.size(); ++i) {
-    const std::string fi = field + "[" + std::to_string(i) + "]";
+    const std::string fi = Entry(field, i, labels);
     v.push_back(ReadScalar<double>(n[i], fi, "a number"));
     CheckValue(source_, fi, v.back(), r);
   }

@@ -41,8 +41,13 @@ struct Range {
 
 // Allowed values of a string field.
 using Choices = std::vector<std::string>;
+// Names of a fixed-size list's entries, quoted in errors beside the index.
+using Labels = std::vector<std::string>;
 
 std::string FormatRange(const Range& r);
+
+// "field[i]", or "field[i] (label)" when the entry has a label.
+std::string Entry(const std::string& field, std::size_t i, const Labels& labels);
 
 // Throws ConfigError unless x is finite and in r.
 void CheckValue(const std::string& source, const std::string& field, double x, const Range& r);
@@ -62,10 +67,10 @@ class YamlReader {
   // A list of names: each non-empty, none twice.
   void operator()(const char* key, std::vector<std::string>& x);
   template <std::size_t N>
-  void operator()(const char* key, std::array<double, N>& x, Range r) {
+  void operator()(const char* key, std::array<double, N>& x, Range r, const Labels& labels = {}) {
     std::vector<double> v(x.begin(), x.end());
     if (!Take(key)) return;
-    ReadVector(key, v, r, N);
+    ReadVector(key, v, r, N, labels);
     std::copy(v.begin(), v.end(), x.begin());
   }
 
@@ -100,7 +105,8 @@ class YamlReader {
  private:
   bool Take(const char* key);
   std::string Path(const char* key) const { return prefix_ + key; }
-  void ReadVector(const char* key, std::vector<double>& x, Range r, std::size_t size);
+  void ReadVector(const char* key, std::vector<double>& x, Range r, std::size_t size,
+                  const Labels& labels = {});
   // n as a T, or a ConfigError saying that `field` must be `expected`.
   template <class T>
   T ReadScalar(const YAML::Node& n, const std::string& field, const std::string& expected) const;
@@ -173,8 +179,8 @@ class ParamChecker {
   }
   void operator()(const char* key, const std::vector<std::string>& x);
   template <std::size_t N>
-  void operator()(const char* key, const std::array<double, N>& x, Range r) {
-    for (double e : x) CheckValue(source_, prefix_ + key, e, r);
+  void operator()(const char* key, const std::array<double, N>& x, Range r, const Labels& labels = {}) {
+    for (std::size_t i = 0; i < N; ++i) CheckValue(source_, Entry(prefix_ + key, i, labels), x[i], r);
   }
   template <class S>
   void Section(const char* key, S& s) {

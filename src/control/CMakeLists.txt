@@ -8,7 +8,8 @@ add_library(mmc_control
   wbc/wbic.cc
   leg/leg_controller.cc
   locomotion/locomotion.cc
-  mmc/pitch_motor_map.cc
+  mmc/attitude_motor_map.cc
+  compensators/attitude_pi.cc
   compensators/mit_integral.cc
   compensators/registry.cc)
 mmc_layer(mmc_control control)

@@ -42,8 +42,8 @@ class ClosedLoop {
   control::LocomotionController* locomotion() { return loco_; }
   const control::LocomotionController* locomotion() const { return loco_; }
   // The motor map, or null when motor_map.mode is off.
-  control::PitchMotorMap* motor_map() const {
-    return loco_ ? loco_->Find<control::PitchMotorMap>() : nullptr;
+  control::AttitudeMotorMap* motor_map() const {
+    return loco_ ? loco_->Find<control::AttitudeMotorMap>() : nullptr;
   }
 
   // How many of the scenario's load events the plant has taken so far.

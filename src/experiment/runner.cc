@@ -17,7 +17,7 @@ double WallSeconds() {
 
 // The windows between the motor map's toggles.
 std::vector<Window> MakeWindows(const Scenario& s) {
-  const control::PitchMotorMapParams& mm = s.compensators.motor_map;
+  const control::AttitudeMotorMapParams& mm = s.compensators.motor_map;
   std::vector<Window> w;
   if (mm.mode == "off") return w;
   std::vector<double> edges = {0.0};
@@ -61,21 +61,22 @@ void PrepareOutputFolder(const std::string& dir) {
   std::filesystem::remove(probe, ec);
 }
 
-// What each neuron's output applies, per leg (Fig. 6 shows applied forces, not weights).
-void ExportAppliedForces(const control::PitchMotorMap& mm, const model::RobotDescription& robot,
+// What each neuron's output of map k applies, per leg (Fig. 6 shows applied forces, not
+// weights).
+void ExportAppliedForces(const control::AttitudeMotorMap& mm, int k, const model::RobotDescription& robot,
                          const std::string& path) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error(path + ": cannot open for writing");
   f.precision(9);
-  const auto& map = mm.map();
+  const auto& map = mm.map(k);
   f << "neuron";
-  for (int k = 0; k < map.params().n_in; ++k) f << ",in_" << k;
+  for (int j = 0; j < map.params().n_in; ++j) f << ",in_" << j;
   for (const std::string& leg : robot.params.leg_names) f << ",fx_" << leg << ",fy_" << leg << ",fz_" << leg;
   f << "\n";
   for (int i = 0; i < map.size(); ++i) {
     f << i;
-    for (int k = 0; k < map.params().n_in; ++k) f << "," << map.input_weights()(i, k);
-    const LegVectors applied = mm.Applied(map.output_weights().row(i).transpose());
+    for (int j = 0; j < map.params().n_in; ++j) f << "," << map.input_weights()(i, j);
+    const LegVectors applied = mm.Applied(map.output_weights().row(i).transpose(), k);
     for (const Vec3& force : applied) f << "," << force.x() << "," << force.y() << "," << force.z();
     f << "\n";
   }
@@ -177,10 +178,14 @@ RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
     if (!save.empty() && std::filesystem::path(save).is_relative() && !out_dir.empty()) {
       save = out_dir + "/" + save;
     }
-    if (!save.empty()) mm->map().Save(save);
+    if (!save.empty()) mm->Save(save);
     if (!out_dir.empty()) {
-      mm->map().ExportCsv(out_dir + "/map_weights.csv");
-      ExportAppliedForces(*mm, driver.sim().robot(), out_dir + "/map_applied.csv");
+      // a split structure's roll map beside its pitch map
+      for (int k = 0; k < mm->num_maps(); ++k) {
+        auto file = [&](const std::string& name) { return out_dir + "/" + (k ? control::RollFile(name) : name); };
+        mm->map(k).ExportCsv(file("map_weights.csv"));
+        ExportAppliedForces(*mm, k, driver.sim().robot(), file("map_applied.csv"));
+      }
     }
   }
   if (!out_dir.empty()) {
@@ -221,9 +226,13 @@ nlohmann::json SummaryJson(const Scenario& s, const RunResult& r) {
   j["mpc_failures"] = r.mpc_failures;
   if (!r.windows.empty()) {
     j["motor_map"] = {{"mode", s.compensators.motor_map.mode},
+                      {"axes", s.compensators.motor_map.axes},
                       {"mean_reward", num(r.reward.mean())},
                       {"coverage", num(r.coverage.inputs ? r.coverage.fraction() : NAN)},
                       {"quantisation_error", num(r.coverage.inputs ? r.coverage.mean_quantisation() : NAN)}};
+    if (s.compensators.motor_map.axes == "roll_pitch") {
+      j["motor_map"]["structure"] = s.compensators.motor_map.structure;
+    }
     for (const Window& w : r.windows) {
       j["windows"].push_back({{"from_s", w.from_s},
                               {"to_s", w.to_s},

@@ -34,7 +34,7 @@ struct RunResult {
   int mpc_failures = 0, wbic_failures = 0;
   std::vector<Window> windows;       // with a motor map configured
   RunningStat reward;                // the map's reward, over the steady window
-  motormap::Coverage coverage;       // of the map's inputs, over the steady window while on
+  motormap::Coverage coverage;       // of map 0's inputs, over the steady window while on
   std::vector<LoadResponse> load_responses;  // one per load event applied
 };
 

@@ -15,8 +15,8 @@ struct LoadParams {
   // not scaled). The paper's case is 2: 1.238 -> 2.476 kg a leg.
   double front_leg_mass_scale = 1.0;
   double rear_leg_mass_scale = 1.0;   // the same for HR and HL
-  // a further scale per leg, in the robot's leg order (FR, FL, HR, HL for the Mini
-  // Cheetah): one heavy leg is an asymmetric load
+  // a further scale per leg, in the controller's leg order (common/types.h): one heavy
+  // leg is an asymmetric load
   std::array<double, 4> leg_mass_scale = {1.0, 1.0, 1.0, 1.0};
   double payload_kg = 0.0;            // a point mass rigidly fixed to the torso
   std::array<double, 3> payload_pos_m = {0.0, 0.0, 0.0};  // its position in B, m
@@ -25,7 +25,7 @@ struct LoadParams {
   void Visit(V& v) {
     v("front_leg_mass_scale", front_leg_mass_scale, Range{0.1, 10.0});
     v("rear_leg_mass_scale", rear_leg_mass_scale, Range{0.1, 10.0});
-    v("leg_mass_scale", leg_mass_scale, Range{0.1, 10.0});
+    v("leg_mass_scale", leg_mass_scale, Range{0.1, 10.0}, Labels{"FR", "FL", "HR", "HL"});
     v("payload_kg", payload_kg, Range{0.0, 20.0});
     v("payload_pos_m", payload_pos_m, Range{-0.5, 0.5});
   }

@@ -148,21 +148,26 @@ double PaperReward(double e_deg, double edot_deg_s, double beta) {
   return -e2 - beta * edot_deg_s * edot_deg_s / (e2 * e2 + 1.0);
 }
 
-MotorMap::MotorMap(const MotorMapParams& params) : params_(params), rng_(params.seed) {
-  ValidateParams(params_, "motor_map");
+void MotorMap::Configure(const MotorMapParams& params) {
+  params_ = params;
   euclidean_ = params_.lattice_metric == "euclidean";
   exponential_ = params_.schedule == "exponential";
   baseline_always_ = params_.baseline_update == "always";
+  alpha_.resize(params_.n_out);
+  for (int k = 0; k < params_.n_out; ++k) alpha_[k] = params_.alpha[k % params_.alpha.size()];
+  inv_scale_.resize(params_.n_in);
+  for (int k = 0; k < params_.n_in; ++k) inv_scale_[k] = 1.0 / PerInput(params_.input_scale, k);
+  search_.resize(size(), params_.n_in);
+  for (int i = 0; i < size(); ++i) RefreshSearch(i);
+}
+
+MotorMap::MotorMap(const MotorMapParams& params) : params_(params), rng_(params.seed) {
+  ValidateParams(params_, "motor_map");
   const int n = size();
   w_in_.resize(n, params_.n_in);
   w_out_.resize(n, params_.n_out);
   baseline_ = Vector::Zero(n);
   gain_ = Vector::Ones(n);
-  alpha_.resize(params_.n_out);
-  for (int k = 0; k < params_.n_out; ++k) alpha_[k] = params_.alpha[k % params_.alpha.size()];
-  inv_scale_.resize(params_.n_in);
-  for (int k = 0; k < params_.n_in; ++k) inv_scale_[k] = 1.0 / PerInput(params_.input_scale, k);
-  search_.resize(n, params_.n_in);
   pending_in_.resize(params_.n_in);
   pending_out_.resize(params_.n_out);
 
@@ -177,7 +182,7 @@ MotorMap::MotorMap(const MotorMapParams& params) : params_(params), rng_(params.
       w_out_(i, k) = params_.output_init * (2.0 * unit(rng_) - 1.0);
     }
   }
-  for (int i = 0; i < n; ++i) RefreshSearch(i);
+  Configure(params_);
   eta_in_now_ = params_.eta_in;
   eta_out_now_ = params_.eta_out;
   radius_now_ = params_.radius;
@@ -296,8 +301,12 @@ void MotorMap::Learn(ConstRef input, double reward, Ref output) {
   const int s = Winner(input);
   const double floor_gain = mode_ == Mode::kNeverEnding ? params_.floor_gain : params_.gain_min;
   const double g = gain_[s];
+  // scaled to the error when asked: a map that is right stops shaking the plant
+  const double explore = params_.explore_ref_reward > 0
+                             ? std::min(1.0, std::sqrt(std::max(0.0, -reward) / params_.explore_ref_reward))
+                             : 1.0;
   for (int k = 0; k < params_.n_out; ++k) {
-    pending_out_[k] = w_out_(s, k) + g * alpha_[k] * normal_(rng_);
+    pending_out_[k] = w_out_(s, k) + explore * g * alpha_[k] * normal_(rng_);
   }
   gain_[s] = std::max(floor_gain, g - params_.eta_s);
   pending_in_ = input;
@@ -419,7 +428,9 @@ void MotorMap::LoadInto(const std::string& path) {
       << params_.n_out;
     throw std::runtime_error(s.str());
   }
+  const MotorMapParams mine = params_;
   *this = std::move(m);
+  Configure(mine);
 }
 
 void MotorMap::ExportCsv(const std::string& path) const {

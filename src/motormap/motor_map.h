@@ -10,7 +10,9 @@
 //
 // Winner:  s = argmin_i sum_k ((I_k - w_in,i,k) / scale_k)^2   (Euclidean; scale_k = 1
 //          reproduces the paper's raw-unit distance)
-// Act:     O = w_out,s + g_s * (alpha ⊙ lambda),  lambda_k ~ N(0, 1)
+// Act:     O = w_out,s + x g_s (alpha ⊙ lambda),  lambda_k ~ N(0, 1)
+//          x = 1 (the paper), or with explore_ref_reward R_x > 0, x = min(1, sqrt(-R / R_x)):
+//          exploration shrinks with the error (for a reward -e^2, x = |e| / sqrt(R_x))
 //          alpha in R^n_out: the exploration amplitude of each output component, given
 //          as a pattern repeated over the outputs (the paper's "(1, 1, 5)" read as
 //          f_x, f_y, f_z of each leg, in N)
@@ -57,6 +59,7 @@ struct MotorMapParams {
 
   std::vector<double> alpha = {1.0, 1.0, 5.0};  // exploration amplitude pattern, output units
   double eta_s = 0.05;             // exploration gain decrement per win (Table 1)
+  double explore_ref_reward = 0.0; // R_x: 0 = exploration independent of the reward
   double gain_min = 0.1;           // exploration gain floor
   double sigma = 0.8;              // baseline rate (Table 1)
   std::string baseline_update = "always";  // always | on_update
@@ -92,6 +95,7 @@ struct MotorMapParams {
     v("epochs", epochs, Range{1, 1e8});
     v("alpha", alpha, Range{0.0, 1e6});
     v("eta_s", eta_s, Range{0.0, 1.0});
+    v("explore_ref_reward", explore_ref_reward, Range{0.0, 1e9});
     v("gain_min", gain_min, Range{0.0, 1.0});
     v("sigma", sigma, Range{0.0, 1.0});
     v("baseline_update", baseline_update, Choices{"always", "on_update"});
@@ -185,14 +189,18 @@ class MotorMap {
   // Reads a file into a new map. Truncated, corrupt (checksum), wrong-magic or
   // wrong-version files throw std::runtime_error naming the file and the problem.
   static MotorMap Load(const std::string& path);
-  // Reads a file into this map; a file of other dimensions is an error too. On any
-  // error this map is left untouched.
+  // Reads a file's learned state into this map: weights, baselines, gains, the schedule's
+  // progress and the random state. This map's parameters stay (the scenario's rates,
+  // floors, exploration and input scales apply to a loaded map). A file of other
+  // dimensions is an error too. On any error this map is left untouched.
   void LoadInto(const std::string& path);
 
   // One row per neuron: neuron,row,col,in_0..,out_0..,baseline,gain.
   void ExportCsv(const std::string& path) const;
 
  private:
+  // Sets params_ (validated) and everything derived from it (the search copy from w_in_).
+  void Configure(const MotorMapParams& params);
   void AdvanceSchedule();
   void RefreshSearch(int neuron);
   double LatticeDistance(int a, int b) const;

@@ -61,7 +61,19 @@ TEST(ClosedLoopTest, LoadEventsChangeThePlantAtTheirTimes) {
   EXPECT_NEAR(model::TotalMass(sim.plant().model()), nominal_kg + 2 * 1.238, 1e-9);
   EXPECT_LT(MeanPitch(&sim, 8.0, 9.0), 0.6);
   EXPECT_EQ(sim.load_events_applied(), 2);
-  EXPECT_NEAR(model::TotalMass(sim.plant().model()), nominal_kg, 1e-9);
+  // removed, every inertial quantity is the nominal one again, bit for bit
+  const mjModel* m = sim.plant().model();
+  const ClosedLoop fresh(LoadScenario(DataPath("experiments/trot_in_place.yaml"), {}));
+  const mjModel* u = fresh.plant().model();
+  for (int b = 0; b < m->nbody; ++b) {
+    EXPECT_EQ(m->body_mass[b], u->body_mass[b]) << b;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(m->body_inertia[3 * b + k], u->body_inertia[3 * b + k]) << b;
+      EXPECT_EQ(m->body_ipos[3 * b + k], u->body_ipos[3 * b + k]) << b;
+    }
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(m->body_iquat[4 * b + k], u->body_iquat[4 * b + k]) << b;
+  }
+  EXPECT_EQ(model::TotalMass(m), nominal_kg);
 }
 
 TEST(ClosedLoopTest, EachLoadEventHasItsPeakAndSettleTime) {

@@ -90,6 +90,29 @@ TEST(MotorMapLoopTest, ASavedMapReloadsToIdenticalBehaviour) {
   EXPECT_EQ(r1.windows[1].pitch_deg.mean(), r2.windows[1].pitch_deg.mean());
 }
 
+// The mean roll over [30, 40) s of a run in place with 4.5 kg (half the robot's mass) at
+// (0.05, -0.05, 0.06) m, the map (if any) learning from a fresh one from 2 s on.
+double LateralPayloadRoll(const std::string& axes) {
+  const RunResult r = RunScenario(
+      LoadScenario(DataPath("experiments/loads/learn_grid.yaml"),
+                   {"duration_s=40", "log.metrics_start_s=30", "load.payload_kg=4.5",
+                    "load.payload_pos_m=[0.05, -0.05, 0.06]", "motor_map.save_file=\"\"",
+                    axes.empty() ? "motor_map.mode=off" : "motor_map.axes=" + axes}),
+      "");
+  EXPECT_EQ(r.status, "completed") << r.fall_reason;
+  return r.steady.roll_deg.mean();
+}
+
+TEST(MotorMapLoopTest, TheAttitudeMapCancelsMostOfALateralPayloadsRoll) {
+  const double alone = LateralPayloadRoll("");
+  const double attitude_map = LateralPayloadRoll("roll_pitch");
+  // measured: 6.90 deg alone, -0.46 deg with the attitude map after 28 s of learning
+  EXPECT_GT(alone, 4.5);
+  EXPECT_LT(alone, 9.0);
+  EXPECT_LT(std::abs(attitude_map), 0.5 * alone);
+  EXPECT_LT(std::abs(attitude_map), 1.4);
+}
+
 TEST(MotorMapLoopTest, BadMapFileIsAClearConfigError) {
   const std::string bad = ::testing::TempDir() + "/not_a_map.bin";
   std::ofstream(bad) << "garbage";

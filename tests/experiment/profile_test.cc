@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "common/resources.h"
-#include "control/mmc/pitch_motor_map.h"
+#include "control/mmc/attitude_motor_map.h"
 #include "experiment/scenario.h"
 
 namespace mmc::experiment {
@@ -45,7 +45,7 @@ TEST(ProfileTest, AnUnknownProfileNamesTheOnesThatExist) {
 
 TEST(ProfileTest, ThePaperProfileLearnsTwelveIndependentOutputs) {
   const Scenario s = Load({"profile=paper"});
-  control::PitchMotorMap mm(s.compensators.motor_map);
+  control::AttitudeMotorMap mm(s.compensators.motor_map);
   RobotState state;
   control::CompensatorOutput out;
   double max_y = 0.0, max_lr_z = 0.0, max_lr_x = 0.0;
@@ -65,7 +65,7 @@ TEST(ProfileTest, ThePaperProfileLearnsTwelveIndependentOutputs) {
   EXPECT_GT(max_y, 1.0);
   EXPECT_GT(max_lr_x, 1.0);
   EXPECT_GT(max_lr_z, 5.0);
-  control::PitchMotorMap tuned(Load({"profile=tuned"}).compensators.motor_map);
+  control::AttitudeMotorMap tuned(Load({"profile=tuned"}).compensators.motor_map);
   tuned.Update(state, {}, &out);
   EXPECT_EQ(out.f_B[kFR].z(), out.f_B[kFL].z());
   EXPECT_EQ(out.f_B[kFR].y(), -out.f_B[kFL].y());

@@ -130,6 +130,30 @@ TEST_F(ModelTest, APerLegScaleLoadsThatLegAlone) {
   EXPECT_NEAR(LegLinkMass(plant.get(), index_, kHL), 0.5 * 1.238, 1e-12);
 }
 
+TEST_F(ModelTest, APerLegScaleOutOfRangeNamesTheLeg) {
+  ModelPtr plant = CopyModel(nominal_.get());
+  LoadParams load;
+  load.leg_mass_scale = {1.0, 1.0, 1.0, 12.0};
+  try {
+    ApplyLoad(load, robot_, plant.get());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("load: field 'leg_mass_scale[3] (HL)' is 12, allowed range [0.1, 10]"),
+              std::string::npos) << e.what();
+  }
+  // the scenario's loader says the same, before anything runs
+  YAML::Node n = YAML::Load("leg_mass_scale: [1, 0.05, 1, 1]");
+  try {
+    LoadParams read;
+    YamlReader r(n, "s.yaml", "load.");
+    read.Visit(r);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.yaml: field 'load.leg_mass_scale[1] (FL)' is 0.05"),
+              std::string::npos) << e.what();
+  }
+}
+
 TEST_F(ModelTest, PayloadMovesTheCentreOfMass) {
   ModelPtr plant = CopyModel(nominal_.get());
   LoadParams load;

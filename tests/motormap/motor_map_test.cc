@@ -166,6 +166,28 @@ TEST(MotorMapTest, ExplorationNoiseHasTheAlphaAmplitudes) {
   }
 }
 
+TEST(MotorMapTest, ScaledExplorationShrinksWithTheError) {
+  MotorMapParams p = SmallParams();
+  MotorMap paper(p);
+  p.explore_ref_reward = 4.0;
+  MotorMap scaled(p);  // the same seed: the same weights and the same draws
+  const Vector in = Vector::Zero(2);
+  const Vector w = paper.output_weights().row(paper.Winner(in)).transpose();
+  Vector o_paper(3), o_scaled(3);
+  // R = -1 against R_x = 4: half the amplitude
+  paper.Learn(in, -1.0, o_paper);
+  scaled.Learn(in, -1.0, o_scaled);
+  EXPECT_LT(((o_scaled - w) - 0.5 * (o_paper - w)).norm(), 1e-12);
+  EXPECT_GT((o_paper - w).norm(), 0.1);
+  // a map with no error left explores no more; a large error gets the full amplitude
+  MotorMap calm(p), wild(p);
+  Vector o(3);
+  calm.Learn(in, 0.0, o);
+  EXPECT_EQ(o, w);
+  wild.Learn(in, -100.0, o);
+  EXPECT_LT((o - o_paper).norm(), 1e-12);
+}
+
 // ---------------------------------------------------------------- modes
 
 TEST(MotorMapTest, DeployIsAStaticNoiselessLookup) {
@@ -401,6 +423,38 @@ TEST_F(MotorMapFileTest, RoundTripRestoresWeightsScheduleAndRandomState) {
   RunToy(a, pa, 200, Mode::kLearn);
   RunToy(b, pb, 200, Mode::kLearn);
   EXPECT_EQ(a.output_weights(), b.output_weights());
+}
+
+TEST_F(MotorMapFileTest, LoadingIntoAMapKeepsItsParameters) {
+  MotorMapParams mine = map_->params();
+  mine.floor_gain = 0.9;
+  mine.input_scale = {1.0, 10.0};
+  MotorMap m(mine);
+  m.LoadInto(path_);
+  // the learned state is the file's; the rates, floors and scales are this map's
+  EXPECT_EQ(m.output_weights(), map_->output_weights());
+  EXPECT_EQ(m.iteration(), map_->iteration());
+  EXPECT_EQ(m.params().floor_gain, 0.9);
+  // the winner search uses this map's scales, not the file's (1, 1): over inputs where
+  // the two disagree, it picks the neuron nearest in (1, 10)-scaled units
+  auto nearest = [&](const Vector& in, double scale_1) {
+    int best = 0;
+    double best_d = 1e300;
+    for (int i = 0; i < m.size(); ++i) {
+      const Vector d = in - m.input_weights().row(i).transpose();
+      const double di = d[0] * d[0] + d[1] * d[1] / (scale_1 * scale_1);
+      if (di < best_d) best = i, best_d = di;
+    }
+    return best;
+  };
+  int disagreeing = 0;
+  for (double x = -1.0; x <= 1.0; x += 0.25) {
+    const Vector in = (Vector(2) << x, -0.5 * x + 0.3).finished();
+    if (nearest(in, 10.0) == nearest(in, 1.0)) continue;
+    ++disagreeing;
+    EXPECT_EQ(m.Winner(in), nearest(in, 10.0)) << x;
+  }
+  EXPECT_GT(disagreeing, 0);
 }
 
 TEST_F(MotorMapFileTest, BadFilesAreClearErrors) {

@@ -11,11 +11,15 @@ struct Entry {
 constexpr Entry kRegistry[] = {
     {[](const CompensatorParams& p) { return p.motor_map.mode != "off"; },
      [](const CompensatorParams& p) -> std::unique_ptr<Compensator> {
-       return std::make_unique<PitchMotorMap>(p.motor_map);
+       return std::make_unique<AttitudeMotorMap>(p.motor_map);
      }},
     {[](const CompensatorParams& p) { return p.mit_integral.enabled; },
      [](const CompensatorParams& p) -> std::unique_ptr<Compensator> {
        return std::make_unique<MitIntegral>(p.mit_integral);
+     }},
+    {[](const CompensatorParams& p) { return p.attitude_pi.enabled; },
+     [](const CompensatorParams& p) -> std::unique_ptr<Compensator> {
+       return std::make_unique<AttitudePi>(p.attitude_pi);
      }},
 };
 

@@ -5,20 +5,23 @@
 #include <memory>
 #include <vector>
 
+#include "control/compensators/attitude_pi.h"
 #include "control/compensators/mit_integral.h"
 #include "control/controller.h"
-#include "control/mmc/pitch_motor_map.h"
+#include "control/mmc/attitude_motor_map.h"
 
 namespace mmc::control {
 
 struct CompensatorParams {
-  PitchMotorMapParams motor_map;   // on unless motor_map.mode is off
+  AttitudeMotorMapParams motor_map;   // on unless motor_map.mode is off
   MitIntegralParams mit_integral;  // on with mit_integral.enabled
+  AttitudePiParams attitude_pi;    // on with attitude_pi.enabled
 
   template <class V>
   void Visit(V& v) {
     v.Section("motor_map", motor_map);
     v.Section("mit_integral", mit_integral);
+    v.Section("attitude_pi", attitude_pi);
   }
 };
 

@@ -1,0 +1,176 @@
+#include "control/mmc/attitude_motor_map.h"
+
+#include <filesystem>
+
+namespace mmc::control {
+namespace {
+
+motormap::MotorMap MakeMap(const motormap::MotorMapParams& params, const std::string& file) {
+  if (file.empty()) return motormap::MotorMap(params);
+  try {
+    motormap::MotorMap m(params);
+    m.LoadInto(file);
+    return m;
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(std::string("motor_map.load_file: ") + e.what());
+  }
+}
+
+// One axis's map parameters over both axes: (pitch error, pitch rate, roll error, roll rate).
+motormap::MotorMapParams JointParams(motormap::MotorMapParams p) {
+  p.n_in = 2 * AttitudeMotorMap::kInputsPerAxis;
+  for (std::vector<double>* v : {&p.input_scale, &p.input_init_lo, &p.input_init_hi}) {
+    if (v->size() != 1) v->insert(v->end(), v->begin(), v->end());
+  }
+  return p;
+}
+
+motormap::Mode ToMode(const std::string& mode) {
+  if (mode == "learn") return motormap::Mode::kLearn;
+  if (mode == "never_ending") return motormap::Mode::kNeverEnding;
+  return motormap::Mode::kDeploy;
+}
+
+void Check(const AttitudeMotorMapParams& p) {
+  CheckParams(p, "motor_map");
+  if (p.map.n_in != AttitudeMotorMap::kInputsPerAxis || p.map.n_out != AttitudeMotorMap::kNumOutputs) {
+    throw ConfigError("motor_map.map: the attitude controller needs n_in " +
+                      std::to_string(AttitudeMotorMap::kInputsPerAxis) + " (one axis's error and rate) and n_out " +
+                      std::to_string(AttitudeMotorMap::kNumOutputs));
+  }
+  if (p.axes == "pitch" && p.structure == "joint") {
+    throw ConfigError("motor_map: field 'structure' is 'joint', which needs axes: roll_pitch");
+  }
+  if (p.axes == "roll_pitch" && p.structure == "joint" && p.mirror_symmetric) {
+    throw ConfigError("motor_map: field 'mirror_symmetric' must be false with structure: joint "
+                      "(one map over both axes needs all 12 outputs)");
+  }
+  for (std::size_t i = 1; i < p.toggle_times_s.size(); ++i) {
+    if (p.toggle_times_s[i] <= p.toggle_times_s[i - 1]) {
+      throw ConfigError("motor_map: field 'toggle_times_s' must be increasing");
+    }
+  }
+}
+
+}  // namespace
+
+std::string RollFile(const std::string& file) {
+  std::filesystem::path p(file);
+  return (p.parent_path() / (p.stem().string() + ".roll" + p.extension().string())).string();
+}
+
+AttitudeMotorMap::AttitudeMotorMap(const AttitudeMotorMapParams& params)
+    : params_(params), deploy_(params.mode == "deploy") {
+  Check(params_);
+  roll_ = params_.axes == "roll_pitch";
+  joint_ = roll_ && params_.structure == "joint";
+  auto add = [this](const motormap::MotorMapParams& p, const std::string& file, Projection projection) {
+    maps_.push_back(Slot{MakeMap(p, file), projection, Vector::Zero(p.n_in), Vector::Zero(kNumOutputs)});
+    maps_.back().map.set_mode(ToMode(params_.mode));
+  };
+  const bool mirror = params_.mirror_symmetric;
+  if (joint_) {
+    add(JointParams(params_.map), params_.load_file, Projection::kNone);
+    return;
+  }
+  add(params_.map, params_.load_file, mirror ? Projection::kSymmetric : Projection::kNone);
+  if (roll_) {
+    motormap::MotorMapParams roll = params_.map;
+    ++roll.seed;
+    add(roll, params_.load_file.empty() ? "" : RollFile(params_.load_file),
+        mirror ? Projection::kAntisymmetric : Projection::kNone);
+  }
+}
+
+void AttitudeMotorMap::Reset(const RobotState&) {
+  for (Slot& m : maps_) m.map.ClearPending();
+}
+
+double AttitudeMotorMap::period_s() const {
+  return deploy_ ? params_.deploy_period_s : params_.learn_period_s;
+}
+
+bool MotorMapEnabledAt(const AttitudeMotorMapParams& p, double t_s) {
+  return p.mode != "off" && ToggledOnAt(p, t_s);
+}
+
+bool ToggledOnAt(const AttitudeMotorMapParams& p, double t_s) {
+  bool on = p.enabled;
+  for (double t : p.toggle_times_s) {
+    if (t_s >= t) on = !on;
+  }
+  return on;
+}
+
+void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext&, CompensatorOutput* out) {
+  const double e_p = s.rpy.y() * kDegPerRad - params_.pitch_ref_deg, edot_p = s.w_B.y() * kDegPerRad;
+  const double e_r = s.rpy.x() * kDegPerRad - params_.roll_ref_deg, edot_r = s.w_B.x() * kDegPerRad;
+  const double r_p = motormap::PaperReward(e_p, edot_p, params_.beta);
+  const double r_r = motormap::PaperReward(e_r, edot_r, params_.beta);
+  Slot& first = maps_[0];
+  if (joint_) {
+    first.input << e_p, edot_p, e_r, edot_r;
+    first.reward = r_p + r_r;
+  } else {
+    first.input << e_p, edot_p;
+    first.reward = r_p;
+    if (maps_.size() > 1) {
+      maps_[1].input << e_r, edot_r;
+      maps_[1].reward = r_r;
+    }
+  }
+  reward_ = roll_ ? r_p + r_r : r_p;
+
+  LegVectors* f_B = &out->f_B;
+  const bool on = enabled_at(s.time_s);
+  if (!on) {
+    // a pause breaks the reward chain: the next action is not credited with it
+    if (was_enabled_) Reset(s);
+    was_enabled_ = false;
+    for (auto& f : *f_B) f.setZero();
+    return;
+  }
+  was_enabled_ = true;
+  for (auto& f : *f_B) f.setZero();
+  for (Slot& m : maps_) {
+    if (deploy_) {
+      m.map.Lookup(m.input, m.output);
+    } else {
+      m.map.Learn(m.input, m.reward, m.output);
+    }
+    const LegVectors f = Project(m.output, m.projection);
+    for (int leg = 0; leg < kNumLegs; ++leg) (*f_B)[leg] += f[leg];
+  }
+  ++updates_;
+  // the clamp limits what is applied, after the projections
+  for (Vec3& f : *f_B) f = f.cwiseMax(-params_.max_force_n).cwiseMin(params_.max_force_n);
+}
+
+LegVectors AttitudeMotorMap::Project(const Vector& output, Projection projection) const {
+  LegVectors f_B;
+  for (int leg = 0; leg < kNumLegs; ++leg) f_B[leg] = output.segment<3>(3 * leg);
+  if (projection == Projection::kNone) return f_B;
+  const Vec3 mirror(1.0, -1.0, 1.0);
+  const double sign = projection == Projection::kSymmetric ? 1.0 : -1.0;
+  for (const auto& [right, left] : {std::pair{kFR, kFL}, std::pair{kHR, kHL}}) {
+    Vec3 half = 0.5 * (f_B[left] + sign * f_B[right].cwiseProduct(mirror));
+    // opposite fore-aft forces only yaw the robot, which the roll map is not rewarded on
+    if (projection == Projection::kAntisymmetric) half.x() = 0.0;
+    f_B[left] = half;
+    f_B[right] = sign * half.cwiseProduct(mirror);
+  }
+  return f_B;
+}
+
+LegVectors AttitudeMotorMap::Applied(const Vector& output, int k) const {
+  LegVectors f_B = Project(output, maps_[k].projection);
+  for (Vec3& f : f_B) f = f.cwiseMax(-params_.max_force_n).cwiseMin(params_.max_force_n);
+  return f_B;
+}
+
+void AttitudeMotorMap::Save(const std::string& file) const {
+  maps_[0].map.Save(file);
+  if (maps_.size() > 1) maps_[1].map.Save(RollFile(file));
+}
+
+}  // namespace mmc::control

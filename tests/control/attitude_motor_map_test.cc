@@ -1,0 +1,209 @@
+// The attitude motor map as a compensator: its inputs in degrees, its on/off switching,
+// the mirror projections, the clamp of what it applies, and its roll-and-pitch layouts.
+#include "control/mmc/attitude_motor_map.h"
+
+#include <gtest/gtest.h>
+
+namespace mmc::control {
+namespace {
+
+AttitudeMotorMapParams Deployed() {
+  AttitudeMotorMapParams p;
+  p.mode = "deploy";
+  p.map.rows = p.map.cols = 3;
+  p.map.epochs = 1;
+  return p;
+}
+
+// Every neuron of the map outputs `out`.
+void FillOutputs(AttitudeMotorMap* mm, const Eigen::VectorXd& out) {
+  auto& map = mm->map();
+  for (int i = 0; i < map.size(); ++i) map.SetNeuron(i, map.input_weights().row(i).transpose(), out);
+}
+
+Eigen::VectorXd Pattern() {
+  Eigen::VectorXd o(12);
+  o << 10, 3, 20, /*FL*/ 6, 5, 40, /*HR*/ -2, 0, 8, /*HL*/ 4, -4, 2;
+  return o;
+}
+
+TEST(AttitudeMotorMapTest, MirroringAppliesTheMirrorImagesOfTheMeanLeftRightForce) {
+  AttitudeMotorMap mm(Deployed());
+  FillOutputs(&mm, Pattern());
+  CompensatorOutput out;
+  mm.Update(RobotState{}, {}, &out);
+  EXPECT_EQ(out.f_B[kFL], Vec3(8.0, 1.0, 30.0));   // x and z averaged, y half the difference
+  EXPECT_EQ(out.f_B[kFR], Vec3(8.0, -1.0, 30.0));  // its mirror image in y
+  EXPECT_EQ(out.f_B[kHL], Vec3(1.0, -2.0, 5.0));
+  EXPECT_EQ(out.f_B[kHR], Vec3(1.0, 2.0, 5.0));
+  EXPECT_EQ(out.rpy_ref_offset, Vec3::Zero());
+}
+
+TEST(AttitudeMotorMapTest, WithoutMirroringTheClampLimitsEveryComponent) {
+  AttitudeMotorMapParams p = Deployed();
+  p.mirror_symmetric = false;
+  p.max_force_n = 15.0;
+  AttitudeMotorMap mm(p);
+  FillOutputs(&mm, Pattern());
+  CompensatorOutput out;
+  mm.Update(RobotState{}, {}, &out);
+  EXPECT_EQ(out.f_B[kFR], Vec3(10.0, 3.0, 15.0));
+  EXPECT_EQ(out.f_B[kFL], Vec3(6.0, 5.0, 15.0));
+  EXPECT_EQ(out.f_B[kHR], Vec3(-2.0, 0.0, 8.0));
+}
+
+TEST(AttitudeMotorMapTest, TheClampLimitsTheMirroredForceNotTheStoredOnes) {
+  AttitudeMotorMapParams p = Deployed();
+  p.max_force_n = 60.0;
+  AttitudeMotorMap mm(p);
+  Eigen::VectorXd o = Eigen::VectorXd::Zero(12);
+  o[2] = -34.0;   // FR f_z: stored left and right weights that wandered apart
+  o[5] = 90.0;    // FL f_z
+  o[8] = 100.0;   // HR f_z
+  o[11] = 40.0;   // HL f_z
+  FillOutputs(&mm, o);
+  CompensatorOutput out;
+  mm.Update(RobotState{}, {}, &out);
+  // the mean of the stored pair, within the clamp; clamping first would give 13 and 50
+  EXPECT_EQ(out.f_B[kFR].z(), 28.0);
+  EXPECT_EQ(out.f_B[kFL].z(), 28.0);
+  EXPECT_EQ(out.f_B[kHR].z(), 60.0);  // the mean, 70, clamped
+  EXPECT_EQ(out.f_B[kHL].z(), 60.0);
+}
+
+TEST(AttitudeMotorMapTest, TogglesSwitchItOffAndOn) {
+  AttitudeMotorMapParams p = Deployed();
+  p.toggle_times_s = {1.0, 2.0};
+  AttitudeMotorMap mm(p);
+  FillOutputs(&mm, Pattern());
+  CompensatorOutput out;
+  RobotState s;
+  const double expect_fz[] = {30.0, 0.0, 30.0};
+  for (int k = 0; k < 3; ++k) {
+    s.time_s = 0.5 + k;
+    mm.Update(s, {}, &out);
+    EXPECT_EQ(out.f_B[kFL].z(), expect_fz[k]) << s.time_s;
+  }
+  mm.SetEnabled(false);  // the viewer's key overrides the schedule
+  s.time_s = 3.0;
+  mm.Update(s, {}, &out);
+  EXPECT_EQ(out.f_B[kFL].z(), 0.0);
+}
+
+TEST(AttitudeMotorMapTest, ItsRewardIsInDegrees) {
+  AttitudeMotorMap mm(Deployed());
+  RobotState s;
+  s.rpy.y() = 1.0 / kDegPerRad;  // 1 deg nose-down, no rate
+  CompensatorOutput out;
+  mm.Update(s, {}, &out);
+  EXPECT_NEAR(mm.last_reward(), -1.0, 1e-12);  // in radians it would be -3e-4
+  s.rpy.y() = 0.0;
+  s.w_B.y() = 10.0 / kDegPerRad;  // 10 deg/s: beta edot^2 = 0.1
+  mm.Update(s, {}, &out);
+  EXPECT_NEAR(mm.last_reward(), -0.1, 1e-12);
+}
+
+TEST(AttitudeMotorMapTest, ItsPeriodIsTheModesRate) {
+  AttitudeMotorMapParams p = Deployed();
+  EXPECT_EQ(AttitudeMotorMap(p).period_s(), 0.0001);
+  p.mode = "learn";
+  EXPECT_EQ(AttitudeMotorMap(p).period_s(), 0.01);
+  p.map.n_out = 8;
+  EXPECT_THROW(AttitudeMotorMap{p}, ConfigError);
+}
+
+AttitudeMotorMapParams RollPitch(const std::string& structure) {
+  AttitudeMotorMapParams p = Deployed();
+  p.axes = "roll_pitch";
+  p.structure = structure;
+  p.mirror_symmetric = structure == "split";
+  return p;
+}
+
+TEST(AttitudeMotorMapTest, TheSplitRollMapActsInTheAntisymmetricHalf) {
+  AttitudeMotorMap mm(RollPitch("split"));
+  ASSERT_EQ(mm.num_maps(), 2);
+  const LegVectors f = mm.Applied(Pattern(), 1);
+  // d = P (O_L - M O_R) / 2 on the left, -M d on the right: no opposite fore-aft forces
+  EXPECT_EQ(f[kFL], Vec3(0.0, 4.0, 10.0));
+  EXPECT_EQ(f[kFR], Vec3(0.0, 4.0, -10.0));
+  EXPECT_EQ(f[kHL], Vec3(0.0, -2.0, -3.0));
+  EXPECT_EQ(f[kHR], Vec3(0.0, -2.0, 3.0));
+  // the two halves add up to the output but for its opposite fore-aft part (the yaw)
+  const LegVectors sym = mm.Applied(Pattern(), 0);
+  const Vec3 yaw_front(-2.0, 0.0, 0.0), yaw_rear(3.0, 0.0, 0.0);
+  EXPECT_EQ(sym[kFL] + f[kFL] + yaw_front, Pattern().segment<3>(3 * kFL));
+  EXPECT_EQ(sym[kFR] + f[kFR] - yaw_front, Pattern().segment<3>(3 * kFR));
+  EXPECT_EQ(sym[kHL] + f[kHL] + yaw_rear, Pattern().segment<3>(3 * kHL));
+  EXPECT_EQ(sym[kHR] + f[kHR] - yaw_rear, Pattern().segment<3>(3 * kHR));
+}
+
+TEST(AttitudeMotorMapTest, SplitMapsLearnEachFromItsOwnAxis) {
+  AttitudeMotorMapParams p = RollPitch("split");
+  p.mode = "learn";
+  AttitudeMotorMap mm(p);
+  RobotState s;
+  s.rpy = Vec3(-2.0, 1.0, 0.0) / kDegPerRad;  // roll -2 deg, pitch 1 deg
+  s.w_B = Vec3(0.0, 10.0, 0.0) / kDegPerRad;
+  CompensatorOutput out;
+  mm.Update(s, {}, &out);
+  EXPECT_EQ(mm.input(0), Eigen::Vector2d(1.0, 10.0));
+  EXPECT_EQ(mm.input(1), Eigen::Vector2d(-2.0, 0.0));
+  EXPECT_NEAR(mm.last_reward(), -1.0 - 0.1 / 2.0 - 4.0, 1e-12);
+  // seeded one apart: the two maps explore differently
+  EXPECT_NE(mm.map(0).input_weights(), mm.map(1).input_weights());
+}
+
+TEST(AttitudeMotorMapTest, TheJointMapSeesFourInputsAndAllTwelveOutputs) {
+  AttitudeMotorMap mm(RollPitch("joint"));
+  ASSERT_EQ(mm.num_maps(), 1);
+  EXPECT_EQ(mm.map().params().n_in, 4);
+  EXPECT_EQ(mm.map().params().input_scale, (std::vector<double>{1, 10, 1, 10}));
+  FillOutputs(&mm, Pattern());
+  RobotState s;
+  s.rpy.x() = 3.0 / kDegPerRad;
+  CompensatorOutput out;
+  mm.Update(s, {}, &out);
+  EXPECT_EQ(mm.input(), Eigen::Vector4d(0.0, 0.0, 3.0, 0.0));
+  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_EQ(out.f_B[leg], Pattern().segment<3>(3 * leg));
+  EXPECT_NEAR(mm.last_reward(), -9.0, 1e-12);
+}
+
+TEST(AttitudeMotorMapTest, InconsistentLayoutsAreConfigErrors) {
+  auto error = [](const AttitudeMotorMapParams& p) {
+    try {
+      AttitudeMotorMap mm(p);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  AttitudeMotorMapParams joint = RollPitch("joint");
+  joint.mirror_symmetric = true;
+  EXPECT_NE(error(joint).find("'mirror_symmetric' must be false with structure: joint"), std::string::npos);
+  AttitudeMotorMapParams pitch = Deployed();
+  pitch.structure = "joint";
+  EXPECT_NE(error(pitch).find("needs axes: roll_pitch"), std::string::npos);
+}
+
+TEST(AttitudeMotorMapTest, TheRollMapIsSavedAndLoadedBesideThePitchMap) {
+  EXPECT_EQ(RollFile("/a/b/map.bin"), "/a/b/map.roll.bin");
+  AttitudeMotorMapParams p = RollPitch("split");
+  p.mode = "learn";
+  AttitudeMotorMap learned(p);
+  RobotState s;
+  s.rpy.x() = 0.05;
+  CompensatorOutput out;
+  for (int i = 0; i < 50; ++i) learned.Update(s, {}, &out);
+  const std::string file = ::testing::TempDir() + "/attitude_map.bin";
+  learned.Save(file);
+  p.load_file = file;
+  const AttitudeMotorMap loaded(p);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(loaded.map(k).output_weights(), learned.map(k).output_weights()) << k;
+    EXPECT_EQ(loaded.map(k).iteration(), 50) << k;
+  }
+}
+
+}  // namespace
+}  // namespace mmc::control
