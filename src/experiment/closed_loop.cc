@@ -36,11 +36,15 @@ ClosedLoop::ClosedLoop(const Scenario& s)
   } else if (s.controller == "locomotion") {
     control::MpcBody body = control::MpcBodyFor(robot_, s.locomotion.friction_mu);
     if (s.controller_knows_load) {
-      // the oracle: the controller's model carries the load, the MPC its mass and COM
+      // the oracle: the controller's model carries the load; the MPC its mass, its COM and
+      // the inertia it adds about the COM in the stand pose (the diagonal the MPC keeps)
       model::ApplyLoad(s.load, robot_, controller_model_.get());
       body.mass_kg += model::TotalMass(controller_model_.get()) - model::TotalMass(nominal_.model.get());
-      Mat3 inertia;
-      model::WholeBodyInertia(controller_model_.get(), robot_.index, robot_.StandPose(), &body.com_B, &inertia);
+      Mat3 loaded, unloaded;
+      Vec3 com_unloaded;
+      model::WholeBodyInertia(controller_model_.get(), robot_.index, robot_.StandPose(), &body.com_B, &loaded);
+      model::WholeBodyInertia(nominal_.model.get(), robot_.index, robot_.StandPose(), &com_unloaded, &unloaded);
+      body.inertia_B += (loaded - unloaded).diagonal();
     }
     auto loco = std::make_unique<control::LocomotionController>(
         controller_model_.get(), robot_, s.locomotion, body,

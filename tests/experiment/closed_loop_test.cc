@@ -76,6 +76,26 @@ TEST(ClosedLoopTest, LoadEventsChangeThePlantAtTheirTimes) {
   EXPECT_EQ(model::TotalMass(m), nominal_kg);
 }
 
+TEST(ClosedLoopTest, TheOraclesMpcCarriesThePayloadsMassComAndInertia) {
+  const Scenario s = LoadScenario(DataPath("experiments/trot_in_place.yaml"),
+                                  {"controller_knows_load=true", "load.payload_kg=2",
+                                   "load.payload_pos_m=[0.1, 0.0, 0.06]"});
+  const ClosedLoop sim(s);
+  const control::MpcBody& body = sim.locomotion()->mpc().body();
+  const model::RobotDescription& robot = sim.robot();
+  // a point mass m joined to a body of mass M at offset d from its COM: the pair's
+  // inertia about their common COM grows by mu (|d|^2 - d d^T), mu = m M / (m + M)
+  const double M = model::TotalMass(sim.plant().model()) - 2.0, m = 2.0, mu = m * M / (m + M);
+  const Vec3 d = Vec3(0.1, 0.0, 0.06) - robot.com_stand_B;
+  EXPECT_NEAR(body.mass_kg - robot.mpc_mass_kg, 2.0, 1e-9);
+  EXPECT_LT((body.com_B - (M * robot.com_stand_B + m * Vec3(0.1, 0.0, 0.06)) / (m + M)).norm(), 1e-9);
+  const Vec3 added = body.inertia_B - robot.mpc_inertia_B;
+  EXPECT_NEAR(added.x(), mu * (d.y() * d.y() + d.z() * d.z()), 1e-9);
+  EXPECT_NEAR(added.y(), mu * (d.x() * d.x() + d.z() * d.z()), 1e-9);
+  EXPECT_NEAR(added.z(), mu * (d.x() * d.x() + d.y() * d.y()), 1e-9);
+  EXPECT_GT(added.y(), 0.005);
+}
+
 TEST(ClosedLoopTest, EachLoadEventHasItsPeakAndSettleTime) {
   const RunResult r = RunScenario(
       LoadScenario(DataPath("experiments/trot_in_place.yaml"),

@@ -101,6 +101,7 @@ class ConvexMpc {
   const qp::QpResult& result() const { return result_; }
   const Eigen::Matrix<double, 13, 1>& reference(int k) const { return x_ref_[k]; }
   const Vec3& com_offset_B() const { return body_.com_B; }
+  const MpcBody& body() const { return body_; }
 
  private:
   // A_d, and B_d(k) for every step from the lever arms of the plan.
