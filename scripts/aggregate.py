@@ -359,11 +359,12 @@ def main(root, md_path):
     lines += profile_section(root) + roll_section(root) + ablation_section(root) + slopes_section(root)
     plot_learning(root, os.path.join(os.path.dirname(md_path), "learning_seeds.png"))
     os.makedirs(os.path.dirname(md_path), exist_ok=True)
-    # scripts/load_grid.py owns the block between its markers: keep it
-    begin, end = "<!-- load_grid:begin -->", "<!-- load_grid:end -->"
+    # scripts/load_grid.py and attitude_pi_sweep.py own the blocks between their markers
     old = open(md_path).read() if os.path.exists(md_path) else ""
-    if begin in old and end in old:
-        lines += [old[old.index(begin):old.index(end) + len(end)]]
+    for tag in ("load_grid", "attitude_pi"):
+        begin, end = f"<!-- {tag}:begin -->", f"<!-- {tag}:end -->"
+        if begin in old and end in old:
+            lines += ["", old[old.index(begin):old.index(end) + len(end)]]
     with open(md_path + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")
     os.replace(md_path + ".tmp", md_path)

@@ -32,12 +32,44 @@ def fail(msg):
     sys.exit(2)
 
 
-def read_spec(path):
-    with open(path) as f:
-        spec = yaml.safe_load(f)
-    unknown = set(spec) - SPEC_KEYS
+METHOD_KEYS = {"set", "learns", "map"}
+STEP_KEYS = {"scenario", "map_from", "set", "methods"}
+STRUCTURE_KEYS = {"cases", "setting", "methods"}
+
+
+def check_keys(path, field, node, allowed, required=()):
+    if not isinstance(node, dict):
+        fail(f"{path}: field '{field}' must be a map")
+    unknown = set(node) - set(allowed)
     if unknown:
-        fail(f"{path}: unknown field(s) {sorted(unknown)}; allowed: {sorted(SPEC_KEYS)}")
+        fail(f"{path}: unknown field(s) {sorted(unknown)} in '{field}'; allowed: {sorted(allowed)}")
+    missing = set(required) - set(node)
+    if missing:
+        fail(f"{path}: field '{field}' needs {sorted(missing)}")
+
+
+def read_spec(path):
+    try:
+        with open(path) as f:
+            spec = yaml.safe_load(f)
+    except (OSError, yaml.YAMLError) as e:
+        fail(f"{path}: {e}")
+    check_keys(path, "<root>", spec, SPEC_KEYS, SPEC_KEYS)
+    if not isinstance(spec["seeds"], int) or spec["seeds"] < 1:
+        fail(f"{path}: field 'seeds' must be an integer >= 1")
+    methods = {**spec["methods"], **(spec["step"] or {}).get("methods", {})}
+    for name, m in methods.items():
+        check_keys(path, f"methods.{name}", m, METHOD_KEYS, {"set", "learns"})
+        if m.get("map", name) not in methods:
+            fail(f"{path}: field 'methods.{name}.map' names no method")
+    check_keys(path, "step", spec["step"], STEP_KEYS, STEP_KEYS - {"methods"})
+    check_keys(path, "structures", spec["structures"], STRUCTURE_KEYS, STRUCTURE_KEYS)
+    for case in spec["structures"]["cases"] + spec["step"]["map_from"][:1]:
+        if case not in spec["cases"]:
+            fail(f"{path}: '{case}' is not one of the cases {sorted(spec['cases'])}")
+    for setting in [spec["structures"]["setting"], spec["step"]["map_from"][1]]:
+        if setting not in spec["settings"]:
+            fail(f"{path}: '{setting}' is not one of the settings {sorted(spec['settings'])}")
     return spec
 
 
@@ -212,10 +244,11 @@ def tables(spec, out):
     return "\n".join(lines)
 
 
-def write_block(path, block):
+def write_block(path, block, begin=BEGIN, end=END):
+    """Replaces the block between begin and end in the file at path, or appends it."""
     text = open(path).read() if os.path.exists(path) else ""
-    if BEGIN in text and END in text:
-        text = text[:text.index(BEGIN)] + block + text[text.index(END) + len(END):]
+    if begin in text and end in text:
+        text = text[:text.index(begin)] + block + text[text.index(end) + len(end):]
     else:
         text = text.rstrip("\n") + "\n\n" + block + "\n"
     tmp = path + ".tmp"

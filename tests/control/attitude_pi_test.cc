@@ -11,6 +11,7 @@ AttitudePiParams Params() {
   AttitudePiParams p;
   p.enabled = true;
   p.period_s = 0.01;
+  p.kp = 0.0;
   p.ki_per_s = 2.0;
   p.limit_deg = 5.0;
   return p;

@@ -16,9 +16,10 @@ namespace mmc::control {
 struct AttitudePiParams {
   bool enabled = false;
   double period_s = 0.01;
-  double kp = 0.0;               // the MPC is already proportional: 0 by default
-  // of 0.5, 1, 2, 4 and 8 on the payload step (experiments/loads), the fastest to settle
-  double ki_per_s = 1.0;
+  // chosen by scripts/attitude_pi_sweep.py (docs/RESULTS.md): the fastest to settle after
+  // the payload step of the gains that leave the paper's scenarios within 0.1 deg
+  double kp = 0.5;
+  double ki_per_s = 2.0;
   double limit_deg = 10.0;       // the largest reference offset, per axis
   double roll_ref_deg = 0.0;
   double pitch_ref_deg = 0.0;
