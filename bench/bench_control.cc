@@ -1,8 +1,11 @@
 // The locomotion stack's cost on a real trot: MPC build + solve, one WBIC tick, a whole
-// 500 Hz control tick, and the closed-loop real-time factor.
+// 500 Hz control tick, the controller's time per control period with each compensating
+// method, and the closed-loop real-time factor.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <string>
+#include <vector>
 
 #include "common/resources.h"
 #include "experiment/closed_loop.h"
@@ -11,9 +14,10 @@ namespace mmc::experiment {
 namespace {
 
 // A loaded robot trotting at 1 m/s, run for 3 s so that every component is warm.
-std::unique_ptr<ClosedLoop> TrottingRobot() {
-  Scenario s = LoadScenario(DataPath("experiments/walk_1mps.yaml"),
-                            {"load.front_leg_mass_scale=2"});
+std::unique_ptr<ClosedLoop> TrottingRobot(const std::vector<std::string>& overrides = {}) {
+  std::vector<std::string> sets = {"load.front_leg_mass_scale=2"};
+  sets.insert(sets.end(), overrides.begin(), overrides.end());
+  Scenario s = LoadScenario(DataPath("experiments/walk_1mps.yaml"), sets);
   auto sim = std::make_unique<ClosedLoop>(s);
   for (int i = 0; i < 6000; ++i) sim->Step();
   return sim;
@@ -74,6 +78,56 @@ void BM_ControlPeriod(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_ControlPeriod)->Unit(benchmark::kMicrosecond);
+
+// Each method of the comparison, labelled as in its table (scripts/aggregate.py) and
+// switched on by its scenario keys; the maps fresh, deployed at the physics rate (0.5 ms
+// here), learning at 100 Hz.
+struct Method {
+  const char* name;
+  std::vector<std::string> sets;
+};
+const std::vector<Method>& Methods() {
+  static const std::vector<Method> methods = {
+      {"mpc", {}},
+      {"integral", {"mit_integral.enabled=true"}},
+      {"pi", {"attitude_pi.enabled=true"}},
+      {"l1", {"l1_adaptive.enabled=true"}},
+      {"l1_pi", {"l1_adaptive.enabled=true", "attitude_pi.enabled=true"}},
+      {"oracle", {"controller_knows_load=true"}},
+      {"map", {"motor_map.mode=deploy", "motor_map.enabled=true"}},
+      {"map_learning", {"motor_map.mode=never_ending", "motor_map.enabled=true"}},
+      {"att", {"motor_map.mode=deploy", "motor_map.enabled=true", "motor_map.axes=roll_pitch"}},
+      {"att_learning",
+       {"motor_map.mode=never_ending", "motor_map.enabled=true", "motor_map.axes=roll_pitch"}},
+      {"map_pi", {"motor_map.mode=deploy", "motor_map.enabled=true", "attitude_pi.enabled=true"}},
+  };
+  return methods;
+}
+
+// The controller's time per 2 ms control period with a method: a clone of the running
+// controller ticks through one MPC period (52 physics steps: 13 control periods, one MPC
+// solve) on the current estimate; the counter is the mean per control period.
+void BM_ControllerPeriod(benchmark::State& st) {
+  const Method& m = Methods()[st.range(0)];
+  std::vector<std::string> sets = {"motor_map.mode=off", "motor_map.deploy_period_s=0.0005",
+                                   "motor_map.load_file=\"\"", "motor_map.save_file=\"\""};
+  sets.insert(sets.end(), m.sets.begin(), m.sets.end());
+  auto sim = TrottingRobot(sets);
+  auto controller = sim->locomotion()->Clone();
+  Tick now = sim->now();
+  for (auto _ : st) {
+    for (int i = 0; i < 52; ++i, ++now.index) {
+      now.time_s = now.index * sim->scenario().plant.physics_dt_s;
+      benchmark::DoNotOptimize(controller->Update(now, sim->estimate()));
+    }
+  }
+  st.SetLabel(m.name);
+  st.counters["per_control_period"] =
+      benchmark::Counter(13, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ControllerPeriod)
+    ->DenseRange(0, static_cast<int>(Methods().size()) - 1)
+    ->Unit(benchmark::kMicrosecond);
 
 // simulated seconds per wall second, closed loop at 0.5 ms physics, one core
 void BM_RealTimeFactor(benchmark::State& st) {

@@ -4,6 +4,7 @@ import glob
 import json
 import math
 import os
+import re
 import sys
 
 import yaml
@@ -82,6 +83,94 @@ ABLATION = [
     ("tuned_scale", "tuned, - winner search back to raw units"),
     ("tuned_mpc_weights", "tuned, - MPC weights back to MIT's"),
 ]
+
+
+# the comparison: every method on the paper's scenarios and on the payload step, all
+# with the tuned profile; (run suffix, label), as run_seed.sh names them
+COMPARISON = [
+    ("mpc", "MPC-WBIC alone"),
+    ("integral", "MIT's speed-gated integral"),
+    ("pi", "attitude PI"),
+    ("l1", "L1-adaptive"),
+    ("l1_pi", "L1-adaptive + attitude PI"),
+    ("oracle", "oracle (knows the load)"),
+    ("map", "pitch motor map (the paper's)"),
+    ("att", "attitude motor map"),
+    ("map_pi", "pitch motor map + attitude PI"),
+]
+
+
+def bench_times(root):
+    """Median controller time per control period [us] of each method, from bench_control."""
+    path = os.path.join(root, "bench_control.json")
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        runs = json.load(f)["benchmarks"]
+    return {r["label"]: r["per_control_period"] * 1e6 for r in runs
+            if r.get("aggregate_name") == "median"}
+
+
+def step_cell(runs, k):
+    """Event k of the payload step: mean peak |pitch| / |roll|, median settle, never-settled."""
+    events = [r["load_events"][k] for r in runs if r["status"] == "completed"]
+    if not events:
+        return "-"
+    peak_p = stats([e["peak_abs_pitch_deg"] for e in events])[0]
+    peak_r = stats([e["peak_abs_roll_deg"] for e in events])[0]
+    settled = sorted(e["settle_s"] for e in events if e["settle_s"] is not None)
+    never = len(events) - len(settled)
+    settle = "never" if not settled else "%.2f s" % settled[len(settled) // 2]
+    if settled and never:
+        settle += " (%d of %d never)" % (never, len(events))
+    return "%.2f / %.2f, %s" % (peak_p, peak_r, settle)
+
+
+def comparison_section(root):
+    times = bench_times(root)
+    lines = ["## Every method, one table", "",
+             "The tuned profile, front legs x2 on the paper's scenarios (in place with the 10 kHz "
+             "map from 5 s, 1 m/s from 4 s, +-14 deg slopes at 0.5 m/s) and the payload step "
+             "while walking at 0.8 m/s (the unloaded robot; 3 kg at (0.10, 0.03, 0.06) m on at "
+             "10 s, off at 25 s). Steady per-seed |mean pitch| / |mean roll| in deg, averaged "
+             "over seeds (10 for a method that learns, 1 for a deterministic one); the step's "
+             "peak |pitch| / |roll| and the median settle time (within 0.5 deg for 2 s). Maps: "
+             "the pitch and attitude maps learned in place are deployed in place and at 1 m/s "
+             "and learn on over the slopes; the step's maps learn on from those learned on the "
+             "unloaded robot. Time: the controller's median time per 2 ms control period "
+             "(`bench_control`, BM_ControllerPeriod; maps fresh, deployed at 2 kHz, and learning "
+             "for the rows that learn).", "",
+             "| method | in place | 1 m/s | slopes RMS pitch | step attach: peak, settle | "
+             "step removal: peak, settle | falls | us per control period |",
+             "|---|---|---|---|---|---|---|---|"]
+    for key, label in COMPARISON:
+        runs = {s: load(root, f"{s}_{key}") for s in ("inplace", "walk", "slopes", "step")}
+        if not runs["inplace"]:
+            continue
+
+        def steady(setting):
+            rs = runs[setting]
+            if not rs:
+                return "-"
+            p = stats([absval(r["steady"]["mean_pitch_deg"]) for r in rs])[0]
+            r_ = stats([absval(r["steady"]["mean_roll_deg"]) for r in rs])[0]
+            return "%.2f / %.2f" % (p, r_)
+
+        slopes = stats([r["steady"]["rms_pitch_deg"] for r in runs["slopes"]])[0] \
+            if runs["slopes"] else float("nan")
+        all_runs = sum(runs.values(), [])
+        t = times.get(key)
+        if key in ("map", "att") and f"{key}_learning" in times:
+            t = "%.1f / %.1f learning" % (t, times[f"{key}_learning"])
+        elif t is not None:
+            t = "%.1f" % t
+        lines.append("| %s | %s | %s | %.2f | %s | %s | %d of %d | %s |" % (
+            label, steady("inplace"), steady("walk"), slopes,
+            step_cell(runs["step"], 0) if runs["step"] else "n/a",
+            step_cell(runs["step"], 1) if runs["step"] else "n/a",
+            falls_of(all_runs), len(all_runs), t or "-"))
+    lines.append("")
+    return lines
 
 
 def profile_section(root):
@@ -356,14 +445,14 @@ def main(root, md_path):
         lines.append("| no disturbance: mean pitch changes < 0.2 deg | %.2f -> %.2f deg |" % (
             headline[("nominal", "mpc")][5], headline[("nominal", "map")][5]))
     lines.append("")
-    lines += profile_section(root) + roll_section(root) + ablation_section(root) + slopes_section(root)
+    lines += comparison_section(root) + profile_section(root) + roll_section(root) + ablation_section(root) + slopes_section(root)
     plot_learning(root, os.path.join(os.path.dirname(md_path), "learning_seeds.png"))
     os.makedirs(os.path.dirname(md_path), exist_ok=True)
-    # scripts/load_grid.py and attitude_pi_sweep.py own the blocks between their markers
+    # other scripts (load_grid.py, gain_sweep.py) own the blocks between their markers
     old = open(md_path).read() if os.path.exists(md_path) else ""
-    for tag in ("load_grid", "attitude_pi"):
+    for tag in re.findall(r"<!-- (\w+):begin -->", old):
         begin, end = f"<!-- {tag}:begin -->", f"<!-- {tag}:end -->"
-        if begin in old and end in old:
+        if end in old:
             lines += ["", old[old.index(begin):old.index(end) + len(end)]]
     with open(md_path + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every experiment and baseline of the paper for one seed (called by reproduce.sh): the
-# tuned profile in full, the paper profile's headline runs, and the ablation from the
-# paper profile towards the tuned one. usage: run_seed.sh SEED OUT_ROOT
+# tuned profile in full with every method of the comparison, the paper profile's headline
+# runs, and the ablation from the paper profile towards the tuned one. usage: run_seed.sh SEED OUT_ROOT
 set -euo pipefail
 seed=$1
 out=$2/seed_$seed
@@ -29,19 +29,34 @@ tuned=("--set" "profile=tuned")
 run learn "$exp/learn_in_place.yaml" "${tuned[@]}"
 run learn_nominal "$exp/learn_in_place.yaml" "${tuned[@]}" --set load.front_leg_mass_scale=1
 map=("--set" "motor_map.load_file=$out/learn/map.bin")
-baselines() {  # SETTING SCENARIO [--set ...]: MPC-WBIC alone, MIT's integral, the oracle
+# the attitude map (roll and pitch), learned the same two ways
+att=("--set" "motor_map.axes=roll_pitch")
+run learn_att "$exp/learn_in_place.yaml" "${tuned[@]}" "${att[@]}"
+run learn_att_nominal "$exp/learn_in_place.yaml" "${tuned[@]}" "${att[@]}" \
+  --set load.front_leg_mass_scale=1
+amap=("${att[@]}" "--set" "motor_map.load_file=$out/learn_att/map.bin")
+pi=("--set" "attitude_pi.enabled=true")
+l1=("--set" "l1_adaptive.enabled=true")
+off=("--set" "motor_map.mode=off")
+baselines() {  # SETTING SCENARIO [--set ...]: every method without a map, each once
   local setting=$1 scenario=$2
   shift 2
-  once "${setting}_mpc" "$scenario" "$@" --set motor_map.mode=off
-  once "${setting}_integral" "$scenario" "$@" --set motor_map.mode=off \
-    --set mit_integral.enabled=true
-  once "${setting}_oracle" "$scenario" "$@" --set motor_map.mode=off \
-    --set controller_knows_load=true
+  once "${setting}_mpc" "$scenario" "$@" "${off[@]}"
+  once "${setting}_integral" "$scenario" "$@" "${off[@]}" --set mit_integral.enabled=true
+  once "${setting}_pi" "$scenario" "$@" "${off[@]}" "${pi[@]}"
+  once "${setting}_l1" "$scenario" "$@" "${off[@]}" "${l1[@]}"
+  once "${setting}_l1_pi" "$scenario" "$@" "${off[@]}" "${l1[@]}" "${pi[@]}"
+  if [[ $setting != step ]]; then  # the oracle knows a load that does not change
+    once "${setting}_oracle" "$scenario" "$@" "${off[@]}" --set controller_knows_load=true
+  fi
 }
 # in place, 10 kHz: baselines, then the map always on, then the on/off test of Fig. 9
 baselines inplace "$exp/test_in_place.yaml" "${tuned[@]}" "${inplace[@]}"
 run inplace_map "$exp/test_in_place.yaml" "${tuned[@]}" "${inplace[@]}" "${map[@]}" "${always_on[@]}"
 run inplace_onoff "$exp/test_in_place.yaml" "${tuned[@]}" "${map[@]}"
+run inplace_map_pi "$exp/test_in_place.yaml" "${tuned[@]}" "${inplace[@]}" "${map[@]}" \
+  "${always_on[@]}" "${pi[@]}"
+run inplace_att "$exp/test_in_place.yaml" "${tuned[@]}" "${inplace[@]}" "${amap[@]}" "${always_on[@]}"
 # the same map looked up at 100 Hz and 500 Hz instead of 10 kHz: the rate comparison
 run inplace_map_100hz "$exp/test_in_place.yaml" "${tuned[@]}" "${inplace[@]}" "${map[@]}" \
   "${always_on[@]}" --set motor_map.deploy_period_s=0.01
@@ -57,6 +72,8 @@ run nominal_map "$exp/test_in_place.yaml" "${tuned[@]}" "${inplace[@]}" \
 baselines walk "$exp/walk_1mps.yaml" "${tuned[@]}" "${walk[@]}"
 run walk_map "$exp/walk_1mps.yaml" "${tuned[@]}" "${walk[@]}" "${map[@]}" "${always_on[@]}"
 run walk_onoff "$exp/walk_1mps.yaml" "${tuned[@]}" "${map[@]}"
+run walk_map_pi "$exp/walk_1mps.yaml" "${tuned[@]}" "${walk[@]}" "${map[@]}" "${always_on[@]}" "${pi[@]}"
+run walk_att "$exp/walk_1mps.yaml" "${tuned[@]}" "${walk[@]}" "${amap[@]}" "${always_on[@]}"
 for v in 0.5 1.5; do
   speed=("--set" "locomotion.command.vx_mps=$v")
   once "walk${v}_mpc" "$exp/walk_1mps.yaml" "${tuned[@]}" "${walk[@]}" "${speed[@]}" --set motor_map.mode=off
@@ -67,6 +84,16 @@ done
 baselines slopes "$exp/slopes.yaml" "${tuned[@]}"
 run slopes_map "$exp/slopes.yaml" "${tuned[@]}" "${map[@]}"
 run slopes_fresh "$exp/slopes.yaml" "${tuned[@]}" --set 'motor_map.load_file=""'
+run slopes_map_pi "$exp/slopes.yaml" "${tuned[@]}" "${map[@]}" "${pi[@]}"
+run slopes_att "$exp/slopes.yaml" "${tuned[@]}" "${amap[@]}"
+# the payload step while walking (the unloaded robot; 3 kg on at 10 s, off at 25 s); the
+# maps learn on, from the ones learned on the unloaded robot
+step=("$root/experiments/loads/payload_step_walk.yaml" "${tuned[@]}")
+ne=("--set" "motor_map.mode=never_ending")
+baselines step "${step[@]}"
+run step_map "${step[@]}" "${ne[@]}" --set "motor_map.load_file=$out/learn_nominal/map.bin"
+run step_map_pi "${step[@]}" "${ne[@]}" --set "motor_map.load_file=$out/learn_nominal/map.bin" "${pi[@]}"
+run step_att "${step[@]}" "${ne[@]}" "${att[@]}" --set "motor_map.load_file=$out/learn_att_nominal/map.bin"
 
 # --- the paper profile (the method as written), 10 kHz --------------------------------------
 paper=("--set" "profile=paper")

@@ -42,6 +42,7 @@ mmc_test(control_test SOURCES control/gait_test.cc control/swing_test.cc control
          control/wbic_test.cc control/leg_controller_test.cc control/kalman_test.cc
          control/ground_plane_test.cc control/attitude_motor_map_test.cc
          control/locomotion_test.cc control/mit_integral_test.cc control/attitude_pi_test.cc
+         control/l1_adaptive_test.cc
          LIBS mmc_control mmc_sim)
 mmc_test(control_no_alloc_test SOURCES control/no_alloc_test.cc LIBS mmc_control mmc_alloc_counter)
 add_executable(record_qps qp/record_qps.cc)

@@ -10,6 +10,7 @@ add_library(mmc_control
   locomotion/locomotion.cc
   mmc/attitude_motor_map.cc
   compensators/attitude_pi.cc
+  compensators/l1_adaptive.cc
   compensators/mit_integral.cc
   compensators/registry.cc)
 mmc_layer(mmc_control control)

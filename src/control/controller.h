@@ -6,7 +6,8 @@
 //
 // A Compensator adds to what the locomotion stack commands, at its own declared period:
 // a force per stance leg (mapped to joint torques as J^T f by the leg controller), an
-// offset of the body's roll/pitch/yaw reference, or both. The motor map and the
+// offset of the body's roll/pitch/yaw reference, an acceleration for the MPC's model, or
+// several. The motor map and the
 // baselines are compensators; the stack sums what they return.
 #pragma once
 
@@ -17,6 +18,7 @@
 #include "common/clock.h"
 #include "common/robot_state.h"
 #include "control/gait/gait.h"
+#include "control/mpc/convex_mpc.h"
 
 namespace mmc::control {
 
@@ -41,20 +43,32 @@ class Controller {
 struct CompensatorContext {
   const GaitPhase* gait = nullptr;  // which legs are in stance
   Vec3 v_cmd = Vec3::Zero();        // filtered command: forward, left (m/s), yaw rate (rad/s)
+  const MpcBody* body = nullptr;    // the MPC's rigid body: the nominal model's belief
+  // per leg, in W, the force on the robot the stack commands this tick (the WBIC's, or
+  // the MPC's in mpc_only mode, plus the compensators' last output), N; zero in swing
+  LegVectors f_W = ZeroLegVectors();
 };
 
 struct CompensatorOutput {
   // per leg, in B, the force the foot applies to the ground, N; used on stance legs only
   LegVectors f_B = ZeroLegVectors();
   Vec3 rpy_ref_offset = Vec3::Zero();  // added to the body's orientation reference, rad
+  // accelerations the MPC adds to its model of the body, in W: an estimated disturbance
+  // that it then plans against (rad/s^2, m/s^2)
+  Vec3 dw_dt_W = Vec3::Zero();
+  Vec3 dv_dt_W = Vec3::Zero();
 
   void SetZero() {
     for (auto& f : f_B) f.setZero();
     rpy_ref_offset.setZero();
+    dw_dt_W.setZero();
+    dv_dt_W.setZero();
   }
   CompensatorOutput& operator+=(const CompensatorOutput& o) {
     for (int leg = 0; leg < kNumLegs; ++leg) f_B[leg] += o.f_B[leg];
     rpy_ref_offset += o.rpy_ref_offset;
+    dw_dt_W += o.dw_dt_W;
+    dv_dt_W += o.dv_dt_W;
     return *this;
   }
 };

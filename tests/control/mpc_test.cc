@@ -70,5 +70,27 @@ TEST(MpcTest, SwingFeetGetNoForceAndStanceFeetStayInTheCone) {
 #endif
 }
 
+TEST(MpcTest, AKnownDisturbanceInItsModelIsPlannedAgainst) {
+  MpcParams p;
+  const MpcBody body;
+  ConvexMpc mpc(p, body);
+  const RobotState s = StandingState();
+  mpc.Reset(s);
+  MpcCommand cmd;
+  cmd.dw_dt_W = Vec3(0.0, 3.0, 0.0);   // something pitches the body nose-down
+  cmd.dv_dt_W = Vec3(0.0, 0.0, -2.0);  // and pulls it down
+  ASSERT_TRUE(mpc.Update(s, Plan(true, true), cmd));
+  Vec3 f = Vec3::Zero(), moment = Vec3::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    f += mpc.forces()[leg];
+    moment += (s.p_WF[leg] - s.p_WB).cross(mpc.forces()[leg]);
+  }
+  // the weight plus m 2 m/s^2 (88.3 + 18 N), and about -I_yy 3 rad/s^2 = -0.78 N m of
+  // pitch moment (the plan's first step also undoes what the disturbance will have done)
+  EXPECT_NEAR(f.z(), body.mass_kg * (kGravity + 2.0), 4.0);
+  EXPECT_LT(moment.y(), -0.6);
+  EXPECT_GT(moment.y(), -1.6);
+}
+
 }  // namespace
 }  // namespace mmc::control

@@ -1,6 +1,8 @@
 // Closed-loop acceptance of the MPC-WBIC trot on the full MuJoCo model.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/resources.h"
 #include "experiment/closed_loop.h"
 #include "experiment/runner.h"
@@ -49,6 +51,23 @@ TEST(LocomotionTest, FrontLoadLeansTheNoseDownWithoutAFall) {
     EXPECT_LT(rl.steady.pitch_deg.mean(), 7.0) << file;
     EXPECT_GT(rl.steady.pitch_deg.mean() - rn.steady.pitch_deg.mean(), 2.0) << file;
   }
+}
+
+// The baselines in the loop, front legs x2 in place (the MPC-WBIC alone: 3.03 deg): the
+// L1 controller brings the lean to about the oracle's (measured 0.53 deg from 5 to 10 s),
+// the attitude PI with it removes the rest (0.00 deg).
+TEST(LocomotionTest, L1AdaptiveAndTheAttitudePiCancelTheFrontLoad) {
+  const std::vector<std::string> loaded = {"duration_s=10", "log.metrics_start_s=5",
+                                           "load.front_leg_mass_scale=2", "l1_adaptive.enabled=true"};
+  const RunResult l1 = RunScenario(Load("trot_in_place.yaml", loaded), "");
+  ASSERT_EQ(l1.status, "completed") << l1.fall_reason;
+  EXPECT_GT(l1.steady.pitch_deg.mean(), 0.25);
+  EXPECT_LT(l1.steady.pitch_deg.mean(), 1.0);
+  std::vector<std::string> with_pi = loaded;
+  with_pi.push_back("attitude_pi.enabled=true");
+  const RunResult both = RunScenario(Load("trot_in_place.yaml", with_pi), "");
+  ASSERT_EQ(both.status, "completed") << both.fall_reason;
+  EXPECT_LT(std::abs(both.steady.pitch_deg.mean()), 0.1);
 }
 
 TEST(LocomotionTest, CrossesAlternatingFourteenDegreeSlopes) {

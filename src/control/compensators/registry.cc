@@ -21,6 +21,10 @@ constexpr Entry kRegistry[] = {
      [](const CompensatorParams& p) -> std::unique_ptr<Compensator> {
        return std::make_unique<AttitudePi>(p.attitude_pi);
      }},
+    {[](const CompensatorParams& p) { return p.l1_adaptive.enabled; },
+     [](const CompensatorParams& p) -> std::unique_ptr<Compensator> {
+       return std::make_unique<L1Adaptive>(p.l1_adaptive);
+     }},
 };
 
 }  // namespace

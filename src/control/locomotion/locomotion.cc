@@ -91,6 +91,8 @@ Vec12 LocomotionController::Update(const Tick& now, const RobotState& s) {
     cmd.yaw_rate = v_cmd_.z();
     cmd.ground_z_m = ground_.Height(s.p_WB.x(), s.p_WB.y());
     cmd.rpy_ref = compensation_.rpy_ref_offset;
+    cmd.dw_dt_W = compensation_.dw_dt_W;
+    cmd.dv_dt_W = compensation_.dv_dt_W;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       cmd.foothold_W[leg] = gait_phase_.stance(leg) ? s.p_WF[leg] : swing_.footstep(leg);
     }
@@ -108,7 +110,12 @@ Vec12 LocomotionController::Update(const Tick& now, const RobotState& s) {
     }
   }
   // compensators, each at its own rate; their outputs are held and summed
-  const CompensatorContext context{&gait_phase_, v_cmd_};
+  CompensatorContext context{&gait_phase_, v_cmd_, &mpc_.body()};
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!gait_phase_.stance(leg)) continue;
+    context.f_W[leg] = (wbic_ ? wbic_out_.f_W[leg] : mpc_.forces()[leg]) -
+                       s.R_WB * compensation_.f_B[leg];
+  }
   compensation_.SetZero();
   for (Running& c : compensators_) {
     if (now.Due(c.rate)) c.comp->Update(s, context, &c.out);

@@ -39,8 +39,13 @@ void ConvexMpc::Discretise(const RobotState& s, const Vec3& p_com, const Contact
   Ad_.setIdentity();
   Ad_.block<3, 3>(0, 6) = Rz.transpose() * dt;
   Ad_.block<3, 3>(3, 9) = Mat3::Identity() * dt;
-  Ad_(11, 12) = dt;
-  Ad_(5, 12) = 0.5 * dt * dt;
+  // the constant state is -g: a column entry c gives the acceleration -g c
+  const Vec3 dv_W = cmd.dv_dt_W + Vec3(0.0, 0.0, -kGravity);
+  const Vec3 c_w = cmd.dw_dt_W / -kGravity, c_v = dv_W / -kGravity;
+  Ad_.block<3, 1>(6, 12) = c_w * dt;
+  Ad_.block<3, 1>(9, 12) = c_v * dt;
+  Ad_.block<3, 1>(0, 12) = Rz.transpose() * c_w * (0.5 * dt * dt);
+  Ad_.block<3, 1>(3, 12) = c_v * (0.5 * dt * dt);
   LegVectors p_F = s.p_WF;
   if (predicted_arms_) p_F = cmd.foothold_W;
   // a foot in the air at step 0 first lands on its footstep; every other touchdown in the

@@ -5,7 +5,9 @@
 // ground-reaction forces f_i (3 per foot, in W, on the robot). Continuous dynamics over
 // step k of the horizon, with the yaw psi held:
 //   d(rpy)/dt = Rz(psi)^T w,  dp/dt = v,
-//   dw/dt = I_W^-1 sum r_i(k) x f_i  (I_W = Rz I_B Rz^T),  dv/dt = sum f_i / m + g.
+//   dw/dt = I_W^-1 sum r_i(k) x f_i + a_w,  dv/dt = sum f_i / m + g + a_v  (I_W = Rz I_B Rz^T),
+// with (a_w, a_v) a known disturbance the command may carry (zero without one), entered
+// through the constant state -g.
 // Lever arms r_i(k) = p_i(k) - p(k), by `lever_arms`:
 //   held       r_i(k) = p_WF_i - p_W now, for every step (Di Carlo et al.; MIT's code)
 //   predicted  p(k) = p_W + v_des (k + 1/2) dt, the COM moving with the command, and
@@ -81,6 +83,9 @@ struct MpcCommand {
   // footstep in swing), in W, and the gait period that spaces later footholds
   LegVectors foothold_W = ZeroLegVectors();
   double gait_period_s = 0.0;
+  // the disturbance the model adds, in W: angular (rad/s^2) and linear (m/s^2)
+  Vec3 dw_dt_W = Vec3::Zero();
+  Vec3 dv_dt_W = Vec3::Zero();
 };
 
 class ConvexMpc {
