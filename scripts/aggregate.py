@@ -140,9 +140,9 @@ def comparison_section(root):
              "unloaded robot. Time: the controller's median time per 2 ms control period "
              "(`bench_control`, BM_ControllerPeriod; maps fresh, deployed at 2 kHz, and learning "
              "for the rows that learn).", "",
-             "| method | in place | 1 m/s | slopes RMS pitch | step attach: peak, settle | "
+             "| method | in place | 1 m/s | slopes | slopes RMS pitch | step attach: peak, settle | "
              "step removal: peak, settle | falls | us per control period |",
-             "|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|"]
     for key, label in COMPARISON:
         runs = {s: load(root, f"{s}_{key}") for s in ("inplace", "walk", "slopes", "step")}
         if not runs["inplace"]:
@@ -164,8 +164,8 @@ def comparison_section(root):
             t = "%.1f / %.1f learning" % (t, times[f"{key}_learning"])
         elif t is not None:
             t = "%.1f" % t
-        lines.append("| %s | %s | %s | %.2f | %s | %s | %d of %d | %s |" % (
-            label, steady("inplace"), steady("walk"), slopes,
+        lines.append("| %s | %s | %s | %s | %.2f | %s | %s | %d of %d | %s |" % (
+            label, steady("inplace"), steady("walk"), steady("slopes"), slopes,
             step_cell(runs["step"], 0) if runs["step"] else "n/a",
             step_cell(runs["step"], 1) if runs["step"] else "n/a",
             falls_of(all_runs), len(all_runs), t or "-"))
