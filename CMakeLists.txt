@@ -16,6 +16,23 @@ include(GNUInstallDirs)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# AddressSanitizer and UndefinedBehaviorSanitizer on everything we build; any report
+# fails (no recovery). MMC_FUZZ (clang) also instruments every target for libFuzzer's
+# coverage and builds the fuzz targets as fuzzers; without it they run their corpus once.
+option(MMC_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(MMC_FUZZ "Build the fuzz targets with libFuzzer (clang)" OFF)
+if(MMC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(MMC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MMC_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Debian's mujocoConfig.cmake names include folders that its -dev package does not ship,
 # so locate the library directly
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
@@ -56,9 +73,12 @@ add_subdirectory(src/sim)
 add_subdirectory(src/experiment)
 add_subdirectory(src/app)
 
+option(MMC_BENCHMARKS "Build the Google Benchmark targets (with the tests)" ON)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
-  find_package(benchmark REQUIRED)
   add_subdirectory(tests)
-  add_subdirectory(bench)
+  if(MMC_BENCHMARKS)
+    find_package(benchmark REQUIRED)
+    add_subdirectory(bench)
+  endif()
 endif()

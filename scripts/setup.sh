@@ -9,6 +9,7 @@ packages=(
   googletest libgtest-dev libbenchmark-dev libalglib-dev
   python3-matplotlib python3-numpy python3-yaml
   libglfw3-dev libgl-dev xvfb xauth libgl1-mesa-dri ffmpeg
+  clang libclang-rt-14-dev llvm
 )
 
 missing=()

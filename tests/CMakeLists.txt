@@ -26,25 +26,39 @@ mmc_test(sim_test SOURCES sim/actuator_test.cc sim/plant_test.cc LIBS mmc_sim)
 mmc_test(experiment_test SOURCES experiment/stand_up_test.cc experiment/locomotion_test.cc
          experiment/motor_map_loop_test.cc experiment/closed_loop_test.cc
          experiment/second_robot_test.cc experiment/profile_test.cc LIBS mmc_experiment)
-# the render tests each start an X server through xvfb-run: one at a time
-mmc_test(app_test SOURCES app/cli_test.cc app/render_test.cc
-         LIBS mmc_common nlohmann_json::nlohmann_json PROPERTIES RESOURCE_LOCK xvfb)
-target_compile_definitions(app_test PRIVATE MMC_CLI="$<TARGET_FILE:cheetah-mmc>"
-                           MMC_BUILD_DIR="${CMAKE_BINARY_DIR}")
-add_dependencies(app_test cheetah-mmc)
+# the CLI as a user runs it; the render tests each start an X server through xvfb-run,
+# one at a time, and Mesa's driver leaks a little at exit, which LeakSanitizer would report
+mmc_test(app_test SOURCES app/cli_test.cc LIBS mmc_common nlohmann_json::nlohmann_json)
+set(render_env)
+if(MMC_SANITIZE)
+  set(render_env ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+endif()
+mmc_test(render_test SOURCES app/render_test.cc LIBS mmc_common nlohmann_json::nlohmann_json
+         PROPERTIES RESOURCE_LOCK xvfb ${render_env})
+foreach(t app_test render_test)
+  target_compile_definitions(${t} PRIVATE MMC_CLI="$<TARGET_FILE:cheetah-mmc>"
+                             MMC_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  add_dependencies(${t} cheetah-mmc)
+endforeach()
 mmc_test(motormap_test SOURCES motormap/motor_map_test.cc LIBS mmc_motormap)
-mmc_test(motormap_no_alloc_test SOURCES motormap/no_alloc_test.cc LIBS mmc_motormap mmc_alloc_counter)
+if(NOT MMC_SANITIZE)  # the sanitizers own malloc
+  mmc_test(motormap_no_alloc_test SOURCES motormap/no_alloc_test.cc LIBS mmc_motormap mmc_alloc_counter)
+endif()
 if(MMC_WITH_ALGLIB)
   mmc_test(qp_test SOURCES qp/qp_test.cc LIBS mmc_qp mmc_qp_alglib)
 endif()
-mmc_test(qp_no_alloc_test SOURCES qp/no_alloc_test.cc LIBS mmc_qp mmc_alloc_counter)
+if(NOT MMC_SANITIZE)  # the sanitizers own malloc
+  mmc_test(qp_no_alloc_test SOURCES qp/no_alloc_test.cc LIBS mmc_qp mmc_alloc_counter)
+endif()
 mmc_test(control_test SOURCES control/gait_test.cc control/swing_test.cc control/mpc_test.cc
          control/wbic_test.cc control/leg_controller_test.cc control/kalman_test.cc
          control/ground_plane_test.cc control/attitude_motor_map_test.cc
          control/locomotion_test.cc control/mit_integral_test.cc control/attitude_pi_test.cc
          control/l1_adaptive_test.cc
          LIBS mmc_control mmc_sim)
-mmc_test(control_no_alloc_test SOURCES control/no_alloc_test.cc LIBS mmc_control mmc_alloc_counter)
+if(NOT MMC_SANITIZE)  # the sanitizers own malloc
+  mmc_test(control_no_alloc_test SOURCES control/no_alloc_test.cc LIBS mmc_control mmc_alloc_counter)
+endif()
 add_executable(record_qps qp/record_qps.cc)
 target_link_libraries(record_qps PRIVATE mmc_experiment mmc_test_support)
 mmc_test(viewer_test SOURCES app/viewer_test.cc LIBS mmc_render)
@@ -62,8 +76,24 @@ foreach(name upward_include own_include)
            COMMAND_EXPAND_LISTS)
 endforeach()
 set_tests_properties(LayeringTest.upward_include PROPERTIES
-                     PASS_REGULAR_EXPRESSION "experiment/runner.h: No such file")
+                     PASS_REGULAR_EXPRESSION "experiment/runner.h(: No such file|' file not found)")
 
 # An installed cheetah-mmc runs from anywhere.
 add_test(NAME InstallTest.RunsFromAnotherFolder
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/install_test.sh ${CMAKE_BINARY_DIR})
+
+# The fuzz targets (tests/fuzz): libFuzzer binaries with MMC_FUZZ; otherwise each runs its
+# corpus once, so that every build replays the inputs that once crashed.
+foreach(target scenario map load)
+  if(MMC_FUZZ)
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cc)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    set(corpus_args -runs=0)
+  else()
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cc fuzz/corpus_main.cc)
+    set(corpus_args)
+  endif()
+  target_link_libraries(fuzz_${target} PRIVATE mmc_experiment)
+  add_test(NAME fuzz_corpus_${target}
+           COMMAND fuzz_${target} ${corpus_args} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
+endforeach()

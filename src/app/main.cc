@@ -1,13 +1,16 @@
 // cheetah-mmc: the command-line front end.
 //   cheetah-mmc info [--set key=value]...
 //   cheetah-mmc run SCENARIO.yaml [--set key=value]... [--out DIR]
+//   cheetah-mmc run --resume DIR
 //   cheetah-mmc view SCENARIO.yaml [--set key=value]...
 //   cheetah-mmc render SCENARIO.yaml [--video out.mp4] [--snapshot t1,t2,...] [--camera side|track|free]
-// Exit codes: 0 success, 1 the run failed (e.g. the robot fell), 2 bad input,
-// 3 rendering unavailable (no OpenGL context, no ffmpeg).
+// Exit codes: 0 success, 1 the run failed (the robot fell, or the simulation diverged),
+// 2 bad input, 3 rendering unavailable (no OpenGL context, no ffmpeg), 128 + N stopped by
+// signal N (SIGINT 130, SIGTERM 143) after writing its results with status interrupted.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -129,13 +132,30 @@ class RenderObserver final : public mmc::experiment::Observer {
   double dt_ = 0.0;
 };
 
+// SIGINT and SIGTERM end the run at its next step; its results are written as usual.
+void StopOnSignals() {
+  for (int sig : {SIGINT, SIGTERM}) std::signal(sig, [](int s) { mmc::experiment::RequestStop(s); });
+}
+
+// Says on stderr why a run did not complete, and gives the exit code.
+int ExitCode(const mmc::experiment::RunResult& r) {
+  if (r.status == "fell") std::cerr << "the robot fell: " << r.fall_reason << "\n";
+  if (r.status == "diverged") {
+    std::cerr << "error: the simulation diverged: a NaN or infinity in the "
+              << r.diverged_component << " at t = " << r.diverged_at_s << " s\n";
+  }
+  if (r.status == "interrupted") {
+    std::cerr << "interrupted by signal " << r.signal << " at t = " << r.end_time_s << " s\n";
+    return 128 + r.signal;
+  }
+  return r.status == "completed" ? 0 : 1;
+}
+
 int Render(const Scenario& s, const RenderOptions& o) {
   mmc::experiment::RunDriver driver(s);
   RenderObserver render(driver.sim(), o);
   driver.AddObserver(&render);
-  const auto r = driver.Run();
-  if (r.status != "completed") std::cerr << "the robot fell: " << r.fall_reason << "\n";
-  return r.status == "completed" ? 0 : 1;
+  return ExitCode(driver.Run());
 }
 
 }  // namespace
@@ -149,9 +169,12 @@ int main(int argc, char** argv) {
   info->add_option("--set", overrides, "Override a scenario field, e.g. load.front_leg_mass_scale=2")
       ->type_name("KEY=VALUE");
 
-  std::string scenario_path, out_dir;
+  std::string scenario_path, out_dir, resume_dir;
   auto* run = app.add_subcommand("run", "Run a scenario and write its results");
-  run->add_option("scenario", scenario_path, "Scenario YAML file")->required();
+  run->add_option("scenario", scenario_path, "Scenario YAML file");
+  run->add_option("--resume", resume_dir,
+                  "Continue the run in this folder from its last checkpoint "
+                  "(motor_map.checkpoint_period_s), exactly as if it had never stopped");
   run->add_option("--set", overrides, "Override a scenario field (repeatable)")
       ->type_name("KEY=VALUE");
   run->add_option("--out", out_dir, "Output folder (default: out/<scenario name>)");
@@ -189,6 +212,18 @@ int main(int argc, char** argv) {
       std::cout << InfoJson(mmc::experiment::DefaultScenario(overrides)).dump(2) << "\n";
       return 0;
     }
+    if (*run && !resume_dir.empty()) {
+      if (!scenario_path.empty() || !overrides.empty() || !out_dir.empty()) {
+        throw mmc::ConfigError("--resume continues a run as it was: give no scenario, --set or --out");
+      }
+      const Scenario s = mmc::experiment::LoadScenario(resume_dir + "/scenario.resolved.yaml", {});
+      StopOnSignals();
+      const auto r = mmc::experiment::ResumeScenario(s, resume_dir);
+      std::cout << mmc::experiment::SummaryJson(s, r).dump(2) << "\nwrote "
+                << std::filesystem::absolute(resume_dir).string() << "\n";
+      return ExitCode(r);
+    }
+    if (*run && scenario_path.empty()) throw mmc::ConfigError("run: give a scenario file, or --resume DIR");
     const Scenario s = mmc::experiment::LoadScenario(scenario_path, overrides);
     if (*view) return mmc::app::RunViewer(s);
     if (*render) {
@@ -203,14 +238,16 @@ int main(int argc, char** argv) {
       if (render_opt.video.empty() && render_opt.snapshots.empty()) {
         throw mmc::ConfigError("render: give --video, --snapshot or both");
       }
+      StopOnSignals();
       return Render(s, render_opt);
     }
     if (out_dir.empty()) out_dir = "out/" + s.name;
+    StopOnSignals();
     const auto r = mmc::experiment::RunScenario(s, out_dir);
     const auto summary = mmc::experiment::SummaryJson(s, r);
     std::cout << summary.dump(2) << "\nwrote " << std::filesystem::absolute(out_dir).string()
               << "\n";
-    return r.status == "completed" ? 0 : 1;
+    return ExitCode(r);
   } catch (const mmc::ConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

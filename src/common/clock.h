@@ -37,6 +37,10 @@ class Clock {
   Tick Now() const { return {index_, static_cast<double>(index_) * step_s_}; }
   void Advance() { ++index_; }
   double step_s() const { return step_s_; }
+  template <class A>
+  void State(A& ar) {
+    ar(index_);
+  }
 
  private:
   double step_s_;

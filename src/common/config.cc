@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <type_traits>
 
@@ -198,12 +199,18 @@ YAML::Node LoadYamlFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {
     throw ConfigError(path + ": no such file");
   }
+  std::ifstream f(path);
+  const std::string text((std::istreambuf_iterator<char>(f)), {});
+  return ParseYaml(text, path);
+}
+
+YAML::Node ParseYaml(const std::string& text, const std::string& source) {
   try {
-    YAML::Node n = YAML::LoadFile(path);
+    YAML::Node n = YAML::Load(text);
     if (n.IsNull()) return YAML::Node(YAML::NodeType::Map);
     return n;
   } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ": malformed YAML: " + e.what());
+    throw ConfigError(source + ": malformed YAML: " + e.what());
   }
 }
 

@@ -233,5 +233,8 @@ void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& overrides)
 
 // Reads a YAML file; a missing or malformed file is a ConfigError naming it.
 YAML::Node LoadYamlFile(const std::string& path);
+// Parses YAML text; malformed text is a ConfigError naming `source`. Empty text is an
+// empty map.
+YAML::Node ParseYaml(const std::string& text, const std::string& source);
 
 }  // namespace mmc

@@ -27,6 +27,11 @@ struct RobotState {
 
   LegVectors p_WF = ZeroLegVectors();  // foot positions in W, m
   std::array<bool, kNumLegs> contact{};  // foot touching the ground
+
+  template <class A>
+  void State(A& ar) {
+    ar(time_s)(p_WB)(q_WB)(R_WB)(rpy)(v_WB)(v_B)(w_WB)(w_B)(q)(qd)(tau)(p_WF)(contact);
+  }
 };
 
 }  // namespace mmc

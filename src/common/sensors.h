@@ -16,6 +16,11 @@ struct SensorData {
   Vec12 qd = Vec12::Zero();      // joint rates, rad/s
   Vec12 tau = Vec12::Zero();     // joint torques applied, N m
   std::array<bool, kNumLegs> contact{};  // foot touch sensors
+
+  template <class A>
+  void State(A& ar) {
+    ar(time_s)(q_WB)(gyro_B)(accel_B)(q)(qd)(tau)(contact);
+  }
 };
 
 }  // namespace mmc

@@ -17,6 +17,7 @@
 
 #include "common/clock.h"
 #include "common/robot_state.h"
+#include "common/state_io.h"
 #include "control/gait/gait.h"
 #include "control/mpc/convex_mpc.h"
 
@@ -37,6 +38,9 @@ class Controller {
   }
   // A copy with its own state and workspace, sharing only constant model data.
   virtual std::unique_ptr<Controller> Clone() const = 0;
+  // Its state for a checkpoint, and back: a restored controller continues bit for bit.
+  virtual void SaveState(StateWriter& w) const = 0;
+  virtual void RestoreState(StateReader& r) = 0;
 };
 
 // What the stack tells a compensator besides the estimate.
@@ -71,6 +75,10 @@ struct CompensatorOutput {
     dv_dt_W += o.dv_dt_W;
     return *this;
   }
+  template <class A>
+  void State(A& ar) {
+    ar(f_B)(rpy_ref_offset)(dw_dt_W)(dv_dt_W);
+  }
 };
 
 class Compensator {
@@ -83,6 +91,19 @@ class Compensator {
   virtual void Update(const RobotState& estimate, const CompensatorContext& context,
                       CompensatorOutput* out) = 0;
   virtual std::unique_ptr<Compensator> Clone() const = 0;
+  virtual void SaveState(StateWriter& w) const = 0;
+  virtual void RestoreState(StateReader& r) = 0;
+};
+
+// SaveState and RestoreState of a Base through Derived's member `template <class A> void
+// State(A&)`, the one list of its state.
+template <class Derived, class Base>
+class WithState : public Base {
+ public:
+  void SaveState(StateWriter& w) const override {
+    const_cast<Derived&>(static_cast<const Derived&>(*this)).State(w);
+  }
+  void RestoreState(StateReader& r) override { static_cast<Derived&>(*this).State(r); }
 };
 
 }  // namespace mmc::control

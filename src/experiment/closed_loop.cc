@@ -1,5 +1,6 @@
 #include "experiment/closed_loop.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "control/stand_up/stand_up.h"
@@ -55,8 +56,23 @@ ClosedLoop::ClosedLoop(const Scenario& s)
   if (controller_) controller_->Reset(estimate_);
 }
 
+namespace {
+
+bool Finite(const RobotState& s) {
+  return s.p_WB.allFinite() && s.q_WB.coeffs().allFinite() && s.R_WB.allFinite() &&
+         s.rpy.allFinite() && s.v_WB.allFinite() && s.v_B.allFinite() && s.w_WB.allFinite() &&
+         s.w_B.allFinite() && s.q.allFinite() && s.qd.allFinite() && s.tau.allFinite() &&
+         std::all_of(s.p_WF.begin(), s.p_WF.end(), [](const Vec3& p) { return p.allFinite(); });
+}
+
+}  // namespace
+
 void ClosedLoop::Step() {
+  if (diverged_) return;
   const Tick now = clock_.Now();
+  const auto diverge = [&](std::string component) {
+    diverged_ = Divergence{std::move(component), now.time_s};
+  };
   // the plant's load changes at its events' steps; the controller is not told
   while (next_event_ < event_steps_.size() && now.index >= event_steps_[next_event_]) {
     plant_.SetLoad(scenario_.load_events[next_event_].load);
@@ -64,12 +80,38 @@ void ClosedLoop::Step() {
   }
   // what the controller believes: the estimate from the last sensor reading
   Estimate();
+  if (!Finite(estimate_)) return diverge("estimate");
   // the controller's tick: every stage whose rate is due now
-  plant_.SetTorqueCommand(controller_ ? controller_->Update(now, estimate_) : Vec12::Zero());
+  Vec12 tau = controller_ ? controller_->Update(now, estimate_) : Vec12::Zero();
+  if (inject_ == "torques") tau[0] = NAN;
+  if (loco_) {
+    if (std::string stage = loco_->NonFiniteStage(); !stage.empty()) return diverge(stage);
+  }
+  if (!tau.allFinite()) return diverge("torques");
   // the plant: motor model and physics
+  plant_.SetTorqueCommand(tau);
   plant_.Step();
   clock_.Advance();
-  plant_.ReadState(&truth_);
+  RobotState next;
+  plant_.ReadState(&next);
+  if (inject_ == "state") next.v_WB.x() = NAN;
+  inject_.clear();
+  if (!Finite(next)) return diverge("state");
+  truth_ = next;
+}
+
+void ClosedLoop::SaveState(StateWriter& w) const {
+  w(clock_)(estimate_)(truth_)(sensors_)(next_event_);
+  plant_.SaveState(w);
+  if (kalman_) w(*kalman_);
+  if (controller_) controller_->SaveState(w);
+}
+
+void ClosedLoop::RestoreState(StateReader& r) {
+  r(clock_)(estimate_)(truth_)(sensors_)(next_event_);
+  plant_.RestoreState(r);
+  if (kalman_) r(*kalman_);
+  if (controller_) controller_->RestoreState(r);
 }
 
 void ClosedLoop::Estimate() {

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,23 @@ class ClosedLoop {
  public:
   explicit ClosedLoop(const Scenario& s);
 
-  // One physics step.
+  // One physics step. A NaN or infinity in the estimate, the controller's stages, the
+  // torques or the new state stops the loop instead: diverged() names where, and later
+  // steps do nothing; truth() keeps the last finite state.
   void Step();
+
+  struct Divergence {
+    std::string component;  // estimate | mpc | wbic | compensator NAME | torques | state
+    double time_s = 0.0;
+  };
+  const std::optional<Divergence>& diverged() const { return diverged_; }
+  // Its state for a checkpoint, and back (common/state_io.h): the clock, the plant, the
+  // estimator and the controller; a restored loop continues bit for bit.
+  void SaveState(StateWriter& w) const;
+  void RestoreState(StateReader& r);
+
+  // A test hook: the next step's `component` (torques or state) becomes NaN.
+  void InjectNonFiniteForTest(const std::string& component) { inject_ = component; }
 
   const Scenario& scenario() const { return scenario_; }
   const model::RobotDescription& robot() const { return robot_; }
@@ -69,6 +85,8 @@ class ClosedLoop {
   control::LocomotionController* loco_ = nullptr;     // controller_, when it is that
   std::vector<std::int64_t> event_steps_;            // the physics step of each load event
   std::size_t next_event_ = 0;
+  std::optional<Divergence> diverged_;
+  std::string inject_;                               // the test hook's component
 };
 
 }  // namespace mmc::experiment

@@ -23,6 +23,10 @@ class RunningStat {
   double mean() const { return n_ ? mean_ : NAN; }
   double stddev() const { return n_ > 1 ? std::sqrt(m2_ / static_cast<double>(n_ - 1)) : NAN; }
   double rms() const { return n_ ? std::sqrt(sum_sq_ / static_cast<double>(n_)) : NAN; }
+  template <class A>
+  void State(A& ar) {
+    ar(n_)(mean_)(m2_)(sum_sq_);
+  }
 
  private:
   std::int64_t n_ = 0;
@@ -47,6 +51,10 @@ struct Metrics {
     vx_mps.Add(s.v_WB.x());
     vy_mps.Add(s.v_WB.y());
   }
+  template <class A>
+  void State(A& ar) {
+    ar(pitch_deg)(abs_pitch_deg)(roll_deg)(height_m)(vx_mps)(vy_mps)(p_start)(p_end)(started);
+  }
 };
 
 // The attitude's answer to a load event at t_s: the largest |roll| and |pitch| after it
@@ -68,6 +76,10 @@ struct LoadResponse {
     }
     if (std::isnan(inside_since_s_)) inside_since_s_ = s.time_s;
     if (s.time_s - inside_since_s_ >= hold_s) settle_s = inside_since_s_ - t_s;
+  }
+  template <class A>
+  void State(A& ar) {
+    ar(t_s)(peak_abs_pitch_deg)(peak_abs_roll_deg)(settle_s)(inside_since_s_);
   }
 
  private:

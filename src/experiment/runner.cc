@@ -1,15 +1,22 @@
 #include "experiment/runner.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
+#include "common/atomic_file.h"
 #include "experiment/signals.h"
 
 namespace mmc::experiment {
 namespace {
+
+std::atomic<int> stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "a signal handler stores it");
 
 double WallSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -65,8 +72,8 @@ void PrepareOutputFolder(const std::string& dir) {
 // weights).
 void ExportAppliedForces(const control::AttitudeMotorMap& mm, int k, const model::RobotDescription& robot,
                          const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  AtomicFile file(path);
+  std::ofstream& f = file.stream();
   f.precision(9);
   const auto& map = mm.map(k);
   f << "neuron";
@@ -80,9 +87,69 @@ void ExportAppliedForces(const control::AttitudeMotorMap& mm, int k, const model
     for (const Vec3& force : applied) f << "," << force.x() << "," << force.y() << "," << force.z();
     f << "\n";
   }
+  file.Commit();
+}
+
+constexpr char kCheckpointMagic[] = "MMC-CHECKPOINT-1";
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(f)), {});
+}
+
+// dir/checkpoint.bin: a magic, the hash of the run's scenario.resolved.yaml, the log's
+// length, the driver's state, and an FNV-1a checksum of all of it.
+void WriteCheckpoint(const std::string& dir, const RunDriver& driver, std::uint64_t log_bytes) {
+  const std::string scenario = ReadFile(dir + "/scenario.resolved.yaml");
+  StateWriter w;
+  w(std::string(kCheckpointMagic))(Fnv1a(scenario.data(), scenario.size()))(log_bytes);
+  driver.SaveState(w);
+  std::string bytes = w.bytes();
+  const std::uint64_t sum = Fnv1a(bytes.data(), bytes.size());
+  bytes.append(reinterpret_cast<const char*>(&sum), sizeof(sum));
+  WriteFileAtomically(dir + "/checkpoint.bin", bytes);
+}
+
+// Restores the driver from dir/checkpoint.bin; returns the log's length at that point.
+std::uint64_t RestoreCheckpoint(const std::string& dir, RunDriver* driver) {
+  const std::string path = dir + "/checkpoint.bin";
+  if (!std::filesystem::is_regular_file(path)) {
+    throw ConfigError(path + ": no checkpoint to resume from (a run saves one when a "
+                      "signal stops it, and every motor_map.checkpoint_period_s until it ends)");
+  }
+  std::string bytes = ReadFile(path);
+  std::uint64_t sum = 0;
+  if (bytes.size() < sizeof(sum)) throw ConfigError(path + ": truncated");
+  std::memcpy(&sum, bytes.data() + bytes.size() - sizeof(sum), sizeof(sum));
+  bytes.resize(bytes.size() - sizeof(sum));
+  if (sum != Fnv1a(bytes.data(), bytes.size())) {
+    throw ConfigError(path + ": corrupt or truncated (checksum mismatch)");
+  }
+  const std::string scenario = ReadFile(dir + "/scenario.resolved.yaml");
+  try {
+    StateReader r(std::move(bytes), path);
+    std::string magic;
+    std::uint64_t scenario_hash = 0, log_bytes = 0;
+    r(magic);
+    if (magic != kCheckpointMagic) r.Fail("not a checkpoint of this version");
+    r(scenario_hash)(log_bytes);
+    if (scenario_hash != Fnv1a(scenario.data(), scenario.size())) {
+      r.Fail("it is of another scenario than " + dir + "/scenario.resolved.yaml");
+    }
+    driver->RestoreState(r);
+    r.Finish();
+    return log_bytes;
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());
+  }
 }
 
 }  // namespace
+
+void RequestStop(int signal) { stop_signal.store(signal, std::memory_order_relaxed); }
+int StopRequested() { return stop_signal.load(std::memory_order_relaxed); }
 
 RunDriver::RunDriver(const Scenario& s)
     : scenario_(s),
@@ -99,7 +166,20 @@ bool RunDriver::Step() {
     started_ = true;
     for (Observer* o : observers_) o->OnStart(*sim_);
   }
+  if (const int signal = StopRequested()) {
+    result_.status = "interrupted";
+    result_.signal = signal;
+    ended_ = true;
+    return false;
+  }
   sim_->Step();
+  if (const auto& d = sim_->diverged()) {
+    result_.status = "diverged";
+    result_.diverged_component = d->component;
+    result_.diverged_at_s = d->time_s;
+    ended_ = true;
+    return false;
+  }
   ++result_.physics_steps;
   const RobotState& state = sim_->truth();
   const double height = sim_->HeightAboveGround();
@@ -154,26 +234,59 @@ const RunResult& RunDriver::Finish() {
   return result_;
 }
 
+void RunDriver::SaveState(StateWriter& w) const {
+  w(result_)(measured_updates_)(started_);
+  sim_->SaveState(w);
+}
+
+void RunDriver::RestoreState(StateReader& r) {
+  r(result_)(measured_updates_)(started_);
+  sim_->RestoreState(r);
+  // a checkpoint written when a signal stopped the run continues as a running one
+  result_.status = "completed";
+  result_.signal = 0;
+}
+
 RunResult RunDriver::Run() {
   while (Step()) {
   }
   return Finish();
 }
 
-RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
+namespace {
+
+RunResult Execute(const Scenario& s, const std::string& out_dir, bool resume) {
   RunDriver driver(s);
   std::unique_ptr<LogObserver> log;
+  std::optional<Rate> checkpoints;
   if (!out_dir.empty()) {
     PrepareOutputFolder(out_dir);
-    SaveScenario(s, out_dir + "/scenario.resolved.yaml");
-    SaveRobot(driver.sim().robot().params, out_dir + "/robot.resolved.yaml");
+    std::optional<std::uint64_t> log_bytes;
+    if (resume) {
+      log_bytes = RestoreCheckpoint(out_dir, &driver);
+    } else {
+      SaveScenario(s, out_dir + "/scenario.resolved.yaml");
+      SaveRobot(driver.sim().robot().params, out_dir + "/robot.resolved.yaml");
+    }
     log = std::make_unique<LogObserver>(out_dir, StandardSignals(driver.sim().robot()),
-                                        s.log.period_s, s.plant.physics_dt_s);
+                                        s.log.period_s, s.plant.physics_dt_s, log_bytes);
     driver.AddObserver(log.get());
+    if (const double period = s.compensators.motor_map.checkpoint_period_s; period > 0) {
+      checkpoints.emplace("motor_map.checkpoint_period_s", period, s.plant.physics_dt_s);
+    }
   }
-  const RunResult result = driver.Run();
+  while (driver.Step()) {
+    if (checkpoints && driver.sim().now().Due(*checkpoints)) {
+      WriteCheckpoint(out_dir, driver, log->Flush());
+    }
+  }
+  // a stopped run can always be resumed; one that ended has nothing left to resume
+  const bool interrupted = driver.result().status == "interrupted";
+  if (!out_dir.empty() && interrupted) WriteCheckpoint(out_dir, driver, log->Flush());
+  const RunResult result = driver.Finish();
+  if (!out_dir.empty() && !interrupted) std::filesystem::remove(out_dir + "/checkpoint.bin");
 
-  if (const auto* mm = driver.sim().motor_map()) {
+  if (const auto* mm = result.status == "diverged" ? nullptr : driver.sim().motor_map()) {
     std::string save = s.compensators.motor_map.save_file;
     if (!save.empty() && std::filesystem::path(save).is_relative() && !out_dir.empty()) {
       save = out_dir + "/" + save;
@@ -189,10 +302,20 @@ RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
     }
   }
   if (!out_dir.empty()) {
-    std::ofstream f(out_dir + "/summary.json");
-    f << SummaryJson(s, result).dump(2) << "\n";
+    WriteFileAtomically(out_dir + "/summary.json", SummaryJson(s, result).dump(2) + "\n");
   }
   return result;
+}
+
+}  // namespace
+
+RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
+  return Execute(s, out_dir, false);
+}
+
+RunResult ResumeScenario(const Scenario& s, const std::string& out_dir) {
+  if (out_dir.empty()) throw ConfigError("--resume: give the folder of the run to continue");
+  return Execute(s, out_dir, true);
 }
 
 nlohmann::json SummaryJson(const Scenario& s, const RunResult& r) {
@@ -203,6 +326,10 @@ nlohmann::json SummaryJson(const Scenario& s, const RunResult& r) {
   j["seed"] = s.seed;
   j["status"] = r.status;
   if (!r.fall_reason.empty()) j["fall_reason"] = r.fall_reason;
+  if (r.signal) j["signal"] = r.signal;
+  if (!r.diverged_component.empty()) {
+    j["diverged"] = {{"component", r.diverged_component}, {"t_s", r.diverged_at_s}};
+  }
   j["end_time_s"] = r.end_time_s;
   j["physics_steps"] = r.physics_steps;
   j["wall_time_s"] = r.wall_time_s;

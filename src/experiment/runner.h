@@ -21,11 +21,20 @@ struct Window {
   double from_s = 0.0, to_s = 0.0;
   bool map_on = false;
   RunningStat pitch_deg, roll_deg, vx_mps;
+
+  template <class A>
+  void State(A& ar) {
+    ar(from_s)(to_s)(map_on)(pitch_deg)(roll_deg)(vx_mps);
+  }
 };
 
 struct RunResult {
-  std::string status = "completed";  // completed | fell
+  // completed | fell | interrupted (a stop request: a signal) | diverged (NaN or infinity)
+  std::string status = "completed";
   std::string fall_reason;
+  int signal = 0;                    // interrupted: the signal's number
+  std::string diverged_component;    // diverged: where, and when
+  double diverged_at_s = 0.0;
   double end_time_s = 0.0;
   double wall_time_s = 0.0;
   std::int64_t physics_steps = 0;
@@ -36,6 +45,12 @@ struct RunResult {
   RunningStat reward;                // the map's reward, over the steady window
   motormap::Coverage coverage;       // of map 0's inputs, over the steady window while on
   std::vector<LoadResponse> load_responses;  // one per load event applied
+
+  template <class A>
+  void State(A& ar) {
+    ar(status)(fall_reason)(signal)(physics_steps)(steady)(initial_state)(mpc_failures)
+        (wbic_failures)(windows)(reward)(coverage)(load_responses);
+  }
 };
 
 class Observer {
@@ -49,6 +64,12 @@ class Observer {
   virtual void OnEnd(const ClosedLoop&, const RunResult&) {}
 };
 
+// Asks every run driver in the process to end at its next step with status interrupted,
+// recording `signal`. Async-signal-safe: a signal handler may call it.
+void RequestStop(int signal);
+// The signal of the pending stop request, or 0.
+int StopRequested();
+
 class RunDriver {
  public:
   explicit RunDriver(const Scenario& s);
@@ -56,13 +77,19 @@ class RunDriver {
   // Observers are not owned; they must outlive the driver's run.
   void AddObserver(Observer* o) { observers_.push_back(o); }
 
-  // One physics step, then the safety check, the metrics and the observers. Returns false
-  // (and does nothing) once the run has ended: its duration reached, or a fall.
+  // One physics step, then the divergence and safety checks, the metrics and the
+  // observers. Returns false (and does nothing) once the run has ended: its duration
+  // reached, a fall, a stop request or a divergence (whose step the observers never see).
   bool Step();
   // Steps until the end, then finishes.
   RunResult Run();
   // Ends the run now: final state, counters, wall time, the observers' OnEnd.
   const RunResult& Finish();
+
+  // The run so far and its simulation, for a checkpoint, and back: a restored driver
+  // continues bit for bit.
+  void SaveState(StateWriter& w) const;
+  void RestoreState(StateReader& r);
 
   bool ended() const { return ended_; }
   const RunResult& result() const { return result_; }
@@ -83,8 +110,16 @@ class RunDriver {
 
 // Runs `s`; with a non-empty out_dir, creates it and writes scenario.resolved.yaml,
 // robot.resolved.yaml, log.csv (and log.units.json), summary.json and, with a motor map,
-// map_weights.csv and the saved map.
+// map_weights.csv and the saved map (not after a divergence). Every file appears whole
+// or not at all (common/atomic_file.h). It saves out_dir/checkpoint.bin when it is
+// interrupted, and with motor_map.checkpoint_period_s also at that period; the checkpoint
+// goes once the run has ended otherwise.
 RunResult RunScenario(const Scenario& s, const std::string& out_dir);
+// Continues the run whose folder is out_dir from its checkpoint: `s` must be the
+// scenario it ran (its scenario.resolved.yaml). The result, the log and the map are those
+// of the run had it never stopped. Throws ConfigError naming the file if there is no
+// usable checkpoint.
+RunResult ResumeScenario(const Scenario& s, const std::string& out_dir);
 
 nlohmann::json SummaryJson(const Scenario& s, const RunResult& r);
 

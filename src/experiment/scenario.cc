@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/atomic_file.h"
 #include "common/resources.h"
 #include "model/robot_description.h"
 
@@ -62,6 +63,7 @@ YAML::Node WithProfile(const YAML::Node& root, const std::string& source) {
 
 Scenario FromYaml(YAML::Node root, const std::string& source,
                   const std::vector<std::string>& overrides, const std::filesystem::path& dir) {
+  if (!root.IsMap()) throw ConfigError(source + ": the file must be a map of fields, e.g. 'duration_s: 5'");
   ApplyOverrides(root, overrides);
   root = WithProfile(root, source);
   Scenario s = LoadParams<Scenario>(root, source);
@@ -92,6 +94,11 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   return FromYaml(root, path, overrides, dir);
 }
 
+Scenario ParseScenario(const std::string& text, const std::string& source,
+                       const std::vector<std::string>& overrides) {
+  return FromYaml(ParseYaml(text, source), source, overrides, std::filesystem::current_path());
+}
+
 Scenario DefaultScenario(const std::vector<std::string>& overrides) {
   return FromYaml(YAML::Node(YAML::NodeType::Map), "--set", overrides,
                   std::filesystem::current_path());
@@ -102,9 +109,7 @@ namespace {
 void SaveYaml(const YAML::Node& node, const std::string& path, const std::string& comment) {
   YAML::Emitter out;
   out << node;
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
-  f << "# " << comment << "\n" << out.c_str() << "\n";
+  WriteFileAtomically(path, "# " + comment + "\n" + out.c_str() + "\n");
 }
 
 }  // namespace

@@ -120,6 +120,10 @@ struct Scenario {
 // path. Throws ConfigError naming the file and field on any problem.
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides);
 
+// The same for scenario text; relative paths are taken from the working folder.
+Scenario ParseScenario(const std::string& text, const std::string& source,
+                       const std::vector<std::string>& overrides);
+
 // The defaults with overrides only (for commands that need no scenario file).
 Scenario DefaultScenario(const std::vector<std::string>& overrides);
 

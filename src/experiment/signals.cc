@@ -3,6 +3,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.h"
+
 namespace mmc::experiment {
 
 std::vector<Signal> StandardSignals(const model::RobotDescription& robot) {
@@ -73,7 +75,7 @@ std::vector<Signal> StandardSignals(const model::RobotDescription& robot) {
 }
 
 LogObserver::LogObserver(const std::string& dir, std::vector<Signal> signals, double period_s,
-                         double physics_dt_s)
+                         double physics_dt_s, std::optional<std::uint64_t> resume_bytes)
     : signals_(std::move(signals)), rate_("log.period_s", period_s, physics_dt_s) {
   std::vector<std::string> names;
   nlohmann::json units = nlohmann::json::object();
@@ -81,14 +83,17 @@ LogObserver::LogObserver(const std::string& dir, std::vector<Signal> signals, do
     names.push_back(s.name);
     units[s.name] = s.unit;
   }
-  log_ = std::make_unique<sim::CsvLog>(dir + "/log.csv", names);
-  std::ofstream(dir + "/log.units.json") << units.dump(2) << "\n";
+  log_ = resume_bytes ? std::make_unique<sim::CsvLog>(dir + "/log.csv", names, *resume_bytes)
+                     : std::make_unique<sim::CsvLog>(dir + "/log.csv", names);
+  WriteFileAtomically(dir + "/log.units.json", units.dump(2) + "\n");
   row_.resize(signals_.size());
 }
 
 void LogObserver::OnStep(const ClosedLoop& sim, const RunResult&) {
   if (sim.now().Due(rate_)) Write(sim);
 }
+
+void LogObserver::OnEnd(const ClosedLoop&, const RunResult&) { log_->Close(); }
 
 void LogObserver::Write(const ClosedLoop& sim) {
   for (std::size_t i = 0; i < signals_.size(); ++i) row_[i] = signals_[i].read(sim);

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <functional>
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,12 +26,17 @@ std::vector<Signal> StandardSignals(const model::RobotDescription& robot);
 
 class LogObserver final : public Observer {
  public:
-  // Writes dir/log.csv (a header of names) and dir/log.units.json (name -> unit).
+  // Writes dir/log.csv (a header of names; as log.csv.tmp until the run ends) and
+  // dir/log.units.json (name -> unit). With resume_bytes, continues a resumed run's log
+  // from where its checkpoint left it.
   LogObserver(const std::string& dir, std::vector<Signal> signals, double period_s,
-              double physics_dt_s);
+              double physics_dt_s, std::optional<std::uint64_t> resume_bytes = std::nullopt);
+  // The rows so far written through to the file; returns its size, bytes.
+  std::uint64_t Flush() { return log_->Flush(); }
 
   void OnStart(const ClosedLoop& sim) override { Write(sim); }
   void OnStep(const ClosedLoop& sim, const RunResult& result) override;
+  void OnEnd(const ClosedLoop& sim, const RunResult& result) override;
 
  private:
   void Write(const ClosedLoop& sim);

@@ -56,7 +56,8 @@ void AddPointMass(mjModel* m, int body, double mass, const Vec3& p_B) {
 
 }  // namespace
 
-void ApplyLoad(const LoadParams& load, const RobotDescription& robot, mjModel* plant) {
+void ApplyLoad(const LoadParams& load, const RobotDescription& robot, mjModel* plant,
+               mjData* scratch) {
   CheckParams(load, "load");
   const RobotIndex& index = robot.index;
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -69,8 +70,12 @@ void ApplyLoad(const LoadParams& load, const RobotDescription& robot, mjModel* p
                  Vec3(load.payload_pos_m[0], load.payload_pos_m[1], load.payload_pos_m[2]));
   }
   // derived constants (subtree masses, dof_M0, ...) follow the edited masses
-  DataPtr d = MakeData(plant);
-  mj_setConst(plant, d.get());
+  DataPtr own;
+  if (!scratch) {
+    own = MakeData(plant);
+    scratch = own.get();
+  }
+  mj_setConst(plant, scratch);
 }
 
 double LegLinkMass(const mjModel* m, const RobotIndex& index, int leg) {

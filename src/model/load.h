@@ -46,8 +46,12 @@ struct LoadEvent {
 
 // Scales leg links (by the front or rear scale times the leg's own) and merges the payload into the torso's mass, COM and inertia
 // (parallel-axis theorem, re-diagonalised into body_iquat), then recomputes MuJoCo's
-// derived constants. Validates `load` first.
-void ApplyLoad(const LoadParams& load, const RobotDescription& robot, mjModel* plant);
+// derived constants. Validates `load` first. `scratch`, if given, is an mjData of `plant`
+// that mj_setConst may overwrite: a caller that changes loads often passes its own, as a
+// fresh mjData for each change grew the process by its size each time (glibc keeps such
+// large blocks on its heap once its mmap threshold has risen).
+void ApplyLoad(const LoadParams& load, const RobotDescription& robot, mjModel* plant,
+               mjData* scratch = nullptr);
 
 // Mass in kg of one leg's three links (ab/ad, hip, knee), rotors excluded.
 double LegLinkMass(const mjModel* m, const RobotIndex& index, int leg);

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/atomic_file.h"
+
 namespace mmc::motormap {
 namespace {
 
@@ -20,15 +22,6 @@ namespace {
 //   u64 FNV-1a hash of every byte before it
 constexpr char kMagic[8] = {'M', 'O', 'T', 'O', 'R', 'M', 'A', 'P'};
 constexpr std::uint32_t kVersion = 1;
-
-std::uint64_t Fnv1a(const char* data, std::size_t n) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 class Writer {
  public:
@@ -353,16 +346,17 @@ void MotorMap::Save(const std::string& path) const {
   w.PutDoubles(gain_.data(), gain_.size());
   w.Put(Fnv1a(w.buffer().data(), w.buffer().size()));
 
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
-  f.write(w.buffer().data(), static_cast<std::streamsize>(w.buffer().size()));
-  if (!f) throw std::runtime_error(path + ": write failed");
+  WriteFileAtomically(path, std::string(w.buffer().data(), w.buffer().size()));
 }
 
 MotorMap MotorMap::Load(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw std::runtime_error(path + ": cannot open motor map file");
-  const std::vector<char> buf((std::istreambuf_iterator<char>(f)), {});
+  return Parse(std::string((std::istreambuf_iterator<char>(f)), {}), path);
+}
+
+MotorMap MotorMap::Parse(const std::string& bytes, const std::string& path) {
+  const std::vector<char> buf(bytes.begin(), bytes.end());
   Reader r(buf, path);
 
   char magic[8];
@@ -390,6 +384,12 @@ MotorMap MotorMap::Load(const std::string& path) {
   if (params.rows != int(dims[0]) || params.cols != int(dims[1]) || params.n_in != int(dims[2]) ||
       params.n_out != int(dims[3])) {
     r.Fail("the header's dimensions disagree with its parameters");
+  }
+  // before allocating: the weights these dimensions need must be in the file
+  const std::size_t neurons = std::size_t(params.rows) * std::size_t(params.cols);
+  if (neurons * std::size_t(params.n_in + params.n_out + 2) * sizeof(double) > body - r.pos()) {
+    r.Fail("truncated: too short for a " + std::to_string(params.rows) + "x" +
+           std::to_string(params.cols) + " map");
   }
   MotorMap m(params);
   m.iteration_ = r.Get<std::int64_t>("iteration");
@@ -434,8 +434,8 @@ void MotorMap::LoadInto(const std::string& path) {
 }
 
 void MotorMap::ExportCsv(const std::string& path) const {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  AtomicFile file(path);
+  std::ofstream& f = file.stream();
   f.precision(9);
   f << "neuron,row,col";
   for (int k = 0; k < params_.n_in; ++k) f << ",in_" << k;
@@ -447,6 +447,7 @@ void MotorMap::ExportCsv(const std::string& path) const {
     for (int k = 0; k < params_.n_out; ++k) f << "," << w_out_(i, k);
     f << "," << baseline_[i] << "," << gain_[i] << "\n";
   }
+  file.Commit();
 }
 
 }  // namespace mmc::motormap

@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "common/config.h"
+#include "common/state_io.h"
 
 namespace mmc::motormap {
 
@@ -135,6 +136,10 @@ struct Coverage {
 
   double fraction() const { return inputs ? double(covered) / double(inputs) : 0.0; }
   double mean_quantisation() const { return inputs ? sum_quantisation / double(inputs) : 0.0; }
+  template <class A>
+  void State(A& ar) {
+    ar(inputs)(covered)(sum_quantisation);
+  }
 };
 
 class MotorMap {
@@ -189,6 +194,8 @@ class MotorMap {
   // Reads a file into a new map. Truncated, corrupt (checksum), wrong-magic or
   // wrong-version files throw std::runtime_error naming the file and the problem.
   static MotorMap Load(const std::string& path);
+  // The same for a file's bytes; `path` names them in errors.
+  static MotorMap Parse(const std::string& bytes, const std::string& path);
   // Reads a file's learned state into this map: weights, baselines, gains, the schedule's
   // progress and the random state. This map's parameters stay (the scenario's rates,
   // floors, exploration and input scales apply to a loaded map). A file of other
@@ -197,6 +204,22 @@ class MotorMap {
 
   // One row per neuron: neuron,row,col,in_0..,out_0..,baseline,gain.
   void ExportCsv(const std::string& path) const;
+
+  // The checkpoint's fields (common/state_io.h): every learned value, the schedule's
+  // progress, the action awaiting its reward and the random state; not the parameters.
+  template <class A>
+  void State(A& ar) {
+    ar(mode_)(w_in_)(w_out_)(baseline_)(gain_)(iteration_)(epoch_)(updates_)(eta_in_now_)
+        (eta_out_now_)(radius_now_)(has_pending_)(pending_winner_)(pending_reward_)
+        (pending_in_)(pending_out_)(rng_)(normal_);
+    if constexpr (std::is_same_v<A, StateReader>) {
+      if (w_in_.rows() != size() || w_in_.cols() != params_.n_in || w_out_.rows() != size() ||
+          w_out_.cols() != params_.n_out) {
+        ar.Fail("the checkpoint's map has other dimensions than the scenario's");
+      }
+      for (int i = 0; i < size(); ++i) RefreshSearch(i);
+    }
+  }
 
  private:
   // Sets params_ (validated) and everything derived from it (the search copy from w_in_).

@@ -21,6 +21,7 @@ Plant::Plant(const mjModel* nominal, const model::RobotDescription& robot,
   model::ApplyLoad(load, robot, model_.get());
   model_->opt.timestep = params_.physics_dt_s;
   data_ = model::MakeData(model_.get());
+  load_data_ = model::MakeData(model_.get());
   Reset(InitialPose{});
 }
 
@@ -35,9 +36,57 @@ void Plant::SetLoad(const model::LoadParams& load) {
   std::copy(u->body_sameframe, u->body_sameframe + m->nbody, m->body_sameframe);
   std::copy(u->geom_sameframe, u->geom_sameframe + m->ngeom, m->geom_sameframe);
   std::copy(u->site_sameframe, u->site_sameframe + m->nsite, m->site_sameframe);
-  model::ApplyLoad(load, *robot_, m);
+  model::ApplyLoad(load, *robot_, m, load_data_.get());
   m->opt.timestep = params_.physics_dt_s;
   load_ = load;
+}
+
+namespace {
+
+// MuJoCo's arrays of the state, in the checkpoint's order.
+template <class F>
+void ForEachStateArray(const mjModel* m, mjData* d, F f) {
+  f(d->qpos, m->nq);
+  f(d->qvel, m->nv);
+  f(d->act, m->na);
+  f(d->ctrl, m->nu);
+  f(d->qacc_warmstart, m->nv);
+  f(d->qfrc_applied, m->nv);
+  f(d->xfrc_applied, 6 * m->nbody);
+}
+
+}  // namespace
+
+void Plant::SaveState(StateWriter& w) const {
+  const model::LoadParams& l = load_;
+  w(l.front_leg_mass_scale)(l.rear_leg_mass_scale)(l.leg_mass_scale)(l.payload_kg)(l.payload_pos_m);
+  w(data_->time);
+  ForEachStateArray(model_.get(), data_.get(), [&](const mjtNum* a, int n) {
+    w(Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(a, n)));
+  });
+  w(Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(data_->sensordata, model_->nsensordata)));
+  w(steps_)(tau_cmd_)(tau_applied_)(ground_force_W_)(ground_moment_W_)(rng_)(normal_);
+}
+
+void Plant::RestoreState(StateReader& r) {
+  model::LoadParams l;
+  r(l.front_leg_mass_scale)(l.rear_leg_mass_scale)(l.leg_mass_scale)(l.payload_kg)(l.payload_pos_m);
+  SetLoad(l);
+  r(data_->time);
+  ForEachStateArray(model_.get(), data_.get(), [&](mjtNum* a, int n) {
+    Eigen::VectorXd v;
+    r(v);
+    if (v.size() != n) r.Fail("the checkpoint's MuJoCo state has other sizes than the model's");
+    Eigen::Map<Eigen::VectorXd>(a, n) = v;
+  });
+  Eigen::VectorXd sensors;
+  r(sensors);
+  if (sensors.size() != model_->nsensordata) r.Fail("the checkpoint's sensors do not fit the model");
+  r(steps_)(tau_cmd_)(tau_applied_)(ground_force_W_)(ground_moment_W_)(rng_)(normal_);
+  // positions, velocities and collisions as after the step that was saved; then the
+  // sensors exactly as they were (step1 recomputes only their position and velocity stages)
+  mj_step1(model_.get(), data_.get());
+  Eigen::Map<Eigen::VectorXd>(data_->sensordata, model_->nsensordata) = sensors;
 }
 
 void Plant::Reset(const InitialPose& pose) {

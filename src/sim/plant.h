@@ -10,6 +10,7 @@
 
 #include "common/robot_state.h"
 #include "common/sensors.h"
+#include "common/state_io.h"
 #include "model/load.h"
 #include "model/mujoco_ptr.h"
 #include "model/robot_index.h"
@@ -92,6 +93,13 @@ class Plant {
   mjData* data_for_rendering() { return data_.get(); }
   const PlantParams& params() const { return params_; }
 
+  // Its state for a checkpoint: the load; MuJoCo's state as mj_step2 needs it (time,
+  // qpos, qvel, act, ctrl, applied forces, the constraint solver's warm start) and the
+  // sensors, whose acceleration-stage values (touch, accelerometer) step1 does not
+  // recompute; the motor and noise state. Restore re-applies the load and reruns step1.
+  void SaveState(StateWriter& w) const;
+  void RestoreState(StateReader& r);
+
  private:
   void SumGroundWrench();
 
@@ -100,6 +108,7 @@ class Plant {
   model::ModelPtr unloaded_;  // the nominal masses, to start each load from
   model::LoadParams load_;
   model::DataPtr data_;
+  model::DataPtr load_data_;  // mj_setConst's workspace for load changes
   model::RobotIndex index_;
   ActuatorModel actuator_;
   PlantParams params_;

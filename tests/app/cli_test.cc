@@ -5,6 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "common/resources.h"
 #include "support/shell.h"
@@ -90,6 +92,85 @@ TEST(CliTest, AnUnusableRobotOrOutputFolderIsBadInput) {
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.text.find("--out '" + dir + "/a_file/out': cannot create the folder"), std::string::npos)
       << o.text;
+}
+
+// Starts a learning run, waits until its log is being written, sends `signal`, and
+// returns the run's exit code and the output folder.
+std::pair<int, std::string> RunAndSignal(const std::string& name, const char* signal) {
+  const std::string out = testing::TempDir() + "/" + name;
+  std::filesystem::remove_all(out);
+  const Output o = mmc::testing::RunShell(
+      std::string(MMC_CLI) + " run " + mmc::DataPath("experiments/paper/learn_in_place.yaml") +
+      " --set duration_s=60 --out " + out + " > /dev/null 2>&1 & pid=$!; "
+      "for i in $(seq 600); do [ -f " + out + "/log.csv.tmp ] && break; sleep 0.01; done; "
+      "sleep 1; kill -" + signal + " $pid; wait $pid; exit $?");
+  return {o.code, out};
+}
+
+TEST(CliTest, SigintAndSigtermStopTheRunAndWriteItsResults) {
+  for (const auto& [signal, number, code] :
+       {std::tuple{"INT", 2, 130}, std::tuple{"TERM", 15, 143}}) {
+    const auto [rc, out] = RunAndSignal(std::string("cli_signal_") + signal, signal);
+    EXPECT_EQ(rc, code) << signal;
+    std::ifstream summary(out + "/summary.json");
+    ASSERT_TRUE(summary) << signal;
+    const auto j = nlohmann::json::parse(summary);
+    EXPECT_EQ(j["status"], "interrupted");
+    EXPECT_EQ(j["signal"], number);
+    // stopped after it had started, long before its 60 s
+    EXPECT_GT(j["end_time_s"].get<double>(), 0.2);
+    EXPECT_LT(j["end_time_s"].get<double>(), 59.0);
+    for (const char* file :
+         {"map.bin", "log.csv", "map_weights.csv", "scenario.resolved.yaml", "checkpoint.bin"}) {
+      EXPECT_TRUE(std::filesystem::exists(out + "/" + file)) << file;
+      EXPECT_FALSE(std::filesystem::exists(out + "/" + file + ".tmp")) << file;
+    }
+  }
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(f)), {});
+}
+
+// A learning run killed with SIGKILL, then resumed from its last checkpoint, ends with the
+// map, the log and the metrics of the same run left alone, to the bit.
+TEST(CliTest, AKilledLearningRunResumesToTheSameMapBitForBit) {
+  const std::string scenario = mmc::DataPath("experiments/paper/learn_in_place.yaml") +
+                               " --set duration_s=12 --set motor_map.checkpoint_period_s=0.5";
+  const std::string alone = testing::TempDir() + "/cli_resume_alone";
+  const std::string killed = testing::TempDir() + "/cli_resume_killed";
+  std::filesystem::remove_all(alone);
+  std::filesystem::remove_all(killed);
+  ASSERT_EQ(RunCli("run " + scenario + " --out " + alone).code, 0);
+  EXPECT_FALSE(std::filesystem::exists(alone + "/checkpoint.bin"));  // gone once it ended
+  const Output k = mmc::testing::RunShell(
+      std::string(MMC_CLI) + " run " + scenario + " --out " + killed + " > /dev/null 2>&1 & pid=$!; "
+      "for i in $(seq 2000); do [ -f " + killed + "/checkpoint.bin ] && break; sleep 0.005; done; "
+      "sleep 0.2; kill -KILL $pid; wait $pid; exit $?");
+  ASSERT_EQ(k.code, 128 + 9) << "the run ended before it was killed";
+  ASSERT_FALSE(std::filesystem::exists(killed + "/summary.json"));
+  const Output r = RunCli("run --resume " + killed);
+  ASSERT_EQ(r.code, 0) << r.text;
+  EXPECT_EQ(ReadAll(killed + "/map.bin"), ReadAll(alone + "/map.bin"));
+  EXPECT_EQ(ReadAll(killed + "/log.csv"), ReadAll(alone + "/log.csv"));
+  auto summary = [](const std::string& dir) {
+    auto j = nlohmann::json::parse(ReadAll(dir + "/summary.json"));
+    j.erase("wall_time_s");
+    j.erase("real_time_factor");
+    return j;
+  };
+  EXPECT_EQ(summary(killed), summary(alone));
+  EXPECT_FALSE(std::filesystem::exists(killed + "/checkpoint.bin"));
+}
+
+TEST(CliTest, ResumingWithoutACheckpointIsBadInput) {
+  const std::string out = testing::TempDir() + "/cli_resume_none";
+  std::filesystem::remove_all(out);
+  ASSERT_EQ(RunCli("run " + kStandUp + " --set duration_s=0.2 --out " + out).code, 0);
+  const Output o = RunCli("run --resume " + out);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.text.find(out + "/checkpoint.bin: no checkpoint to resume from"), std::string::npos) << o.text;
 }
 
 TEST(CliTest, EverySubcommandHasHelp) {

@@ -13,8 +13,8 @@ namespace {
 
 constexpr double kDt = 0.0005;
 
-// A compensator with a constant output, at the physics rate.
-class Constant final : public Compensator {
+// A compensator with a constant output, at the physics rate; it has no state.
+class Constant final : public WithState<Constant, Compensator> {
  public:
   explicit Constant(CompensatorOutput out) : out_(out) {}
   const char* name() const override { return "constant"; }
@@ -25,6 +25,8 @@ class Constant final : public Compensator {
     *out = out_;
   }
   std::unique_ptr<Compensator> Clone() const override { return std::make_unique<Constant>(*this); }
+  template <class A>
+  void State(A&) {}
 
  private:
   CompensatorOutput out_;

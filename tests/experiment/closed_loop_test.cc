@@ -4,10 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "common/resources.h"
 #include "experiment/runner.h"
+#include "experiment/signals.h"
 #include "model/load.h"
 
 namespace mmc::experiment {
@@ -132,6 +136,38 @@ TEST(ClosedLoopTest, LoadEventsAreCheckedWhenTheScenarioLoads) {
   EXPECT_NE(error("[{t_s: 1}]", {"controller_knows_load=true"}).find("the oracle"), std::string::npos);
   EXPECT_NE(error("[{t_s: 1, load: {leg_mass_scale: [1, 1, 1, 30]}}]").find("leg_mass_scale"),
             std::string::npos);
+}
+
+// The divergence watchdog: a NaN injected into the torques or the state ends the run as
+// diverged, names where and when, and never reaches the log.
+TEST(ClosedLoopTest, ANaNStopsTheRunAsDivergedAndNeverReachesTheLog) {
+  for (const std::string component : {"torques", "state"}) {
+    const std::string dir = ::testing::TempDir() + "/diverged_" + component;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const Scenario s = Walk("1");
+    RunDriver driver(s);
+    LogObserver log(dir, StandardSignals(driver.sim().robot()), s.log.period_s,
+                    s.plant.physics_dt_s);
+    driver.AddObserver(&log);
+    while (driver.sim().time_s() < 0.5 - 1e-9) driver.Step();
+    const RobotState before = driver.sim().truth();
+    driver.sim().InjectNonFiniteForTest(component);
+    const RunResult r = driver.Run();
+    EXPECT_EQ(r.status, "diverged");
+    EXPECT_EQ(r.diverged_component, component);
+    EXPECT_NEAR(r.diverged_at_s, 0.5, 1e-9);
+    EXPECT_EQ(r.physics_steps, 1000);  // the diverged step is not counted
+    EXPECT_EQ(driver.sim().truth().p_WB, before.p_WB);  // the last finite state is kept
+    std::ifstream csv(dir + "/log.csv");
+    const std::string text((std::istreambuf_iterator<char>(csv)), {});
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 51);  // header, 0 to 0.5 s
+    EXPECT_EQ(text.find("nan"), std::string::npos);
+    EXPECT_EQ(text.find("inf"), std::string::npos);
+    const auto j = SummaryJson(s, r);
+    EXPECT_EQ(j["status"], "diverged");
+    EXPECT_EQ(j["diverged"]["component"], component);
+  }
 }
 
 }  // namespace

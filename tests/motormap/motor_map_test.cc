@@ -1,11 +1,18 @@
 #include "motormap/motor_map.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <set>
+#include <thread>
 
 namespace mmc::motormap {
 namespace {
@@ -423,6 +430,68 @@ TEST_F(MotorMapFileTest, RoundTripRestoresWeightsScheduleAndRandomState) {
   RunToy(a, pa, 200, Mode::kLearn);
   RunToy(b, pb, 200, Mode::kLearn);
   EXPECT_EQ(a.output_weights(), b.output_weights());
+}
+
+// The child of the kill test below: saves the two maps in turn into $MMC_SAVE_FOREVER
+// until it is killed. It runs only when that test starts it.
+TEST_F(MotorMapFileTest, DISABLED_SavesTwoMapsForever) {
+  const char* path = std::getenv("MMC_SAVE_FOREVER");
+  if (!path) GTEST_SKIP() << "started by AKillWhileSavingLeavesTheOldOrTheNewFile";
+  ToyPlant plant;
+  plant.Settle();
+  MotorMap other(ToyParams(6, 300));
+  RunToy(other, plant, 300, Mode::kLearn);
+  for (;;) {
+    map_->Save(path);
+    other.Save(path);
+  }
+}
+
+// A child process (this binary, exec'd: a fresh process) saves two different maps in
+// turn, as fast as it can, and is killed with SIGKILL at seeded random instants: each
+// time, the file must be one of the two maps whole. Many kills land inside a save (a
+// .tmp is left): a file written in place would then be truncated.
+TEST_F(MotorMapFileTest, AKillWhileSavingLeavesTheOldOrTheNewFile) {
+  ToyPlant plant;
+  plant.Settle();
+  MotorMap other(ToyParams(6, 300));
+  RunToy(other, plant, 300, Mode::kLearn);
+  const std::string target = path_ + ".target";
+  other.Save(target);
+  std::ifstream f(target, std::ios::binary);
+  const std::vector<char> other_bytes((std::istreambuf_iterator<char>(f)), {});
+  ASSERT_NE(other_bytes, bytes_);
+  setenv("MMC_SAVE_FOREVER", target.c_str(), 1);
+  std::mt19937 rng(11);
+  int inside_a_save = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      execl("/proc/self/exe", "motormap_test", "--gtest_also_run_disabled_tests",
+            "--gtest_filter=MotorMapFileTest.DISABLED_SavesTwoMapsForever", nullptr);
+      _exit(127);
+    }
+    // wait for the child's first save, then a random instant
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!std::filesystem::exists(target + ".tmp") &&
+           std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20)) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(2000 + rng() % 20000));
+    kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the child exited on its own: " << status;
+    std::ifstream now(target, std::ios::binary);
+    const std::vector<char> bytes((std::istreambuf_iterator<char>(now)), {});
+    EXPECT_TRUE(bytes == bytes_ || bytes == other_bytes) << "trial " << trial << ": " << bytes.size() << " bytes";
+    EXPECT_NO_THROW(MotorMap::Load(target));
+    inside_a_save += std::filesystem::exists(target + ".tmp");
+    std::filesystem::remove(target + ".tmp");
+  }
+  unsetenv("MMC_SAVE_FOREVER");
+  EXPECT_GE(inside_a_save, 4);  // measured 17 to 20 of 40, and 7 to 9 under the sanitizers
 }
 
 TEST_F(MotorMapFileTest, LoadingIntoAMapKeepsItsParameters) {

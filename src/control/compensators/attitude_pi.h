@@ -36,7 +36,7 @@ struct AttitudePiParams {
   }
 };
 
-class AttitudePi final : public Compensator {
+class AttitudePi final : public WithState<AttitudePi, Compensator> {
  public:
   explicit AttitudePi(const AttitudePiParams& params);
 
@@ -49,6 +49,11 @@ class AttitudePi final : public Compensator {
 
   // The integral of (roll, pitch) error, rad s.
   const Eigen::Vector2d& integral() const { return z_; }
+
+  template <class A>
+  void State(A& ar) {
+    ar(z_);
+  }
 
  private:
   AttitudePiParams params_;

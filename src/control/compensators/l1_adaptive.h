@@ -51,7 +51,7 @@ struct L1AdaptiveParams {
   }
 };
 
-class L1Adaptive final : public Compensator {
+class L1Adaptive final : public WithState<L1Adaptive, Compensator> {
  public:
   explicit L1Adaptive(const L1AdaptiveParams& params);
 
@@ -70,6 +70,11 @@ class L1Adaptive final : public Compensator {
   const Vec6& prediction() const { return x_hat_; }      // xh: (w_W, v_W)
   const Vec6& raw_estimate() const { return sigma_hat_; }   // sh
   const Vec6& estimate() const { return sigma_f_; }         // sf, before the clamp
+
+  template <class A>
+  void State(A& ar) {
+    ar(x_hat_)(sigma_hat_)(sigma_f_);
+  }
 
  private:
   static Vec6 Measured(const RobotState& s);

@@ -28,7 +28,7 @@ struct MitIntegralParams {
   }
 };
 
-class MitIntegral final : public Compensator {
+class MitIntegral final : public WithState<MitIntegral, Compensator> {
  public:
   explicit MitIntegral(const MitIntegralParams& params);
 
@@ -38,6 +38,11 @@ class MitIntegral final : public Compensator {
   void Update(const RobotState& estimate, const CompensatorContext& context,
               CompensatorOutput* out) override;
   std::unique_ptr<Compensator> Clone() const override { return std::make_unique<MitIntegral>(*this); }
+
+  template <class A>
+  void State(A& ar) {
+    ar(roll_int_)(pitch_int_);
+  }
 
  private:
   MitIntegralParams params_;

@@ -24,6 +24,11 @@ class GroundPlane {
   // Where a foot point stands on the ground at (x, y).
   double FootHeight(double x, double y) const { return Height(x, y) + foot_radius_m_; }
 
+  template <class A>
+  void State(A& ar) {
+    ar(contacts_)(coef_);
+  }
+
  private:
   void Fit();
   LegVectors contacts_ = ZeroLegVectors();

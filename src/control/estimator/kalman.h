@@ -56,6 +56,11 @@ class KalmanEstimator {
   void Update(const SensorData& m, const std::array<bool, kNumLegs>& stance, double dt,
               RobotState* out);
 
+  template <class A>
+  void State(A& ar) {
+    ar(p_BF_)(x_)(P_)(ground_z_);
+  }
+
  private:
   KalmanParams params_;
   const model::RobotDescription* robot_;

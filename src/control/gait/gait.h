@@ -26,6 +26,10 @@ struct Gait {
     v("duty", duty, Range{0.05, 1.0});
     v("offset", offset, Range{0.0, 1.0});
   }
+  template <class A>
+  void State(A& ar) {
+    ar(name)(period_s)(duty)(offset);
+  }
 };
 
 // The named gaits: stand, trot, pace, bound. Throws ConfigError for another name.
@@ -40,6 +44,11 @@ struct LegPhase {
   double stance_duration_s = 0.0;
   double swing_duration_s = 0.0;
   double remaining_s = 0.0;       // time left in the current stance or swing
+
+  template <class A>
+  void State(A& ar) {
+    ar(stance)(phase)(stance_duration_s)(swing_duration_s)(remaining_s);
+  }
 };
 
 // Every leg's phase at one instant.
@@ -51,6 +60,11 @@ struct GaitPhase {
   // Stance feet away from the impacts of touchdown and lift-off (the middle 80% of
   // stance; a four-legged stand all along): the ones a state estimator should trust.
   std::array<bool, kNumLegs> Settled() const;
+
+  template <class A>
+  void State(A& ar) {
+    ar(legs);
+  }
 };
 
 class GaitScheduler {
@@ -73,6 +87,11 @@ class GaitScheduler {
     for (int k = 0; k < horizon; ++k) {
       for (int leg = 0; leg < kNumLegs; ++leg) (*contact)[k][leg] = Phase(leg, t_s + (k + 0.5) * dt_s).stance;
     }
+  }
+
+  template <class A>
+  void State(A& ar) {
+    ar(gait_)(t0_s_);
   }
 
  private:

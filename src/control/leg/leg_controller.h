@@ -19,6 +19,11 @@ struct LegCommand {
   Vec3 kp_joint = Vec3::Zero(), kd_joint = Vec3::Zero();
   Vec3 p_des_B = Vec3::Zero(), v_des_B = Vec3::Zero(), f_ff_B = Vec3::Zero();
   Vec3 kp_cart = Vec3::Zero(), kd_cart = Vec3::Zero();  // diagonal gains, N/m and N s/m
+
+  template <class A>
+  void State(A& ar) {
+    ar(q_des)(qd_des)(tau_ff)(kp_joint)(kd_joint)(p_des_B)(v_des_B)(f_ff_B)(kp_cart)(kd_cart);
+  }
 };
 
 using LegCommands = std::array<LegCommand, kNumLegs>;

@@ -37,8 +37,7 @@ LocomotionController::LocomotionController(const mjModel* nominal,
                                            const LocomotionParams& params, const MpcBody& body,
                                            std::vector<std::unique_ptr<Compensator>> compensators,
                                            double physics_dt_s)
-    : robot_(&robot),
-      params_(params),
+    : params_(params),
       control_rate_("locomotion.wbic.period_s", params.wbic.period_s, physics_dt_s),
       mpc_rate_("locomotion.mpc.period_s", params.mpc.period_s, physics_dt_s),
       damp_to_expected_(params.leg.stance_damping == "expected"),
@@ -123,6 +122,24 @@ Vec12 LocomotionController::Update(const Tick& now, const RobotState& s) {
   }
   // leg controller: PD, feed-forward and the compensators' forces on stance legs
   return leg_.Torques(s, leg_cmd_, compensation_.f_B, gait_phase_.Stance());
+}
+
+std::string LocomotionController::NonFiniteStage() const {
+  const auto finite = [](const LegVectors& v) {
+    return std::all_of(v.begin(), v.end(), [](const Vec3& x) { return x.allFinite(); });
+  };
+  if (!finite(mpc_.forces())) return "mpc";
+  if (wbic_ && !(wbic_out_.tau_ff.allFinite() && wbic_out_.q_des.allFinite() &&
+                 wbic_out_.qd_des.allFinite() && finite(wbic_out_.f_W))) {
+    return "wbic";
+  }
+  for (const Running& c : compensators_) {
+    if (!finite(c.out.f_B) || !c.out.rpy_ref_offset.allFinite() || !c.out.dw_dt_W.allFinite() ||
+        !c.out.dv_dt_W.allFinite()) {
+      return std::string("compensator ") + c.comp->name();
+    }
+  }
+  return "";
 }
 
 void LocomotionController::WholeBodyCommands(const RobotState& s) {

@@ -47,6 +47,10 @@ struct VelocityCommand {
     v("start_s", start_s, Range{0.0, 1e4});
     v("ramp_s", ramp_s, Range{0.0, 1e4});
   }
+  template <class A>
+  void State(A& ar) {
+    ar(vx_mps)(vy_mps)(yaw_rate)(start_s)(ramp_s);
+  }
 
   // (vx, vy, yaw rate) commanded at t_s, with the ramp.
   Vec3 At(double t_s) const;
@@ -106,7 +110,7 @@ struct LocomotionParams {
 // stand pose and its trotting height; mu the friction coefficient believed in.
 MpcBody MpcBodyFor(const model::RobotDescription& robot, double mu);
 
-class LocomotionController final : public Controller {
+class LocomotionController final : public WithState<LocomotionController, Controller> {
  public:
   // `nominal` is the controller's model (never the plant's) and `robot` its description;
   // both must outlive this. Every rate must be a whole number of physics_dt_s.
@@ -143,7 +147,25 @@ class LocomotionController final : public Controller {
     return nullptr;
   }
   int mpc_failures() const { return mpc_failures_; }
+  // The first stage whose last output holds a NaN or infinity (mpc, wbic or
+  // compensator NAME), or empty.
+  std::string NonFiniteStage() const;
   int wbic_failures() const { return wbic_failures_; }
+
+  // The checkpoint's fields (common/state_io.h); the WBIC and the leg controller keep none.
+  template <class A>
+  void State(A& ar) {
+    ar(params_.command)(gait_)(mpc_)(swing_)(ground_)(gait_phase_)(v_cmd_)(mpc_cmd_)(wbic_out_)
+        (leg_cmd_)(compensation_)(mpc_failures_)(wbic_failures_);
+    for (Running& c : compensators_) {
+      ar(c.out);
+      if constexpr (std::is_same_v<A, StateWriter>) {
+        c.comp->SaveState(ar);
+      } else {
+        c.comp->RestoreState(ar);
+      }
+    }
+  }
 
  private:
   // A compensator with its rate and its held output; it copies by cloning.
@@ -167,7 +189,6 @@ class LocomotionController final : public Controller {
   void StanceDamping(const RobotState& s, int leg, LegCommand* lc) const;
 
   // constant after construction
-  const model::RobotDescription* robot_;
   LocomotionParams params_;
   Rate control_rate_, mpc_rate_;
   bool damp_to_expected_;        // params_.leg.stance_damping, decided once

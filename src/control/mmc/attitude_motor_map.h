@@ -56,6 +56,10 @@ struct AttitudeMotorMapParams {
   std::vector<double> toggle_times_s = {};
   std::string load_file;             // a saved map to start from ("" = fresh); split: + RollFile
   std::string save_file;             // where to save the map at the end ("" = nowhere)
+  // how often a run with an output folder saves a checkpoint of everything it would need
+  // to continue (cheetah-mmc run --resume DIR), s of simulated time; 0: only when a
+  // signal stops it
+  double checkpoint_period_s = 0.0;
   motormap::MotorMapParams map = RobotMapDefaults();
 
   // The library's defaults (Table 1), with the robot's dimensions and two choices
@@ -90,6 +94,7 @@ struct AttitudeMotorMapParams {
     v("toggle_times_s", toggle_times_s, Range{0.0, 1e6});
     v("load_file", load_file);
     v("save_file", save_file);
+    v("checkpoint_period_s", checkpoint_period_s, Range{0.0, 1e6});
     v.Section("map", map);
   }
 };
@@ -102,7 +107,7 @@ bool ToggledOnAt(const AttitudeMotorMapParams& p, double t_s);
 // The file of the split structure's roll map beside `file`: "dir/map.bin" -> "dir/map.roll.bin".
 std::string RollFile(const std::string& file);
 
-class AttitudeMotorMap final : public Compensator {
+class AttitudeMotorMap final : public WithState<AttitudeMotorMap, Compensator> {
  public:
   static constexpr int kInputsPerAxis = 2;           // error, rate
   static constexpr int kNumOutputs = 3 * kNumLegs;   // a force per leg
@@ -142,6 +147,12 @@ class AttitudeMotorMap final : public Compensator {
   std::int64_t updates() const { return updates_; }
   // Saves map 0 to `file` and a split roll map to RollFile(file). Throws std::runtime_error.
   void Save(const std::string& file) const;
+
+  template <class A>
+  void State(A& ar) {
+    for (Slot& m : maps_) ar(m.map)(m.input)(m.output)(m.reward);
+    ar(reward_)(updates_)(was_enabled_)(override_);
+  }
 
  private:
   enum class Projection { kNone, kSymmetric, kAntisymmetric };

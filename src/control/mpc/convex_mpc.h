@@ -86,6 +86,11 @@ struct MpcCommand {
   // the disturbance the model adds, in W: angular (rad/s^2) and linear (m/s^2)
   Vec3 dw_dt_W = Vec3::Zero();
   Vec3 dv_dt_W = Vec3::Zero();
+
+  template <class A>
+  void State(A& ar) {
+    ar(v_des)(yaw_rate)(ground_z_m)(rpy_ref)(foothold_W)(gait_period_s)(dw_dt_W)(dv_dt_W);
+  }
 };
 
 class ConvexMpc {
@@ -107,6 +112,11 @@ class ConvexMpc {
   const Eigen::Matrix<double, 13, 1>& reference(int k) const { return x_ref_[k]; }
   const Vec3& com_offset_B() const { return body_.com_B; }
   const MpcBody& body() const { return body_; }
+  // The checkpoint's fields (common/state_io.h): the reference; the QP is rebuilt each call.
+  template <class A>
+  void State(A& ar) {
+    ar(p_des_)(yaw_des_)(f_W_)(x_ref_);
+  }
 
  private:
   // A_d, and B_d(k) for every step from the lever arms of the plan.

@@ -27,7 +27,7 @@ struct StandUpParams {
   }
 };
 
-class StandUp final : public Controller {
+class StandUp final : public WithState<StandUp, Controller> {
  public:
   StandUp(const StandUpParams& params, const model::RobotDescription& robot, double physics_dt_s);
 
@@ -36,6 +36,11 @@ class StandUp final : public Controller {
   // Recomputes the torque every period_s, and holds it in between.
   Vec12 Update(const Tick& now, const RobotState& state) override;
   std::unique_ptr<Controller> Clone() const override { return std::make_unique<StandUp>(*this); }
+
+  template <class A>
+  void State(A& ar) {
+    ar(q_start_)(tau_)(t_start_s_);
+  }
 
  private:
   StandUpParams params_;

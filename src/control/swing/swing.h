@@ -38,6 +38,11 @@ struct SwingParams {
 
 struct FootTarget {
   Vec3 p = Vec3::Zero(), v = Vec3::Zero(), a = Vec3::Zero();  // in W
+
+  template <class A>
+  void State(A& ar) {
+    ar(p)(v)(a);
+  }
 };
 
 class SwingPlanner {
@@ -54,6 +59,11 @@ class SwingPlanner {
 
   const FootTarget& target(int leg) const { return target_[leg]; }
   const Vec3& footstep(int leg) const { return footstep_[leg]; }
+
+  template <class A>
+  void State(A& ar) {
+    ar(swinging_)(p0_)(footstep_)(target_);
+  }
 
  private:
   SwingParams params_;

@@ -79,6 +79,11 @@ struct WbicOutput {
   VecN qdd_cmd = VecN::Zero();    // acceleration of the task hierarchy, before the QP
   VecN qdd = VecN::Zero();        // after the QP's base relaxation: M qdd + h = S^T tau + J_c^T f
   bool qp_ok = false;
+
+  template <class A>
+  void State(A& ar) {
+    ar(tau_ff)(q_des)(qd_des)(f_W)(dq)(qd_cmd)(qdd_cmd)(qdd)(qp_ok);
+  }
 };
 
 class Wbic {
