@@ -28,7 +28,6 @@ class AtomicFile {
   // Flushes, syncs and renames over PATH; throws std::runtime_error naming PATH on failure.
   void Commit();
   const std::string& path() const { return path_; }
-  const std::string& temp_path() const { return temp_; }
 
  private:
   std::string path_, temp_;

@@ -68,7 +68,6 @@ class L1Adaptive final : public WithState<L1Adaptive, Compensator> {
                                   const LegVectors& f_W, const std::array<bool, kNumLegs>& stance);
 
   const Vec6& prediction() const { return x_hat_; }      // xh: (w_W, v_W)
-  const Vec6& raw_estimate() const { return sigma_hat_; }   // sh
   const Vec6& estimate() const { return sigma_f_; }         // sf, before the clamp
 
   template <class A>
