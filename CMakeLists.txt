@@ -5,11 +5,13 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static layers link into the Python module too
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+option(MMC_PYTHON "Build the Python module cheetah_mmc (pybind11)" ON)
 option(MMC_WITH_ALGLIB "Build the GPL ALGLIB reference QP adapter (tests and benchmarks only)" ON)
 include(CTest)  # BUILD_TESTING: the tests and the benchmarks
 include(GNUInstallDirs)
@@ -72,6 +74,9 @@ add_subdirectory(src/control)
 add_subdirectory(src/sim)
 add_subdirectory(src/experiment)
 add_subdirectory(src/app)
+if(MMC_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 option(MMC_BENCHMARKS "Build the Google Benchmark targets (with the tests)" ON)
 if(BUILD_TESTING)

@@ -31,7 +31,8 @@ def absval(x):
 
 
 def stats(values):
-    values = [v for v in values if v is not None]
+    """Mean and sample standard deviation of the finite numbers among values."""
+    values = [v for v in values if isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)]
     if not values:
         return float("nan"), float("nan")
     m = sum(values) / len(values)
@@ -86,7 +87,7 @@ ABLATION = [
 
 
 # the comparison: every method on the paper's scenarios and on the payload step, all
-# with the tuned profile; (run suffix, label), as run_seed.sh names them
+# with the tuned profile; (run suffix, label), as experiments/sweeps/reproduce names them
 COMPARISON = [
     ("mpc", "MPC-WBIC alone"),
     ("integral", "MIT's speed-gated integral"),
@@ -250,7 +251,7 @@ def ablation_section(root):
         d = "ablate_" + key
         im, ib = load(root, d + "/inplace_map"), load(root, d + "/inplace_mpc")
         wm, wb = load(root, d + "/walk_map"), load(root, d + "/walk_mpc")
-        learned = load(root, {"paper": "paper_learn", "tuned": "learn"}.get(key, d + "/learn"))
+        learned = load(root, d + "/learn")
         if not im:
             continue
         ir = stats([absval(r["steady"]["mean_roll_deg"]) for r in im])

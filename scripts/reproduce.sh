@@ -1,14 +1,28 @@
 #!/usr/bin/env bash
-# Reproduces every experiment and baseline over 10 seeds, in parallel over the cores,
-# then writes docs/RESULTS.md and the figures. usage: reproduce.sh [SEEDS] (default 10)
+# Reproduces every experiment and baseline over 10 seeds, then writes docs/RESULTS.md and
+# the figures. The runs are the sweep specs of experiments/sweeps/reproduce, run by the
+# local sweep engine (GNU parallel over the cores).
+# usage: reproduce.sh [SEEDS] [--resume]   (default 10 seeds; --resume keeps the runs that
+# finished before an interruption and runs the rest)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-seeds=${1:-10}
+seeds=10
+resume=false
+for arg in "$@"; do
+  case $arg in
+    --resume) resume=true ;;
+    *[!0-9]* | "") echo "usage: reproduce.sh [SEEDS] [--resume]" >&2; exit 2 ;;
+    *) seeds=$arg ;;
+  esac
+done
 bash "$root/scripts/build.sh"
 out="$root/out/reproduce"
-rm -rf "$out"
+if ! $resume; then rm -rf "$out"; fi
 mkdir -p "$out"
-seq 1 "$seeds" | xargs -P "$(nproc)" -I{} bash "$root/scripts/run_seed.sh" {} "$out"
+for spec in tuned paper ablation; do
+  /usr/bin/python3 "$root/scripts/sweep.py" run "$root/experiments/sweeps/reproduce/$spec.yaml" \
+    --out "$out" --seeds "$seeds"
+done
 /usr/bin/python3 "$root/scripts/plot_run.py" "$out/seed_1/learn" "$out/seed_1/inplace_onoff" \
   "$out/seed_1/walk_onoff" "$out/seed_1/slopes_map" "$out/seed_1/slopes_mpc"
 if command -v xvfb-run > /dev/null; then

@@ -22,7 +22,7 @@ endfunction()
 mmc_test(common_test SOURCES common/config_test.cc common/rotation_test.cc common/clock_test.cc
          LIBS mmc_common)
 mmc_test(model_test SOURCES model/model_test.cc model/robot_description_test.cc LIBS mmc_model)
-mmc_test(sim_test SOURCES sim/actuator_test.cc sim/plant_test.cc LIBS mmc_sim)
+mmc_test(sim_test SOURCES sim/actuator_test.cc sim/plant_test.cc sim/csv_log_test.cc LIBS mmc_sim)
 mmc_test(experiment_test SOURCES experiment/stand_up_test.cc experiment/locomotion_test.cc
          experiment/motor_map_loop_test.cc experiment/closed_loop_test.cc
          experiment/second_robot_test.cc experiment/profile_test.cc LIBS mmc_experiment)
@@ -97,3 +97,26 @@ foreach(target scenario map load)
   add_test(NAME fuzz_corpus_${target}
            COMMAND fuzz_${target} ${corpus_args} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
 endforeach()
+
+# the Python module: its tests under pytest, and its examples as a user runs them
+if(MMC_PYTHON)
+  set(python_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "CHEETAH_MMC_CLI=$<TARGET_FILE:cheetah-mmc>")
+  add_test(NAME python_test COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  foreach(example learn_in_place toy_plant)
+    add_test(NAME python_example_${example}
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${example}.py)
+  endforeach()
+  set_tests_properties(python_test python_example_learn_in_place python_example_toy_plant
+                       PROPERTIES ENVIRONMENT "${python_env}")
+endif()
+
+# the sweep engines: GNU parallel stopped midway and resumed, and a real single-node Slurm
+# (root only: it starts munged, slurmctld and slurmd); scripts, so not rerun sanitized
+if(NOT MMC_SANITIZE)
+  add_test(NAME sweep_local_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.sh)
+  add_test(NAME sweep_slurm COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/slurm_ci.sh)
+  set_tests_properties(sweep_local_resume sweep_slurm PROPERTIES
+                       ENVIRONMENT "CHEETAH_MMC_CLI=$<TARGET_FILE:cheetah-mmc>" SKIP_RETURN_CODE 77
+                       RESOURCE_LOCK cores)
+endif()

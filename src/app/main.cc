@@ -1,7 +1,7 @@
 // cheetah-mmc: the command-line front end.
 //   cheetah-mmc info [--set key=value]...
-//   cheetah-mmc run SCENARIO.yaml [--set key=value]... [--out DIR]
-//   cheetah-mmc run --resume DIR
+//   cheetah-mmc run SCENARIO.yaml [--set key=value]... [--out DIR] [--quiet]
+//   cheetah-mmc run --resume DIR [--quiet]
 //   cheetah-mmc view SCENARIO.yaml [--set key=value]...
 //   cheetah-mmc render SCENARIO.yaml [--video out.mp4] [--snapshot t1,t2,...] [--camera side|track|free]
 // Exit codes: 0 success, 1 the run failed (the robot fell, or the simulation diverged),
@@ -9,6 +9,8 @@
 // signal N (SIGINT 130, SIGTERM 143) after writing its results with status interrupted.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
@@ -16,6 +18,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 
 #include "app/render.h"
 #include "app/viewer.h"
@@ -132,6 +135,45 @@ class RenderObserver final : public mmc::experiment::Observer {
   double dt_ = 0.0;
 };
 
+// One line on the terminal, rewritten a few times a second of wall time: simulated time,
+// real-time factor, attitude and the motor map's state. Erased when the run ends.
+class ProgressObserver final : public mmc::experiment::Observer {
+ public:
+  void OnStep(const mmc::experiment::ClosedLoop& sim, const mmc::experiment::RunResult&) override {
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next_) return;
+    next_ = now + std::chrono::milliseconds(250);
+    const double wall = std::chrono::duration<double>(now - start_).count();
+    const double t = sim.time_s();
+    const auto& rpy = sim.truth().rpy;
+    char line[160];
+    int n = std::snprintf(line, sizeof line, "\r t %.1f / %.1f s  %.1fx real time  pitch %+.2f deg  roll %+.2f deg",
+                          t, sim.scenario().duration_s, t / std::max(wall, 1e-9),
+                          rpy.y() * mmc::kDegPerRad, rpy.x() * mmc::kDegPerRad);
+    if (const auto* mm = sim.motor_map()) {
+      const char* state = !mm->enabled_at(t) ? "off" : mm->deployed() ? "deployed" : "learning";
+      std::snprintf(line + n, sizeof line - n, "  map %s, %lld updates", state,
+                    static_cast<long long>(mm->updates()));
+    }
+    std::cout << line << "\033[K" << std::flush;
+    shown_ = true;
+  }
+  void OnEnd(const mmc::experiment::ClosedLoop&, const mmc::experiment::RunResult&) override {
+    if (shown_) std::cout << "\r\033[K" << std::flush;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(),
+                                        next_ = start_ + std::chrono::milliseconds(250);
+  bool shown_ = false;
+};
+
+// The progress line's observers: none unless stdout is a terminal and not --quiet.
+std::vector<mmc::experiment::Observer*> Progress(bool quiet, ProgressObserver* progress) {
+  if (quiet || !isatty(STDOUT_FILENO)) return {};
+  return {progress};
+}
+
 // SIGINT and SIGTERM end the run at its next step; its results are written as usual.
 void StopOnSignals() {
   for (int sig : {SIGINT, SIGTERM}) std::signal(sig, [](int s) { mmc::experiment::RequestStop(s); });
@@ -178,6 +220,8 @@ int main(int argc, char** argv) {
   run->add_option("--set", overrides, "Override a scenario field (repeatable)")
       ->type_name("KEY=VALUE");
   run->add_option("--out", out_dir, "Output folder (default: out/<scenario name>)");
+  bool quiet = false;
+  run->add_flag("--quiet,-q", quiet, "No progress line (there is none when stdout is not a terminal)");
 
   auto* view = app.add_subcommand("view", "Watch a scenario in an interactive window. Keys:\n" +
                                               mmc::app::ViewerKeyHelp());
@@ -218,7 +262,8 @@ int main(int argc, char** argv) {
       }
       const Scenario s = mmc::experiment::LoadScenario(resume_dir + "/scenario.resolved.yaml", {});
       StopOnSignals();
-      const auto r = mmc::experiment::ResumeScenario(s, resume_dir);
+      ProgressObserver progress;
+      const auto r = mmc::experiment::ResumeScenario(s, resume_dir, Progress(quiet, &progress));
       std::cout << mmc::experiment::SummaryJson(s, r).dump(2) << "\nwrote "
                 << std::filesystem::absolute(resume_dir).string() << "\n";
       return ExitCode(r);
@@ -243,7 +288,8 @@ int main(int argc, char** argv) {
     }
     if (out_dir.empty()) out_dir = "out/" + s.name;
     StopOnSignals();
-    const auto r = mmc::experiment::RunScenario(s, out_dir);
+    ProgressObserver progress;
+    const auto r = mmc::experiment::RunScenario(s, out_dir, Progress(quiet, &progress));
     const auto summary = mmc::experiment::SummaryJson(s, r);
     std::cout << summary.dump(2) << "\nwrote " << std::filesystem::absolute(out_dir).string()
               << "\n";

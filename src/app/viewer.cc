@@ -3,6 +3,7 @@
 #include <GLFW/glfw3.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -20,6 +21,9 @@ struct KeyBinding {
   ViewerAction action;
   const char* help;
 };
+
+constexpr double kDoubleClickS = 0.3;     // two left clicks within this are a double-click
+constexpr double kZoomPerScroll = -0.05;  // mjv_moveCamera's zoom per scroll step, as simulate's
 
 constexpr KeyBinding kBindings[] = {
     {GLFW_KEY_M, 0, ViewerAction::kToggleMap, "M          motor map on / off"},
@@ -46,7 +50,62 @@ struct ViewerState {
   bool paused = false, step_once = false, map_on = true, load_on = false, mpc_arrows = true;
   int camera = 0;
   std::vector<ViewerAction> pending;
+  // the mouse: the camera it moves, the scene it picks bodies in
+  mjvCamera* cam = nullptr;
+  mjvScene* scn = nullptr;
+  mjvOption* opt = nullptr;
+  double cursor_x = 0.0, cursor_y = 0.0, last_click_s = -1.0;
 };
+
+// Double-click: the body under the cursor becomes the tracking camera's target.
+void TrackBodyAt(ViewerState* v, GLFWwindow* w) {
+  int width, height;
+  glfwGetWindowSize(w, &width, &height);
+  if (width <= 0 || height <= 0) return;
+  const mjModel* m = v->driver->sim().plant().model();
+  mjtNum point[3];
+  int geom = -1, skin = -1;
+  const int body = mjv_select(m, v->driver->sim().plant().data_for_rendering(), v->opt,
+                              static_cast<mjtNum>(width) / height, v->cursor_x / width,
+                              (height - v->cursor_y) / height, v->scn, point, &geom, &skin);
+  if (body <= 0) return;  // the world, or nothing
+  v->cam->type = mjCAMERA_TRACKING;
+  v->cam->trackbodyid = body;
+}
+
+void OnMouseButton(GLFWwindow* w, int button, int act, int) {
+  auto* v = static_cast<ViewerState*>(glfwGetWindowUserPointer(w));
+  glfwGetCursorPos(w, &v->cursor_x, &v->cursor_y);
+  if (button != GLFW_MOUSE_BUTTON_LEFT || act != GLFW_PRESS) return;
+  const double now = glfwGetTime();
+  if (now - v->last_click_s < kDoubleClickS) {
+    TrackBodyAt(v, w);
+    v->last_click_s = -1.0;
+  } else {
+    v->last_click_s = now;
+  }
+}
+
+void OnCursor(GLFWwindow* w, double x, double y) {
+  auto* v = static_cast<ViewerState*>(glfwGetWindowUserPointer(w));
+  const double dx = x - v->cursor_x, dy = y - v->cursor_y;
+  v->cursor_x = x;
+  v->cursor_y = y;
+  const auto down = [w](int b) { return glfwGetMouseButton(w, b) == GLFW_PRESS; };
+  const bool shift = glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                     glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+  const int action = MouseAction(down(GLFW_MOUSE_BUTTON_LEFT), down(GLFW_MOUSE_BUTTON_RIGHT),
+                                 down(GLFW_MOUSE_BUTTON_MIDDLE), shift);
+  int width, height;
+  glfwGetWindowSize(w, &width, &height);
+  if (action == mjMOUSE_NONE || height <= 0) return;
+  mjv_moveCamera(v->driver->sim().plant().model(), action, dx / height, dy / height, v->scn, v->cam);
+}
+
+void OnScroll(GLFWwindow* w, double, double yoffset) {
+  auto* v = static_cast<ViewerState*>(glfwGetWindowUserPointer(w));
+  mjv_moveCamera(v->driver->sim().plant().model(), mjMOUSE_ZOOM, 0.0, kZoomPerScroll * yoffset, v->scn, v->cam);
+}
 
 void OnKey(GLFWwindow* w, int key, int, int act, int mods) {
   if (act == GLFW_RELEASE) return;
@@ -121,11 +180,23 @@ ViewerAction ActionForKey(int key, int mods) {
   return ViewerAction::kNone;
 }
 
+int MouseAction(bool left, bool right, bool middle, bool shift) {
+  if (left && !right) return shift ? mjMOUSE_ROTATE_H : mjMOUSE_ROTATE_V;
+  if (right && !left) return shift ? mjMOUSE_MOVE_H : mjMOUSE_MOVE_V;
+  if (middle || (left && right)) return mjMOUSE_ZOOM;
+  return mjMOUSE_NONE;
+}
+
 std::string ViewerKeyHelp() {
   std::string s;
   for (const KeyBinding& b : kBindings) {
     if (*b.help) s += std::string("  ") + b.help + "\n";
   }
+  s += "Mouse, as in MuJoCo's simulate:\n"
+       "  left drag  rotate the camera (Shift: about the vertical)\n"
+       "  right drag pan (Shift: horizontally)\n"
+       "  scroll, middle drag  zoom\n"
+       "  double-click  track the body under the cursor\n";
   return s;
 }
 
@@ -141,6 +212,9 @@ int RunViewer(const experiment::Scenario& scenario) {
   v.load_on = scenario.load.front_leg_mass_scale != 1.0;
   glfwSetWindowUserPointer(w, &v);
   glfwSetKeyCallback(w, OnKey);
+  glfwSetMouseButtonCallback(w, OnMouseButton);
+  glfwSetCursorPosCallback(w, OnCursor);
+  glfwSetScrollCallback(w, OnScroll);
 
   const mjModel* m = v.driver->sim().plant().model();  // a reset rebuilds the same model
   mjvScene scn;
@@ -153,13 +227,18 @@ int RunViewer(const experiment::Scenario& scenario) {
   mjv_defaultOption(&opt);
   mjr_defaultContext(&con);
   mjv_defaultFigure(&fig);
+  v.cam = &cam;
+  v.scn = &scn;
+  v.opt = &opt;
   mjv_makeScene(m, &scn, 4000);
   mjr_makeContext(m, &con, mjFONTSCALE_150);
   opt.flags[mjVIS_CONTACTFORCE] = 1;
   std::snprintf(fig.title, sizeof(fig.title), "pitch [deg]");
+  std::snprintf(fig.xlabel, sizeof(fig.xlabel), "simulated time [s]");
+  std::snprintf(fig.xformat, sizeof(fig.xformat), "%%.1f");
   fig.linepnt[0] = 0;
   fig.flg_extend = 1;
-  const int history = 300;
+  const int history = 300;  // points, one every other frame: about 10 s at 60 frames a second
   const char* kCameras[] = {"track", "side", "free"};
   int aimed = -1;
 
@@ -216,13 +295,21 @@ int RunViewer(const experiment::Scenario& scenario) {
     // live pitch plot
     if (frame++ % 2 == 0) {
       int& n = fig.linepnt[0];
-      if (n == history) {
-        for (int i = 0; i < history - 1; ++i) fig.linedata[0][2 * i + 1] = fig.linedata[0][2 * i + 3];
-        --n;
+      float* xy = fig.linedata[0];
+      const auto t = static_cast<float>(s.time_s);
+      if (n > 0 && t < xy[2 * (n - 1)]) n = 0;  // a reset starts the plot over
+      if (n == 0 || t > xy[2 * (n - 1)]) {      // nothing new while paused
+        if (n == history) {                     // scroll: drop the oldest point
+          std::copy(xy + 2, xy + 2 * history, xy);
+          --n;
+        }
+        xy[2 * n] = t;
+        xy[2 * n + 1] = static_cast<float>(s.rpy.y() * kDegPerRad);
+        ++n;
       }
-      fig.linedata[0][2 * n] = static_cast<float>(n);
-      fig.linedata[0][2 * n + 1] = static_cast<float>(s.rpy.y() * kDegPerRad);
-      ++n;
+      // the x axis spans the points shown, in seconds
+      fig.range[0][0] = xy[0];
+      fig.range[0][1] = std::max(xy[2 * (n - 1)], xy[0] + 0.1f);
     }
     const mjrRect plot = {width - width / 3, 0, width / 3, height / 4};
     mjr_figure(plot, &fig, &con);

@@ -255,8 +255,10 @@ RunResult RunDriver::Run() {
 
 namespace {
 
-RunResult Execute(const Scenario& s, const std::string& out_dir, bool resume) {
+RunResult Execute(const Scenario& s, const std::string& out_dir, bool resume,
+                  const std::vector<Observer*>& observers) {
   RunDriver driver(s);
+  for (Observer* o : observers) driver.AddObserver(o);
   std::unique_ptr<LogObserver> log;
   std::optional<Rate> checkpoints;
   if (!out_dir.empty()) {
@@ -309,13 +311,15 @@ RunResult Execute(const Scenario& s, const std::string& out_dir, bool resume) {
 
 }  // namespace
 
-RunResult RunScenario(const Scenario& s, const std::string& out_dir) {
-  return Execute(s, out_dir, false);
+RunResult RunScenario(const Scenario& s, const std::string& out_dir,
+                      const std::vector<Observer*>& observers) {
+  return Execute(s, out_dir, false, observers);
 }
 
-RunResult ResumeScenario(const Scenario& s, const std::string& out_dir) {
+RunResult ResumeScenario(const Scenario& s, const std::string& out_dir,
+                         const std::vector<Observer*>& observers) {
   if (out_dir.empty()) throw ConfigError("--resume: give the folder of the run to continue");
-  return Execute(s, out_dir, true);
+  return Execute(s, out_dir, true, observers);
 }
 
 nlohmann::json SummaryJson(const Scenario& s, const RunResult& r) {

@@ -113,13 +113,15 @@ class RunDriver {
 // map_weights.csv and the saved map (not after a divergence). Every file appears whole
 // or not at all (common/atomic_file.h). It saves out_dir/checkpoint.bin when it is
 // interrupted, and with motor_map.checkpoint_period_s also at that period; the checkpoint
-// goes once the run has ended otherwise.
-RunResult RunScenario(const Scenario& s, const std::string& out_dir);
+// goes once the run has ended otherwise. `observers` (not owned) watch the run too.
+RunResult RunScenario(const Scenario& s, const std::string& out_dir,
+                      const std::vector<Observer*>& observers = {});
 // Continues the run whose folder is out_dir from its checkpoint: `s` must be the
 // scenario it ran (its scenario.resolved.yaml). The result, the log and the map are those
 // of the run had it never stopped. Throws ConfigError naming the file if there is no
 // usable checkpoint.
-RunResult ResumeScenario(const Scenario& s, const std::string& out_dir);
+RunResult ResumeScenario(const Scenario& s, const std::string& out_dir,
+                         const std::vector<Observer*>& observers = {});
 
 nlohmann::json SummaryJson(const Scenario& s, const RunResult& r);
 

@@ -74,30 +74,32 @@ std::vector<Signal> StandardSignals(const model::RobotDescription& robot) {
   return c;
 }
 
+SignalSampler::SignalSampler(std::vector<Signal> signals, double period_s, double physics_dt_s)
+    : signals_(std::move(signals)), rate_("log.period_s", period_s, physics_dt_s), row_(signals_.size()) {}
+
+void SignalSampler::OnStep(const ClosedLoop& sim, const RunResult&) {
+  if (sim.now().Due(rate_)) Sample(sim);
+}
+
+void SignalSampler::Sample(const ClosedLoop& sim) {
+  for (std::size_t i = 0; i < signals_.size(); ++i) row_[i] = signals_[i].read(sim);
+  Emit(row_);
+}
+
 LogObserver::LogObserver(const std::string& dir, std::vector<Signal> signals, double period_s,
                          double physics_dt_s, std::optional<std::uint64_t> resume_bytes)
-    : signals_(std::move(signals)), rate_("log.period_s", period_s, physics_dt_s) {
+    : SignalSampler(std::move(signals), period_s, physics_dt_s) {
   std::vector<std::string> names;
   nlohmann::json units = nlohmann::json::object();
-  for (const Signal& s : signals_) {
+  for (const Signal& s : this->signals()) {
     names.push_back(s.name);
     units[s.name] = s.unit;
   }
   log_ = resume_bytes ? std::make_unique<sim::CsvLog>(dir + "/log.csv", names, *resume_bytes)
                      : std::make_unique<sim::CsvLog>(dir + "/log.csv", names);
   WriteFileAtomically(dir + "/log.units.json", units.dump(2) + "\n");
-  row_.resize(signals_.size());
-}
-
-void LogObserver::OnStep(const ClosedLoop& sim, const RunResult&) {
-  if (sim.now().Due(rate_)) Write(sim);
 }
 
 void LogObserver::OnEnd(const ClosedLoop&, const RunResult&) { log_->Close(); }
-
-void LogObserver::Write(const ClosedLoop& sim) {
-  for (std::size_t i = 0; i < signals_.size(); ++i) row_[i] = signals_[i].read(sim);
-  log_->Write(row_);
-}
 
 }  // namespace mmc::experiment

@@ -1,7 +1,10 @@
 #include "sim/csv_log.h"
 
 #include <cmath>
+#include <charconv>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace mmc::sim {
@@ -60,6 +63,32 @@ void CsvLog::Close() {
   if (closed_) return;
   closed_ = true;
   file_.Commit();
+}
+
+CsvTable ReadCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  CsvTable t;
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(path + ": empty, no header");
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) t.columns.push_back(name);
+  for (std::size_t number = 2; std::getline(in, line); ++number) {
+    const char* p = line.data();
+    const char* end = p + line.size();
+    for (std::size_t k = 0; k < t.columns.size(); ++k) {
+      double x = 0.0;
+      const auto [next, ec] = std::from_chars(p, end, x);
+      const bool last = k + 1 == t.columns.size();
+      if (ec != std::errc() || (last ? next != end : next == end || *next != ',')) {
+        throw std::runtime_error(path + ": line " + std::to_string(number) + ": expected " +
+                                 std::to_string(t.columns.size()) + " numbers separated by commas");
+      }
+      t.values.push_back(x);
+      p = next + 1;
+    }
+  }
+  return t;
 }
 
 }  // namespace mmc::sim

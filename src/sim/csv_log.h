@@ -35,4 +35,15 @@ class CsvLog {
   bool closed_ = false;
 };
 
+// A log read back: its column names and its values, row-major (rows x columns).
+struct CsvTable {
+  std::vector<std::string> columns;
+  std::vector<double> values;
+};
+
+// Reads a CsvLog's file (a header of names, then rows of numbers). A missing file, a
+// row of the wrong length or a field that is not a number throws std::runtime_error
+// naming the file and the line.
+CsvTable ReadCsv(const std::string& path);
+
 }  // namespace mmc::sim

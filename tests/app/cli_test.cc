@@ -1,6 +1,7 @@
 // The built binary, run as a user would: output files, JSON, exit codes, messages.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -171,6 +172,32 @@ TEST(CliTest, ResumingWithoutACheckpointIsBadInput) {
   const Output o = RunCli("run --resume " + out);
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.text.find(out + "/checkpoint.bin: no checkpoint to resume from"), std::string::npos) << o.text;
+}
+
+// On a terminal (script(1) gives the run one) a progress line is redrawn a few times a
+// second, and erased before the summary; --quiet and a pipe get none.
+TEST(CliTest, ATerminalShowsAProgressLineAndQuietOrAPipeDoNot) {
+  const std::string out = testing::TempDir() + "/cli_progress";
+  const std::string run = std::string(MMC_CLI) + " run " + mmc::DataPath("experiments/trot_in_place.yaml") +
+                          " --set duration_s=6 --out " + out;
+  const Output tty = mmc::testing::RunShell("script -qec '" + run + "' /dev/null");
+  ASSERT_EQ(tty.code, 0) << tty.text;
+  std::size_t lines = 0;
+  for (std::size_t at = tty.text.find("\r t "); at != std::string::npos; at = tty.text.find("\r t ", at + 1)) {
+    ++lines;
+  }
+  // a line every 0.25 s of the run's wall time, the first after 0.25 s
+  std::ifstream summary(out + "/summary.json");
+  const double wall_s = nlohmann::json::parse(summary)["wall_time_s"].get<double>();
+  EXPECT_GE(static_cast<double>(lines), std::max(1.0, wall_s / 0.25 - 2.0)) << wall_s;
+  EXPECT_LE(static_cast<double>(lines), wall_s / 0.25 + 1.0) << wall_s;
+  EXPECT_NE(tty.text.find("x real time  pitch "), std::string::npos);
+  EXPECT_NE(tty.text.find("\r\033[K{"), std::string::npos) << "the line is erased before the summary";
+  const Output quiet = mmc::testing::RunShell("script -qec '" + run + " --quiet' /dev/null");
+  ASSERT_EQ(quiet.code, 0) << quiet.text;
+  EXPECT_EQ(quiet.text.find("real time"), std::string::npos);
+  const Output piped = RunCli("run " + mmc::DataPath("experiments/trot_in_place.yaml") + " --set duration_s=4 --out " + out);
+  EXPECT_EQ(piped.text.find("real time"), std::string::npos);
 }
 
 TEST(CliTest, EverySubcommandHasHelp) {

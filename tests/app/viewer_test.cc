@@ -1,7 +1,8 @@
-// The viewer's keys, without a window: the key -> action mapping is a plain function.
+// The viewer's keys and mouse, without a window: the mappings are plain functions.
 #include "app/viewer.h"
 
 #include <GLFW/glfw3.h>
+#include <mujoco/mujoco.h>
 #include <gtest/gtest.h>
 
 namespace mmc::app {
@@ -24,9 +25,20 @@ TEST(ViewerTest, KeysMapToTheirActions) {
   EXPECT_EQ(ActionForKey(GLFW_KEY_Q, 0), ViewerAction::kNone);
 }
 
+TEST(ViewerTest, DragsMoveTheCameraAsInMujocosSimulate) {
+  EXPECT_EQ(MouseAction(true, false, false, false), mjMOUSE_ROTATE_V);
+  EXPECT_EQ(MouseAction(true, false, false, true), mjMOUSE_ROTATE_H);
+  EXPECT_EQ(MouseAction(false, true, false, false), mjMOUSE_MOVE_V);
+  EXPECT_EQ(MouseAction(false, true, false, true), mjMOUSE_MOVE_H);
+  EXPECT_EQ(MouseAction(false, false, true, false), mjMOUSE_ZOOM);
+  EXPECT_EQ(MouseAction(true, true, false, false), mjMOUSE_ZOOM);
+  EXPECT_EQ(MouseAction(false, false, false, true), mjMOUSE_NONE);
+}
+
 TEST(ViewerTest, HelpListsEveryDocumentedKey) {
   const std::string help = ViewerKeyHelp();
-  for (const char* key : {"M ", "L ", "Up / Down", "Space", "Backspace", "Esc", "Shift+Left"}) {
+  for (const char* key : {"M ", "L ", "Up / Down", "Space", "Backspace", "Esc", "Shift+Left", "left drag",
+                          "right drag", "scroll", "double-click"}) {
     EXPECT_NE(help.find(key), std::string::npos) << key;
   }
 }

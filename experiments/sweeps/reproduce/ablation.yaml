@@ -1,0 +1,38 @@
+# The ablation: from the paper profile, one deviation at a time, and from the tuned
+# profile, one of its choices undone at a time. Each row learns its map, then tests it in
+# place and at 1 m/s beside MPC-WBIC alone. The tests run at 2 ms physics with the map at
+# 500 Hz (shorter runs, the same seeds), so that every row, the profiles' own included, is
+# measured alike. The paper and tuned rows learn exactly as reproduce_paper's and
+# reproduce_tuned's learning runs do, to the same maps. Part of scripts/reproduce.sh.
+name: reproduce_ablation
+seeds: 10
+layout: "seed_{seed}/ablate_{row}/{point}"
+defs:
+  inplace: &inplace [log.metrics_start_s=5]
+  walk: &walk [log.metrics_start_s=4]
+  always_on: &always_on [motor_map.enabled=true, "motor_map.toggle_times_s=[]"]
+  fast: &fast [plant.physics_dt_s=0.002, motor_map.deploy_period_s=0.002]
+  map: &map ["motor_map.load_file={point:learn}/map.bin"]
+grid:
+  row:
+    paper: [profile=paper]
+    mirror: [profile=paper, motor_map.mirror_symmetric=true]
+    alpha: [profile=paper, "motor_map.map.alpha=[2,0,10]"]
+    scale: [profile=paper, "motor_map.map.input_scale=[1,10]"]
+    mpc_weights: [profile=paper, "locomotion.mpc.weights=[3,3,10,2,2,50,0,0,0.3,0.2,0.2,0.1]",
+                  locomotion.mpc.alpha=1e-5]
+    linear: [profile=paper, motor_map.map.schedule=linear]
+    epochs_980: {set: [profile=paper], points: {learn: [duration_s=100, log.metrics_start_s=80]}}
+    tuned: [profile=tuned]
+    tuned_no_mirror: [profile=tuned, motor_map.mirror_symmetric=false]
+    tuned_alpha: [profile=tuned, "motor_map.map.alpha=[1,1,5]"]
+    tuned_scale: [profile=tuned, "motor_map.map.input_scale=[1,1]"]
+    tuned_mpc_weights: [profile=tuned, "locomotion.mpc.weights=[0.25,0.25,10,2,2,50,0,0,0.3,0.2,0.2,0.1]",
+                        locomotion.mpc.alpha=4e-5]
+points:
+  - {name: learn, scenario: ../../paper/learn_in_place.yaml}
+  - {name: inplace_mpc, scenario: ../../paper/test_in_place.yaml, seeds: [1],
+     set: [*fast, *inplace, motor_map.mode=off]}
+  - {name: inplace_map, scenario: ../../paper/test_in_place.yaml, set: [*fast, *inplace, *map, *always_on]}
+  - {name: walk_mpc, scenario: ../../paper/walk_1mps.yaml, seeds: [1], set: [*fast, *walk, motor_map.mode=off]}
+  - {name: walk_map, scenario: ../../paper/walk_1mps.yaml, set: [*fast, *walk, *map, *always_on]}

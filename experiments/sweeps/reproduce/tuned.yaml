@@ -1,0 +1,96 @@
+# The tuned profile (this project's choices) in full, with every method of the comparison:
+# the maps learned in place, loaded and unloaded; in place, walking, slopes and the
+# payload step, each against every baseline. Runs without a map are deterministic and run
+# for seed 1 only. Part of scripts/reproduce.sh; the layout is what aggregate.py reads.
+name: reproduce_tuned
+seeds: 10
+layout: "seed_{seed}/{point}"
+set: [profile=tuned]
+defs:
+  inplace: &inplace [log.metrics_start_s=5]
+  walk: &walk [log.metrics_start_s=4]
+  always_on: &always_on [motor_map.enabled=true, "motor_map.toggle_times_s=[]"]
+  map: &map ["motor_map.load_file={point:learn}/map.bin"]
+  att: &att [motor_map.axes=roll_pitch]
+  amap: &amap [motor_map.axes=roll_pitch, "motor_map.load_file={point:learn_att}/map.bin"]
+  pi: &pi [attitude_pi.enabled=true]
+  l1: &l1 [l1_adaptive.enabled=true]
+  off: &off [motor_map.mode=off]
+  ne: &ne [motor_map.mode=never_ending]
+  integral: &integral [mit_integral.enabled=true]
+  oracle: &oracle [controller_knows_load=true]
+  nominal: &nominal [load.front_leg_mass_scale=1]
+points:
+  # learning: loaded (the paper's case) and nominal (the map must learn to do nothing);
+  # the attitude map (roll and pitch) the same two ways
+  - {name: learn, scenario: ../../paper/learn_in_place.yaml}
+  - {name: learn_nominal, scenario: ../../paper/learn_in_place.yaml, set: [*nominal]}
+  - {name: learn_att, scenario: ../../paper/learn_in_place.yaml, set: [*att]}
+  - {name: learn_att_nominal, scenario: ../../paper/learn_in_place.yaml, set: [*att, *nominal]}
+
+  # in place, 10 kHz: the baselines, the map always on, the on/off test of Fig. 9
+  - {name: inplace_mpc, scenario: ../../paper/test_in_place.yaml, seeds: [1], set: [*inplace, *off]}
+  - {name: inplace_integral, scenario: ../../paper/test_in_place.yaml, seeds: [1], set: [*inplace, *off, *integral]}
+  - {name: inplace_pi, scenario: ../../paper/test_in_place.yaml, seeds: [1], set: [*inplace, *off, *pi]}
+  - {name: inplace_l1, scenario: ../../paper/test_in_place.yaml, seeds: [1], set: [*inplace, *off, *l1]}
+  - {name: inplace_l1_pi, scenario: ../../paper/test_in_place.yaml, seeds: [1], set: [*inplace, *off, *l1, *pi]}
+  - {name: inplace_oracle, scenario: ../../paper/test_in_place.yaml, seeds: [1], set: [*inplace, *off, *oracle]}
+  - {name: inplace_map, scenario: ../../paper/test_in_place.yaml, set: [*inplace, *map, *always_on]}
+  - {name: inplace_onoff, scenario: ../../paper/test_in_place.yaml, set: [*map]}
+  - {name: inplace_map_pi, scenario: ../../paper/test_in_place.yaml, set: [*inplace, *map, *always_on, *pi]}
+  - {name: inplace_att, scenario: ../../paper/test_in_place.yaml, set: [*inplace, *amap, *always_on]}
+  # the same map looked up at 100 Hz and 500 Hz instead of 10 kHz
+  - {name: inplace_map_100hz, scenario: ../../paper/test_in_place.yaml,
+     set: [*inplace, *map, *always_on, motor_map.deploy_period_s=0.01]}
+  - {name: inplace_map_500hz, scenario: ../../paper/test_in_place.yaml,
+     set: [*inplace, *map, *always_on, motor_map.deploy_period_s=0.002]}
+  # no disturbance: the nominal robot with and without the map it learned
+  - {name: nominal_mpc, scenario: ../../paper/test_in_place.yaml, seeds: [1], set: [*inplace, *nominal, *off]}
+  - {name: nominal_map, scenario: ../../paper/test_in_place.yaml,
+     set: [*inplace, *nominal, "motor_map.load_file={point:learn_nominal}/map.bin", *always_on]}
+
+  # walking at 1 m/s with the map trained in place; 0.5 and 1.5 m/s beside it
+  - {name: walk_mpc, scenario: ../../paper/walk_1mps.yaml, seeds: [1], set: [*walk, *off]}
+  - {name: walk_integral, scenario: ../../paper/walk_1mps.yaml, seeds: [1], set: [*walk, *off, *integral]}
+  - {name: walk_pi, scenario: ../../paper/walk_1mps.yaml, seeds: [1], set: [*walk, *off, *pi]}
+  - {name: walk_l1, scenario: ../../paper/walk_1mps.yaml, seeds: [1], set: [*walk, *off, *l1]}
+  - {name: walk_l1_pi, scenario: ../../paper/walk_1mps.yaml, seeds: [1], set: [*walk, *off, *l1, *pi]}
+  - {name: walk_oracle, scenario: ../../paper/walk_1mps.yaml, seeds: [1], set: [*walk, *off, *oracle]}
+  - {name: walk_map, scenario: ../../paper/walk_1mps.yaml, set: [*walk, *map, *always_on]}
+  - {name: walk_onoff, scenario: ../../paper/walk_1mps.yaml, set: [*map]}
+  - {name: walk_map_pi, scenario: ../../paper/walk_1mps.yaml, set: [*walk, *map, *always_on, *pi]}
+  - {name: walk_att, scenario: ../../paper/walk_1mps.yaml, set: [*walk, *amap, *always_on]}
+  - {name: walk0.5_mpc, scenario: ../../paper/walk_1mps.yaml, seeds: [1],
+     set: [*walk, locomotion.command.vx_mps=0.5, motor_map.mode=off]}
+  - {name: walk0.5_map, scenario: ../../paper/walk_1mps.yaml,
+     set: [*walk, locomotion.command.vx_mps=0.5, *map, *always_on]}
+  - {name: walk1.5_mpc, scenario: ../../paper/walk_1mps.yaml, seeds: [1],
+     set: [*walk, locomotion.command.vx_mps=1.5, motor_map.mode=off]}
+  - {name: walk1.5_map, scenario: ../../paper/walk_1mps.yaml,
+     set: [*walk, locomotion.command.vx_mps=1.5, *map, *always_on]}
+
+  # slopes, with never-ending learning from the in-place map, and from a fresh map
+  - {name: slopes_mpc, scenario: ../../paper/slopes.yaml, seeds: [1], set: [*off]}
+  - {name: slopes_integral, scenario: ../../paper/slopes.yaml, seeds: [1], set: [*off, *integral]}
+  - {name: slopes_pi, scenario: ../../paper/slopes.yaml, seeds: [1], set: [*off, *pi]}
+  - {name: slopes_l1, scenario: ../../paper/slopes.yaml, seeds: [1], set: [*off, *l1]}
+  - {name: slopes_l1_pi, scenario: ../../paper/slopes.yaml, seeds: [1], set: [*off, *l1, *pi]}
+  - {name: slopes_oracle, scenario: ../../paper/slopes.yaml, seeds: [1], set: [*off, *oracle]}
+  - {name: slopes_map, scenario: ../../paper/slopes.yaml, set: [*map]}
+  - {name: slopes_fresh, scenario: ../../paper/slopes.yaml, set: ['motor_map.load_file=""']}
+  - {name: slopes_map_pi, scenario: ../../paper/slopes.yaml, set: [*map, *pi]}
+  - {name: slopes_att, scenario: ../../paper/slopes.yaml, set: [*amap]}
+
+  # the payload step while walking (the unloaded robot; 3 kg on at 10 s, off at 25 s); the
+  # maps learn on, from the ones learned on the unloaded robot; no oracle for a changing load
+  - {name: step_mpc, scenario: ../../loads/payload_step_walk.yaml, seeds: [1], set: [*off]}
+  - {name: step_integral, scenario: ../../loads/payload_step_walk.yaml, seeds: [1], set: [*off, *integral]}
+  - {name: step_pi, scenario: ../../loads/payload_step_walk.yaml, seeds: [1], set: [*off, *pi]}
+  - {name: step_l1, scenario: ../../loads/payload_step_walk.yaml, seeds: [1], set: [*off, *l1]}
+  - {name: step_l1_pi, scenario: ../../loads/payload_step_walk.yaml, seeds: [1], set: [*off, *l1, *pi]}
+  - {name: step_map, scenario: ../../loads/payload_step_walk.yaml,
+     set: [*ne, "motor_map.load_file={point:learn_nominal}/map.bin"]}
+  - {name: step_map_pi, scenario: ../../loads/payload_step_walk.yaml,
+     set: [*ne, "motor_map.load_file={point:learn_nominal}/map.bin", *pi]}
+  - {name: step_att, scenario: ../../loads/payload_step_walk.yaml,
+     set: [*ne, *att, "motor_map.load_file={point:learn_att_nominal}/map.bin"]}

@@ -1,0 +1,174 @@
+"""The Python module against the CLI it mirrors: the same runs, the same errors."""
+import json
+import os
+import signal
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import cheetah_mmc as mmc
+
+CLI = os.environ["CHEETAH_MMC_CLI"]
+PAPER = os.path.join(mmc.data_dir(), "experiments", "paper")
+# 3 s with the heavy front legs, learning from 0.5 s: the map acts, learns and saves
+LEARN = [f"{PAPER}/learn_in_place.yaml",
+         ["profile=tuned", "duration_s=3", "motor_map.toggle_times_s=[0.5]", "seed=4",
+          "motor_map.map.seed=4", "log.metrics_start_s=1"]]
+TIMING = ("wall_time_s", "real_time_factor")
+
+
+def cli_run(out, scenario, overrides):
+    args = [CLI, "run", scenario, "--out", str(out), "--quiet"]
+    for o in overrides:
+        args += ["--set", o]
+    return subprocess.run(args, capture_output=True, text=True)
+
+
+def without_timing(summary):
+    return {k: v for k, v in summary.items() if k not in TIMING}
+
+
+def test_a_python_run_gives_the_cli_summary_bit_for_bit(tmp_path):
+    assert cli_run(tmp_path / "cli", *LEARN).returncode == 0
+    with open(tmp_path / "cli" / "summary.json") as f:
+        cli = without_timing(json.load(f))
+    scenario = mmc.load_scenario(*LEARN)
+    assert without_timing(mmc.run(scenario, str(tmp_path / "py"))) == cli
+    sim = mmc.Simulation(scenario)
+    assert without_timing(sim.run()) == cli
+    # the map learned the same: the saved files are byte-equal
+    assert (tmp_path / "cli" / "map.bin").read_bytes() == (tmp_path / "py" / "map.bin").read_bytes()
+    # the in-memory log is the CLI's log.csv (which keeps 9 significant digits)
+    on_disk, in_memory = mmc.read_log(str(tmp_path / "cli" / "log.csv")), sim.log()
+    assert list(on_disk) == list(in_memory)
+    assert len(in_memory["t"]) == 301
+    for name in ("pitch", "roll", "mm_fz_FR", "tau_FL_knee"):
+        np.testing.assert_allclose(in_memory[name], on_disk[name], rtol=1e-8, atol=1e-12)
+
+
+def test_stepping_reaches_the_state_that_running_does():
+    scenario = mmc.load_scenario(*LEARN)
+    stepped = mmc.Simulation(scenario, record_log=False)
+    while stepped.step(777):
+        pass
+    ran = mmc.Simulation(scenario, record_log=False)
+    assert without_timing(stepped.summary()) == without_timing(ran.run())
+    np.testing.assert_array_equal(stepped.state()["q"], ran.state()["q"])
+    # reset starts over: its first 1000 steps end where a new simulation's do
+    stepped.reset()
+    stepped.step(1000)
+    fresh = mmc.Simulation(scenario, record_log=False)
+    fresh.step(1000)
+    assert stepped.time_s == fresh.time_s == pytest.approx(0.5)  # the tuned profile: 0.5 ms steps
+    np.testing.assert_array_equal(stepped.state()["rpy"], fresh.state()["rpy"])
+
+
+@pytest.mark.parametrize("override", ["load.payload_kg=30", "motor_map.mode=sometimes", "nonsense=1"])
+def test_bad_input_raises_the_cli_message(tmp_path, override):
+    scenario, overrides = LEARN
+    cli = cli_run(tmp_path, scenario, overrides + [override])
+    assert cli.returncode == 2
+    with pytest.raises(mmc.ConfigError) as raised:
+        mmc.load_scenario(scenario, overrides + [override])
+    assert cli.stderr.strip() == f"error: {raised.value}"
+    assert isinstance(raised.value, ValueError)
+
+
+def test_set_load_tips_the_robot_and_names_bad_fields():
+    scenario = mmc.load_scenario(f"{PAPER}/test_in_place.yaml",
+                                 ["profile=tuned", "motor_map.mode=off", "load.front_leg_mass_scale=1",
+                                  "plant.physics_dt_s=0.002"])
+    sim = mmc.Simulation(scenario)
+    sim.step(1000)  # 2 s
+    level = sim.state()["rpy"][1]
+    sim.set_load(payload_kg=3.0, payload_pos_m=[0.15, 0.0, 0.05])  # on the nose
+    assert sim.load()["payload_kg"] == 3.0
+    sim.step(1000)
+    # nose-down is + pitch; measured 1.2 deg more
+    assert 0.4 < np.degrees(sim.state()["rpy"][1] - level) < 3.6
+    with pytest.raises(mmc.ConfigError, match=r"set_load: field 'leg_mass_scale\[1\] \(FL\)' is 20, allowed range \[0.1, 10\]"):
+        sim.set_load(leg_mass_scale=[1, 20, 1, 1])
+    with pytest.raises(mmc.ConfigError, match="unknown key 'mass'"):
+        sim.set_load(mass=3)
+
+
+def test_two_threads_run_two_simulations_side_by_side():
+    scenario = mmc.load_scenario(*LEARN)
+    alone = without_timing(mmc.Simulation(scenario, record_log=False).run())
+    spans, results = {}, {}
+
+    def work(name):
+        sim = mmc.Simulation(scenario.with_overrides([]), record_log=False)
+        start = time.monotonic()
+        results[name] = without_timing(sim.run())
+        spans[name] = (start, time.monotonic())
+
+    threads = [threading.Thread(target=work, args=(n,)) for n in ("a", "b")]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert results["a"] == alone and results["b"] == alone
+    # with the GIL held, one run would end before the other began
+    (a0, a1), (b0, b1) = spans["a"], spans["b"]
+    overlap = min(a1, b1) - max(a0, b0)
+    assert overlap > 0.5 * min(a1 - a0, b1 - b0)
+
+
+def test_ctrl_c_stops_a_run_as_it_stops_the_cli_and_the_cli_resumes_it(tmp_path):
+    scenario, overrides = LEARN
+    long = mmc.load_scenario(scenario, overrides + ["duration_s=20"])
+    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        mmc.run(long, str(tmp_path))
+    timer.join()
+    with open(tmp_path / "summary.json") as f:
+        stopped = json.load(f)
+    assert stopped["status"] == "interrupted" and 0 < stopped["end_time_s"] < 20
+    assert (tmp_path / "checkpoint.bin").exists()
+    resumed = subprocess.run([CLI, "run", "--resume", str(tmp_path), "--quiet"], capture_output=True, text=True)
+    assert resumed.returncode == 0, resumed.stderr
+    with open(tmp_path / "summary.json") as f:
+        assert json.load(f)["end_time_s"] == 20.0
+    # and the next run is not stopped by the old request
+    assert mmc.run(mmc.load_scenario(*LEARN))["status"] == "completed"
+
+
+def test_the_map_learns_a_python_plant_and_its_weights_are_live_views():
+    import sys
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "examples", "python"))
+    import toy_plant
+
+    motor_map = mmc.MotorMap(rows=10, cols=10, n_in=2, n_out=1, alpha=[0.5], epochs=300,
+                             iterations_per_epoch=10, input_init_lo=[-2.0, -5.0],
+                             input_init_hi=[2.0, 5.0], seed=1)
+    weights = motor_map.output_weights
+    assert weights.shape == (100, 1) and not weights.flags.writeable
+    before = toy_plant.run(10.0)
+    for _ in range(6):
+        toy_plant.run(5.0, motor_map)
+    # the view taken before learning shows what was learned: the offset's -3 N m
+    assert -3.6 < weights.min() < -2.4
+    motor_map.mode = "deploy"
+    after = toy_plant.run(10.0, motor_map, learn=False)
+    assert before > 15.0  # 16.6 deg: the disturbance over the PD's stiffness less gravity's
+    assert after < 0.05 * before  # measured 0.001 deg
+
+
+def test_map_errors_name_the_field_and_the_size():
+    with pytest.raises(mmc.ConfigError, match=r"MotorMap: field 'rows' is 0, allowed range \[1, 1000\]"):
+        mmc.MotorMap(rows=0)
+    motor_map = mmc.MotorMap(n_in=2, n_out=12, rows=4, cols=4)
+    with pytest.raises(ValueError, match="lookup: input: expected 2 values, got 3"):
+        motor_map.lookup(np.zeros(3))
+
+
+def test_read_log_names_the_file_and_the_line(tmp_path):
+    bad = tmp_path / "log.csv"
+    bad.write_text("t,pitch\n0,1\n0.01,x\n")
+    with pytest.raises(RuntimeError, match=r"log.csv: line 3: expected 2 numbers"):
+        mmc.read_log(str(bad))

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# The local sweep engine: a sweep stopped midway by Ctrl-C continues without rerunning the
+# points that had finished, and ends with the table of a sweep never stopped; a bad spec
+# is bad input.
+# usage: sweep_test.sh   (CHEETAH_MMC_CLI names the binary)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+sweep=("/usr/bin/python3" "$root/scripts/sweep.py")
+spec="$root/tests/sweep/resume.yaml"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+"${sweep[@]}" run "$spec" --out "$work/whole" > /dev/null 2>&1
+
+# one task at a time; Ctrl-C (SIGINT to the process group) once the first has finished
+setsid "${sweep[@]}" run "$spec" --out "$work/stopped" --jobs 1 > "$work/first.txt" 2>&1 &
+pid=$!
+joblog="$work/stopped/_sweep/resume/joblog.stage0"
+for _ in $(seq 600); do
+  [[ -f $joblog && $(wc -l < "$joblog") -ge 2 ]] && break
+  sleep 0.05
+done
+kill -INT -- "-$pid"
+wait "$pid" || true
+finished=$(find "$work/stopped" -name summary.json -exec grep -l '"status": "completed"' {} + | sort)
+n=$(echo "$finished" | grep -c . || true)
+if [[ $n -lt 1 || $n -ge 4 ]]; then
+  echo "FAIL: the stop came when $n of 4 points had finished; expected midway"; exit 1
+fi
+declare -A before
+for f in $finished; do before[$f]=$(stat -c "%i %.9Y" "$f"); done
+
+"${sweep[@]}" run "$spec" --out "$work/stopped" --jobs 1 > "$work/second.txt" 2>&1
+for f in $finished; do
+  if [[ $(stat -c "%i %.9Y" "$f") != "${before[$f]}" ]]; then echo "FAIL: $f was run again"; exit 1; fi
+done
+reran=$(grep -c ': exit 0' "$work/second.txt" || true)
+if [[ $reran -ne $((4 - n)) ]]; then
+  echo "FAIL: the resumed sweep ran $reran points; $((4 - n)) were left"; cat "$work/second.txt"; exit 1
+fi
+if ! diff "$work/whole/_sweep/resume/results.csv" "$work/stopped/_sweep/resume/results.csv"; then
+  echo "FAIL: the resumed sweep's table differs from the whole sweep's"; exit 1
+fi
+# a bad spec is an error naming the file and the field, with exit code 2
+printf 'name: bad\nscenario: %s\ngrid:\n  load.front_leg_mass_scale: []\n' "$root/experiments/trot_in_place.yaml" > "$work/bad.yaml"
+set +e
+"${sweep[@]}" list "$work/bad.yaml" > "$work/bad.txt" 2>&1
+code=$?
+set -e
+expected="error: $work/bad.yaml: field 'grid.load.front_leg_mass_scale' must be a non-empty list"
+if [[ $code -ne 2 ]] || ! grep -qF "$expected" "$work/bad.txt"; then
+  echo "FAIL: a bad spec gave exit $code and: $(cat "$work/bad.txt")"; exit 1
+fi
+
+echo "stopped after $n of 4 points; the resumed sweep ran the other $reran; tables equal"
