@@ -33,7 +33,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SEED_KEYS = ["seed", "motor_map.map.seed"]
 TIMING = ("wall_time_s", "real_time_factor")  # differ between runs of the same point
 REF = re.compile(r"\{point:([A-Za-z0-9_.-]+)\}")
-PLOT_KEYS = {"metric", "metrics", "x", "hue", "file", "title", "ylabel", "absolute", "points"}
+PLOT_KEYS = {"metric", "metrics", "x", "hue", "file", "title", "ylabel", "absolute", "points", "cut_from"}
 
 
 class SpecError(Exception):
@@ -468,20 +468,46 @@ def aggregate(spec, out):
     return rows
 
 
+def cuts(rows, base, metrics, path, field):
+    """Each row's metrics as the percentage by which their magnitude is below the mean
+    magnitude of point `base` in the same grid combination: 100 (1 - |m| / |m_base|)."""
+    grid = lambda r: tuple(sorted((k, v) for k, v in r.items() if k.startswith("grid.")))
+    ref = {}
+    for r in rows:
+        if r["name"] == base:
+            for m in metrics:
+                ref.setdefault((grid(r), m), []).append(abs(r[m]) if number(r.get(m)) else None)
+    if not ref:
+        _fail(path, f"{field}.cut_from", f"names '{base}', which has no results")
+    out = []
+    for r in rows:
+        if r["name"] == base:
+            continue
+        r = dict(r)
+        for m in metrics:
+            b = stats(ref.get((grid(r), m), []))[0]
+            r[m] = 100.0 * (1.0 - abs(r[m]) / b) if number(r.get(m)) and number(b) and b > 0 else None
+        out.append(r)
+    return out
+
+
 def draw(spec, plot, i, rows, meta):
     """Bars of a metric's mean over seeds with its standard deviation as error bars, per x
     group (a grid axis, or `point`: the point's name), coloured by `hue` (another) or, with
-    `metrics`, by metric; `points` keeps only the rows of those points."""
+    `metrics`, by metric; `points` keeps only the rows of those points; `cut_from` plots
+    the cut from that point instead of the metric (see cuts)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     path, field = spec["path"], f"plots[{i}]"
-    if plot.get("points"):  # only these points' rows
-        rows = [r for r in rows if r["name"] in plot["points"]]
     metrics = plot.get("metrics") or [plot.get("metric")]
     if not all(isinstance(m, str) for m in metrics):
         _fail(path, f"{field}.metric", "must name a summary value, e.g. steady.mean_pitch_deg (or `metrics` a list)")
+    if plot.get("cut_from"):
+        rows = cuts(rows, plot["cut_from"], metrics, path, field)
+    if plot.get("points"):  # only these points' rows
+        rows = [r for r in rows if r["name"] in plot["points"]]
     groups = ["point"] + spec["axes"]
 
     def group_of(r, key):

@@ -1,6 +1,6 @@
 # The lean under loads of every kind, in place, with and without a map: MPC-WBIC alone
 # against the pitch map and the attitude map, each learning (never-ending) for 100 s from
-# a fresh map. Plots the |mean| pitch and roll per load over the seeds.
+# a fresh map. Plots the pitch cut per load, and the |mean| pitch and roll, over the seeds.
 name: loads
 scenario: ../loads/learn_grid.yaml
 seeds: 3
@@ -16,6 +16,8 @@ points:
   - {name: attitude_map, set: [motor_map.axes=roll_pitch]}
 table: [steady.mean_pitch_deg, steady.mean_roll_deg, steady.rms_pitch_deg]
 plots:
+  - {metric: steady.mean_pitch_deg, x: case, hue: point, cut_from: mpc, file: pitch_cut.png,
+     ylabel: "pitch cut from MPC-WBIC alone, %", title: "|mean pitch| cut per load, mean and sd over seeds"}
   - {metric: steady.mean_pitch_deg, x: case, hue: point, absolute: true, file: pitch.png,
      ylabel: "|mean pitch|, deg", title: "pitch over the last 20 s, mean and sd over seeds"}
   - {metric: steady.mean_roll_deg, x: case, hue: point, absolute: true, file: roll.png,

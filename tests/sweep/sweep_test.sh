@@ -52,4 +52,16 @@ if [[ $code -ne 2 ]] || ! grep -qF "$expected" "$work/bad.txt"; then
   echo "FAIL: a bad spec gave exit $code and: $(cat "$work/bad.txt")"; exit 1
 fi
 
+# a cut is taken against the base point of the same grid combination, over its seeds
+/usr/bin/python3 - "$root/scripts" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[1])
+from sweep import cuts
+rows = [{"name": "mpc", "grid.load": "1", "m": 2.0}, {"name": "mpc", "grid.load": "2", "m": -4.0},
+        {"name": "mpc", "grid.load": "2", "m": -6.0}, {"name": "map", "grid.load": "1", "m": -0.5},
+        {"name": "map", "grid.load": "2", "m": 1.0}, {"name": "map", "grid.load": "2", "m": None}]
+got = [r["m"] for r in cuts(rows, "mpc", ["m"], "spec", "plots[0]")]
+assert got == [75.0, 80.0, None], got
+PY
+
 echo "stopped after $n of 4 points; the resumed sweep ran the other $reran; tables equal"
