@@ -156,7 +156,7 @@ def test_the_map_learns_a_python_plant_and_its_weights_are_live_views():
     motor_map.mode = "deploy"
     after = toy_plant.run(10.0, motor_map, learn=False)
     assert before > 15.0  # 16.6 deg: the disturbance over the PD's stiffness less gravity's
-    assert after < 0.05 * before  # measured 0.001 deg
+    assert after < 0.005  # deg; measured 0.0013
 
 
 def test_map_errors_name_the_field_and_the_size():
