@@ -151,8 +151,7 @@ class ProgressObserver final : public mmc::experiment::Observer {
                           t, sim.scenario().duration_s, t / std::max(wall, 1e-9),
                           rpy.y() * mmc::kDegPerRad, rpy.x() * mmc::kDegPerRad);
     if (const auto* mm = sim.motor_map()) {
-      const char* state = !mm->enabled_at(t) ? "off" : mm->deployed() ? "deployed" : "learning";
-      std::snprintf(line + n, sizeof line - n, "  map %s, %lld updates", state,
+      std::snprintf(line + n, sizeof line - n, "  map %s, %lld updates", mm->state_at(t),
                     static_cast<long long>(mm->updates()));
     }
     std::cout << line << "\033[K" << std::flush;

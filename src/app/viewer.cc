@@ -277,8 +277,7 @@ int RunViewer(const experiment::Scenario& scenario) {
 
     // overlay: time, attitude, speed, the map's state, the load
     const auto* mm = sim.motor_map();
-    const char* map_state = !mm || !mm->enabled_at(s.time_s) ? "off"
-                            : mm->deployed() ? "deployed" : "learning";
+    const char* map_state = mm ? mm->state_at(s.time_s) : "off";
     const experiment::RunResult& run = v.driver->result();
     const std::string status = !run.fall_reason.empty() ? "FELL: " + run.fall_reason + " (Backspace resets)"
                                : v.driver->ended() ? "ENDED (Backspace resets)"

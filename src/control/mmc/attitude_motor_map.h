@@ -139,6 +139,10 @@ class AttitudeMotorMap final : public WithState<AttitudeMotorMap, Compensator> {
   const AttitudeMotorMapParams& params() const { return params_; }
   // A static lookup (mode deploy), rather than learning.
   bool deployed() const { return deploy_; }
+  // What the map does at t_s, for displays: "off", "deployed" or "learning".
+  const char* state_at(double t_s) const {
+    return !enabled_at(t_s) ? "off" : deployed() ? "deployed" : "learning";
+  }
   // The reward of the last update, summed over the axes the maps see.
   double last_reward() const { return reward_; }
   // The forces map k alone applies for its output: its projection, then the clamp.
