@@ -12,4 +12,4 @@ bash "$root/scripts/build_sanitized.sh"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
 (cd "$root/build-san" && ctest --output-on-failure -j"$(nproc)" "$@")
 echo "== fuzzing =="
-bash "$root/scripts/fuzz.sh" -runs=20000
+bash "$root/scripts/fuzz.sh" -runs=20000 -seed=1  # seeded: the same inputs every CI run

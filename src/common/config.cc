@@ -129,6 +129,11 @@ void YamlReader::ReadVector(const char* key, std::vector<double>& x, Range r, st
 void YamlReader::Finish() const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
+    // a complex key (`? {a: 1}: ...`) is no field name
+    if (!kv.first.IsScalar()) {
+      throw ConfigError(source_ + ": a key under '" + (prefix_.empty() ? "(top)" : prefix_.substr(0, prefix_.size() - 1)) +
+                        "' is not a name");
+    }
     const std::string k = kv.first.as<std::string>();
     if (!taken_.count(k)) {
       std::string known;

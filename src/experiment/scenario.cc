@@ -34,6 +34,10 @@ YAML::Node Merged(const YAML::Node& base, const YAML::Node& over) {
   if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
   YAML::Node out = YAML::Clone(base);
   for (const auto& kv : over) {
+    if (!kv.first.IsScalar()) {  // no field: the strict reader names it
+      out.force_insert(kv.first, YAML::Clone(kv.second));
+      continue;
+    }
     const std::string key = kv.first.as<std::string>();
     out[key] = out[key] ? Merged(out[key], kv.second) : YAML::Clone(kv.second);
   }

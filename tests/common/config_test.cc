@@ -63,6 +63,12 @@ TEST(ConfigTest, UnknownKeyNamesTheFullPath) {
   EXPECT_NE(e.find("unknown key 'inner.gian'"), std::string::npos) << e;
 }
 
+// libFuzzer found a complex key (`? ...`) ending in a raw yaml-cpp exception
+TEST(ConfigTest, AKeyThatIsNoNameIsAnError) {
+  EXPECT_EQ(LoadError("? {a: 1}\n: 2\n"), "test.yaml: a key under '(top)' is not a name");
+  EXPECT_EQ(LoadError("inner:\n  ? [gain]\n  : 2\n"), "test.yaml: a key under 'inner' is not a name");
+}
+
 TEST(ConfigTest, OutOfRangeNamesFieldAndRange) {
   const std::string e = LoadError("inner: {gain: 11}");
   EXPECT_NE(e.find("'inner.gain'"), std::string::npos) << e;
