@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "control/gait/gait.h"
 #include "control/mmc/attitude_motor_map.h"
 #include "motormap/motor_map.h"
 
@@ -56,26 +57,35 @@ void BM_Learn(benchmark::State& st) {
 BENCHMARK(BM_Learn)->Args({10, 2})->Args({3, 2})->Args({1, 2})->Args({10, 4})->Args({3, 4});
 
 // The attitude compensator's Update: inputs, reward, every map's lookup or learning step,
-// the projections and the clamp. Args: layout (0 pitch, 1 split, 2 joint), learning (0/1).
+// the projections and the clamp, on a trot's clock. Args: layout (0 pitch, 1 split,
+// 2 joint), learning (0/1), the phase credit's bins (0: the paper's DeltaR).
 void BM_AttitudeUpdate(benchmark::State& st) {
   control::AttitudeMotorMapParams p;
   p.axes = st.range(0) == 0 ? "pitch" : "roll_pitch";
   p.structure = st.range(0) == 2 ? "joint" : "split";
   p.mirror_symmetric = st.range(0) != 2;
   p.mode = st.range(1) ? "never_ending" : "deploy";
+  p.map.phase_bins = static_cast<int>(st.range(2));
   control::AttitudeMotorMap mm(p);
+  const control::GaitScheduler trot(control::NamedGait("trot"));
   RobotState s;
   control::CompensatorOutput out;
   std::mt19937 rng(1);
   std::normal_distribution<double> n(0.0, 0.05);
+  double t = 0.0;
   for (auto _ : st) {
     s.rpy = Vec3(n(rng), n(rng), 0.0);
     s.w_B = Vec3(5 * n(rng), 5 * n(rng), 0.0);
-    mm.Update(s, {}, &out);
+    const control::GaitPhase gait = trot.PhaseAt(t += 0.01);
+    mm.Update(s, control::CompensatorContext{&gait}, &out);
     benchmark::DoNotOptimize(out.f_B.data());
   }
 }
-BENCHMARK(BM_AttitudeUpdate)->ArgNames({"layout", "learn"})->ArgsProduct({{0, 1, 2}, {0, 1}});
+BENCHMARK(BM_AttitudeUpdate)
+    ->ArgNames({"layout", "learn", "phase_bins"})
+    ->ArgsProduct({{0, 1, 2}, {0, 1}, {0}})
+    ->Args({1, 1, 26})
+    ->Args({2, 1, 26});
 
 }  // namespace
 }  // namespace mmc::motormap

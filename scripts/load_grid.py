@@ -25,6 +25,9 @@ BEGIN, END = "<!-- load_grid:begin -->", "<!-- load_grid:end -->"
 SPEC_KEYS = {"base", "seeds", "cases", "settings", "methods", "step", "structures"}
 # the tolerance of "never worse than MPC-WBIC alone", deg
 WORSE_TOL_DEG = 0.1
+# the full-attitude target: |mean pitch| and |mean roll| after settling, deg, per setting;
+# a setting not named here has none
+TARGET_DEG = {"in_place": 0.3, "walk_1mps": 0.5}
 
 
 def fail(msg):
@@ -203,6 +206,8 @@ def tables(spec, out):
             lines.append("| " + " | ".join(row) + " |")
         lines.append("")
 
+    lines += targets_table(spec, out, methods)
+
     st = spec["structures"]
     n_seeds = len(seeds_of(f"{out}/structures/{st['cases'][0]}/{next(iter(st['methods']))}"))
     lines += ["### The attitude map's structure", "",
@@ -242,6 +247,32 @@ def tables(spec, out):
                          f"{len(settles) - len(done)} of {len(settles)} | {falls(all_runs)} |")
     lines += ["", END]
     return "\n".join(lines)
+
+
+def targets_table(spec, out, methods):
+    """Per method, over the grid's settings with a target: the settings where every seed
+    stays up within it on both axes, where the mean over the seeds that stay up is within
+    it, and the falls."""
+    counted = [s for s in spec["settings"] if s in TARGET_DEG]
+    lines = ["### Against the targets", "",
+             "Grid settings (case x " + " / ".join(counted) + ") within " +
+             ", ".join(f"{TARGET_DEG[s]} deg {s}" for s in counted) +
+             " on |mean pitch| and |mean roll|; falls over every grid run of the method.", "",
+             "| method | every seed within | mean within | falls |", "|---|---|---|---|"]
+    for m in methods:
+        every = mean = settings = runs_total = fell = 0
+        for case in spec["cases"]:
+            for setting in counted:
+                runs = [summary(p) for p in seeds_of(f"{out}/{case}/{setting}/{m}")]
+                limit = TARGET_DEG[setting]
+                p, r = steady_abs(runs, "mean_pitch_deg"), steady_abs(runs, "mean_roll_deg")
+                settings += 1
+                runs_total += len(runs)
+                fell += falls(runs)
+                every += not falls(runs) and all(v <= limit for v in p + r)
+                mean += bool(p) and statistics.mean(p) <= limit and statistics.mean(r) <= limit
+        lines.append(f"| {m} | {every} of {settings} | {mean} of {settings} | {fell} of {runs_total} |")
+    return lines + [""]
 
 
 def write_block(path, block, begin=BEGIN, end=END):

@@ -25,6 +25,16 @@ methods:
   attitude_map: {set: [motor_map.axes=roll_pitch], learns: true}
   # exploration that shrinks with the error (motor_map.map.explore_ref_reward)
   attitude_map_scaled: {set: [motor_map.axes=roll_pitch, motor_map.map.explore_ref_reward=1], learns: true}
+  # and the phase credit: each reward change less its gait phase's running mean
+  # (motor_map.map.phase_bins, one bin per 10 ms of the 0.26 s trot)
+  attitude_map_phased: {set: [motor_map.axes=roll_pitch, motor_map.map.explore_ref_reward=1,
+                              motor_map.map.phase_bins=26], learns: true}
+  # and each action held 40 ms: learning at 25 Hz, with its schedule over the same 100 s
+  # (500 epochs of 5 iterations) and 13 phase bins, one per place an update falls in the trot
+  attitude_map_25hz: {set: [motor_map.axes=roll_pitch, motor_map.map.explore_ref_reward=1,
+                            motor_map.map.phase_bins=13, motor_map.learn_period_s=0.04,
+                            motor_map.map.iterations_per_epoch=5, motor_map.map.epochs=500],
+                      learns: true}
 # The step runs every method above, and these beside them; `map` names the method whose
 # learned map a method starts from (its own by default).
 step:

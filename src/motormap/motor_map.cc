@@ -13,15 +13,17 @@
 namespace mmc::motormap {
 namespace {
 
-// File layout (little-endian), version 1:
+// File layout (little-endian), version 2:
 //   char[8] "MOTORMAP"; u32 version; u32 rows, cols, n_in, n_out
 //   u64 L; L bytes: the MotorMapParams as YAML
 //   i64 iteration, epoch, updates; f64 eta_in_now, eta_out_now, radius_now; u32 mode
 //   u64 M; M bytes: the random engine's state (std::mt19937_64 text form)
 //   f64[size n_in] w_in; f64[size n_out] w_out; f64[size] baselines; f64[size] gains
+//   f64[phase_bins] the phase credit's means (version 2; version 1 has none)
 //   u64 FNV-1a hash of every byte before it
 constexpr char kMagic[8] = {'M', 'O', 'T', 'O', 'R', 'M', 'A', 'P'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kOldestVersion = 1;
 
 class Writer {
  public:
@@ -152,6 +154,11 @@ void MotorMap::Configure(const MotorMapParams& params) {
   for (int k = 0; k < params_.n_in; ++k) inv_scale_[k] = 1.0 / PerInput(params_.input_scale, k);
   search_.resize(size(), params_.n_in);
   for (int i = 0; i < size(); ++i) RefreshSearch(i);
+  // means learned with other bins say nothing about these
+  if (phase_mean_.size() != params_.phase_bins) {
+    phase_mean_ = Vector::Zero(params_.phase_bins);
+    pending_bin_ = 0;
+  }
 }
 
 MotorMap::MotorMap(const MotorMapParams& params) : params_(params), rng_(params.seed) {
@@ -257,7 +264,7 @@ double MotorMap::LatticeDistance(int a, int b) const {
   return std::max(dr, dc);
 }
 
-void MotorMap::Learn(ConstRef input, double reward, Ref output) {
+void MotorMap::Learn(ConstRef input, double reward, Ref output, double phase) {
   if (mode_ == Mode::kDeploy) {
     Lookup(input, output);
     return;
@@ -265,7 +272,13 @@ void MotorMap::Learn(ConstRef input, double reward, Ref output) {
   // credit the previous action with the reward change it caused
   if (has_pending_) {
     const int s = pending_winner_;
-    const double delta_r = reward - pending_reward_;
+    double delta_r = reward - pending_reward_;
+    if (params_.phase_bins > 0) {
+      double& m = phase_mean_[pending_bin_];
+      const double raw = delta_r;
+      delta_r -= m;
+      m += params_.phase_rate * (raw - m);
+    }
     const bool improved = delta_r > baseline_[s];
     if (improved) {
       const int reach = static_cast<int>(std::floor(radius_now_));
@@ -305,6 +318,11 @@ void MotorMap::Learn(ConstRef input, double reward, Ref output) {
   pending_in_ = input;
   pending_winner_ = s;
   pending_reward_ = reward;
+  if (params_.phase_bins > 0) {
+    // a phase outside [0, 1) wraps; one that is not finite counts as 0
+    const double wrapped = std::isfinite(phase) ? phase - std::floor(phase) : 0.0;
+    pending_bin_ = std::min(params_.phase_bins - 1, static_cast<int>(wrapped * params_.phase_bins));
+  }
   has_pending_ = true;
   output = pending_out_;
 }
@@ -344,6 +362,7 @@ void MotorMap::Save(const std::string& path) const {
   w.PutDoubles(w_out_.data(), w_out_.size());
   w.PutDoubles(baseline_.data(), baseline_.size());
   w.PutDoubles(gain_.data(), gain_.size());
+  w.PutDoubles(phase_mean_.data(), phase_mean_.size());
   w.Put(Fnv1a(w.buffer().data(), w.buffer().size()));
 
   WriteFileAtomically(path, std::string(w.buffer().data(), w.buffer().size()));
@@ -363,9 +382,9 @@ MotorMap MotorMap::Parse(const std::string& bytes, const std::string& path) {
   for (char& c : magic) c = r.Get<char>("magic");
   if (std::memcmp(magic, kMagic, sizeof(kMagic)) != 0) r.Fail("not a motor map file (bad magic)");
   const auto version = r.Get<std::uint32_t>("version");
-  if (version != kVersion) {
+  if (version < kOldestVersion || version > kVersion) {
     r.Fail("unsupported format version " + std::to_string(version) + " (this build reads " +
-           std::to_string(kVersion) + ")");
+           std::to_string(kOldestVersion) + " to " + std::to_string(kVersion) + ")");
   }
   if (buf.size() < sizeof(std::uint64_t)) r.Fail("truncated");
   const std::size_t body = buf.size() - sizeof(std::uint64_t);
@@ -409,9 +428,10 @@ MotorMap MotorMap::Parse(const std::string& bytes, const std::string& path) {
   r.GetDoubles(m.w_out_.data(), m.w_out_.size(), "output weights");
   r.GetDoubles(m.baseline_.data(), m.baseline_.size(), "baselines");
   r.GetDoubles(m.gain_.data(), m.gain_.size(), "gains");
+  if (version >= 2) r.GetDoubles(m.phase_mean_.data(), m.phase_mean_.size(), "phase means");
   if (r.pos() != body) r.Fail("unexpected bytes after the weights");
   if (!m.w_in_.allFinite() || !m.w_out_.allFinite() || !m.baseline_.allFinite() ||
-      !m.gain_.allFinite()) {
+      !m.gain_.allFinite() || !m.phase_mean_.allFinite()) {
     r.Fail("weights contain NaN or infinity");
   }
   return m;

@@ -21,6 +21,11 @@
 //     w_in,i  += eta_in  (I - w_in,i)                                         (eq. 3)
 //     w_out,i += eta_out (O - w_out,i)                                        (eq. 4)
 //   b_s += sigma (DeltaR - b_s)      every iteration, or only on an update     (eq. 5)
+// Phase credit (phase_bins = P > 0; 0 is the paper): on a periodic task (a gait) much of
+// DeltaR is the period's own motion, whatever the action. Each action carries the task's
+// phase phi in [0, 1), binned into k = floor(P phi); the credit uses
+//   DeltaR' = DeltaR - m_k,   then   m_k += rho (DeltaR - m_k)      (rho = phase_rate)
+// in place of DeltaR above, m_k being the running mean of DeltaR of the actions in bin k.
 //   g_s  = max(g_min, g_s - eta_s)   each time s wins (a linear decay, slope eta_s)
 // Lattice distance d: Chebyshev max(|dr|, |dc|) (a square neighbourhood) or Euclidean.
 // Schedule: every K iterations (an epoch) eta_in, eta_out and r move from their initial
@@ -64,6 +69,8 @@ struct MotorMapParams {
   double gain_min = 0.1;           // exploration gain floor
   double sigma = 0.8;              // baseline rate (Table 1)
   std::string baseline_update = "always";  // always | on_update
+  int phase_bins = 0;              // P: bins of the phase credit (0 = the paper's DeltaR)
+  double phase_rate = 0.05;        // rho: rate of each bin's running mean of DeltaR
 
   std::vector<double> input_scale = {1.0};        // per input (or one for all)
   std::vector<double> input_init_lo = {-1.0};     // initial w_in, uniform, per input
@@ -100,6 +107,8 @@ struct MotorMapParams {
     v("gain_min", gain_min, Range{0.0, 1.0});
     v("sigma", sigma, Range{0.0, 1.0});
     v("baseline_update", baseline_update, Choices{"always", "on_update"});
+    v("phase_bins", phase_bins, Range{0, 10000});
+    v("phase_rate", phase_rate, Range{0.0, 1.0});
     v("input_scale", input_scale, Range{1e-9, 1e9});
     v("input_init_lo", input_init_lo, Range{-1e9, 1e9});
     v("input_init_hi", input_init_hi, Range{-1e9, 1e9});
@@ -158,8 +167,9 @@ class MotorMap {
   // One learning iteration (call once per learning period). `reward` is R of the state
   // that `input` describes. It first credits the previous action with
   // DeltaR = reward - R_prev, then picks the winner for `input` and writes the perturbed
-  // output to apply until the next call. Allocates nothing. In kDeploy mode it is Lookup.
-  void Learn(ConstRef input, double reward, Ref output);
+  // output to apply until the next call. `phase` in [0, 1) is the periodic task's phase
+  // now, used with phase_bins > 0. Allocates nothing. In kDeploy mode it is Lookup.
+  void Learn(ConstRef input, double reward, Ref output, double phase = 0.0);
 
   // Forgets the pending action (e.g. after the map was switched off for a while), so
   // the next Learn credits nothing.
@@ -181,6 +191,8 @@ class MotorMap {
   // For warm starts and tests: set one neuron's weights.
   void SetNeuron(int i, ConstRef w_in, ConstRef w_out);
   const Vector& gains() const { return gain_; }
+  // m_k of the phase credit, one per bin (empty with phase_bins 0).
+  const Vector& phase_means() const { return phase_mean_; }
 
   std::int64_t iteration() const { return iteration_; }
   std::int64_t epoch() const { return epoch_; }
@@ -211,10 +223,10 @@ class MotorMap {
   void State(A& ar) {
     ar(mode_)(w_in_)(w_out_)(baseline_)(gain_)(iteration_)(epoch_)(updates_)(eta_in_now_)
         (eta_out_now_)(radius_now_)(has_pending_)(pending_winner_)(pending_reward_)
-        (pending_in_)(pending_out_)(rng_)(normal_);
+        (pending_in_)(pending_out_)(pending_bin_)(phase_mean_)(rng_)(normal_);
     if constexpr (std::is_same_v<A, StateReader>) {
       if (w_in_.rows() != size() || w_in_.cols() != params_.n_in || w_out_.rows() != size() ||
-          w_out_.cols() != params_.n_out) {
+          w_out_.cols() != params_.n_out || phase_mean_.size() != params_.phase_bins) {
         ar.Fail("the checkpoint's map has other dimensions than the scenario's");
       }
       for (int i = 0; i < size(); ++i) RefreshSearch(i);
@@ -252,6 +264,8 @@ class MotorMap {
   int pending_winner_ = -1;
   double pending_reward_ = 0;
   Vector pending_in_, pending_out_;
+  int pending_bin_ = 0;
+  Vector phase_mean_;  // phase_bins
 
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};

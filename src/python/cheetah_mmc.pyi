@@ -123,10 +123,12 @@ class MotorMap:
         """Writes the versioned binary file atomically."""
     def lookup(self, input: FloatArray) -> FloatArray:
         """Deploy: the winner's output (n_out,), no noise, no learning."""
-    def learn(self, input: FloatArray, reward: float) -> FloatArray:
+    def learn(self, input: FloatArray, reward: float, phase: float = 0.0) -> FloatArray:
         """One learning iteration: credits the previous action with the reward's
         increase, then returns the perturbed output (n_out,) to apply until the next
-        call. ``reward`` is the reward of the state ``input`` describes."""
+        call. ``reward`` is the reward of the state ``input`` describes; ``phase`` in
+        [0, 1) is a periodic task's phase now, which the phase credit (``phase_bins``
+        > 0) bins."""
     def winner(self, input: FloatArray) -> int:
         """The winning neuron, i = row * cols + col."""
     def clear_pending(self) -> None:
@@ -149,6 +151,9 @@ class MotorMap:
     def baselines(self) -> FloatArray: ...
     @property
     def gains(self) -> FloatArray: ...
+    @property
+    def phase_means(self) -> FloatArray:
+        """(phase_bins,), the phase credit's running mean of the reward's increase per bin."""
     @property
     def iteration(self) -> int: ...
     @property

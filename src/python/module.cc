@@ -332,13 +332,13 @@ PYBIND11_MODULE(cheetah_mmc, m) {
            },
            py::arg("input"))
       .def("learn",
-           [](MotorMap& map, const Eigen::VectorXd& input, double reward) {
+           [](MotorMap& map, const Eigen::VectorXd& input, double reward, double phase) {
              CheckSize(input, map.params().n_in, "learn: input");
              Eigen::VectorXd out(map.params().n_out);
-             map.Learn(input, reward, out);
+             map.Learn(input, reward, out, phase);
              return out;
            },
-           py::arg("input"), py::arg("reward"))
+           py::arg("input"), py::arg("reward"), py::arg("phase") = 0.0)
       .def("winner",
            [](const MotorMap& map, const Eigen::VectorXd& input) {
              CheckSize(input, map.params().n_in, "winner: input");
@@ -355,6 +355,7 @@ PYBIND11_MODULE(cheetah_mmc, m) {
       .def_property_readonly("output_weights", &MotorMap::output_weights, py::return_value_policy::reference_internal)
       .def_property_readonly("baselines", &MotorMap::baselines, py::return_value_policy::reference_internal)
       .def_property_readonly("gains", &MotorMap::gains, py::return_value_policy::reference_internal)
+      .def_property_readonly("phase_means", &MotorMap::phase_means, py::return_value_policy::reference_internal)
       .def_property_readonly("iteration", &MotorMap::iteration)
       .def_property_readonly("epoch", &MotorMap::epoch)
       .def_property_readonly("updates", &MotorMap::updates)

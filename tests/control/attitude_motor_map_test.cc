@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "control/gait/gait.h"
+
 namespace mmc::control {
 namespace {
 
@@ -152,6 +154,25 @@ TEST(AttitudeMotorMapTest, SplitMapsLearnEachFromItsOwnAxis) {
   EXPECT_NEAR(mm.last_reward(), -1.0 - 0.1 / 2.0 - 4.0, 1e-12);
   // seeded one apart: the two maps explore differently
   EXPECT_NE(mm.map(0).input_weights(), mm.map(1).input_weights());
+}
+
+TEST(AttitudeMotorMapTest, ThePhaseCreditBinsTheGaitsCyclePhase) {
+  AttitudeMotorMapParams p;
+  p.mode = "learn";
+  p.map.rows = p.map.cols = 3;
+  p.map.phase_bins = 4;
+  p.map.phase_rate = 1.0;  // each bin holds its last DeltaR
+  AttitudeMotorMap mm(p);
+  const GaitScheduler trot(NamedGait("trot"));
+  RobotState s;
+  CompensatorOutput out;
+  // pitch 1, 2, 3 deg at cycle phases 0.1, 0.6, 0.85: the changes land in bins 0 and 2
+  for (const auto& [t, pitch_deg] : {std::pair{0.026, 1.0}, {0.156, 2.0}, {0.221, 3.0}}) {
+    const GaitPhase gait = trot.PhaseAt(t);
+    s.rpy.y() = pitch_deg / kDegPerRad;
+    mm.Update(s, CompensatorContext{&gait}, &out);
+  }
+  EXPECT_EQ(mm.map().phase_means(), Eigen::Vector4d(-3.0, 0.0, -5.0, 0.0));
 }
 
 TEST(AttitudeMotorMapTest, TheJointMapSeesFourInputsAndAllTwelveOutputs) {

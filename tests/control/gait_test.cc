@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace mmc::control {
 namespace {
 
@@ -22,6 +24,18 @@ TEST(GaitTest, TrotPairsAlternate) {
   const LegPhase s = g.Phase(kFR, 0.13 + 0.0325);  // a quarter into its swing
   EXPECT_FALSE(s.stance);
   EXPECT_NEAR(s.phase, 0.25, 1e-12);
+}
+
+TEST(GaitTest, CyclePhaseIsTimeOverThePeriodInStanceAndSwing) {
+  Gait gait = NamedGait("trot");
+  gait.duty = {0.3, 0.3, 0.3, 0.3};  // unequal stance and swing
+  GaitScheduler g(gait);
+  for (const double t : {0.0, 0.05, 0.077, 0.1, 0.2, 0.259, 0.3, 0.5}) {
+    const double want = t / 0.26 - std::floor(t / 0.26);
+    EXPECT_NEAR(g.PhaseAt(t).CyclePhase(), want, 1e-9) << t;
+  }
+  // a stand is all stance, on the same clock
+  EXPECT_NEAR(GaitScheduler(NamedGait("stand")).PhaseAt(0.7).CyclePhase(), 0.7 / 0.26 - 2.0, 1e-9);
 }
 
 TEST(GaitTest, ContactScheduleSamplesMidStep) {

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -365,6 +366,45 @@ TEST(MotorMapToyTest, NeverEndingLearningFollowsANewDisturbance) {
   }
 }
 
+// A task whose reward swings with its period, R_k = 10 sin(2 pi phi_k) - (O_k-1 - 3)^2: the
+// action's part is small against the period's, which the phase credit learns to discount.
+double PeriodicTaskError(int phase_bins, std::uint64_t seed) {
+  MotorMapParams p;
+  p.rows = p.cols = 3;
+  p.n_in = 1;
+  p.n_out = 1;
+  p.alpha = {1.0};
+  p.input_init_lo = p.input_init_hi = {0.0};
+  p.eta_out = 0.3;
+  p.radius = p.radius_final = 1.0;
+  p.epochs = 400;
+  p.phase_bins = phase_bins;
+  p.phase_rate = 0.1;
+  p.seed = seed;
+  MotorMap m(p);
+  m.set_mode(Mode::kNeverEnding);
+  constexpr int kPeriod = 8;
+  const Vector in = Vector::Zero(1);
+  Vector o = Vector::Zero(1);
+  for (int k = 0; k < 4000; ++k) {
+    const double phase = double(k % kPeriod) / kPeriod;
+    m.Learn(in, 10.0 * std::sin(2.0 * M_PI * phase) - (o[0] - 3.0) * (o[0] - 3.0), o, phase);
+  }
+  return std::abs(m.output_weights().mean() - 3.0);
+}
+
+TEST(MotorMapTest, PhaseCreditFindsTheOptimumUnderAPeriodicReward) {
+  double paper = 0.0, phased = 0.0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    paper += PeriodicTaskError(0, seed) / 10;
+    phased += PeriodicTaskError(8, seed) / 10;
+  }
+  // measured: 0.65 with the paper's DeltaR, 0.16 with 8 phase bins
+  EXPECT_LT(phased, 0.4);
+  EXPECT_LT(phased, 0.5 * paper);
+  EXPECT_GT(paper, 0.3);
+}
+
 // ---------------------------------------------------------------- determinism, files
 
 TEST(MotorMapTest, SameSeedAndInputsGiveBitIdenticalWeights) {
@@ -524,6 +564,32 @@ TEST_F(MotorMapFileTest, LoadingIntoAMapKeepsItsParameters) {
     EXPECT_EQ(m.Winner(in), nearest(in, 10.0)) << x;
   }
   EXPECT_GT(disagreeing, 0);
+}
+
+TEST_F(MotorMapFileTest, PhaseMeansRoundTripAndVersionOneFilesLoad) {
+  MotorMapParams p = ToyParams(5, 300);
+  p.phase_bins = 4;
+  MotorMap m(p);
+  Vector o(1);
+  for (int k = 0; k < 40; ++k) m.Learn(Vector::Constant(2, 0.1 * k), -0.01 * k * k, o, 0.25 * (k % 4));
+  ASSERT_GT(m.phase_means().cwiseAbs().minCoeff(), 0.0);
+  m.Save(path_);
+  EXPECT_EQ(MotorMap::Load(path_).phase_means(), m.phase_means());
+  // into a map with other bins, the means start over
+  MotorMapParams other = p;
+  other.phase_bins = 3;
+  MotorMap into(other);
+  into.LoadInto(path_);
+  EXPECT_EQ(into.phase_means(), Vector::Zero(3));
+  EXPECT_EQ(into.output_weights(), m.output_weights());
+
+  // version 1 had no phase credit: the fixture's map without bins, re-labelled
+  std::vector<char> b = bytes_;
+  b[8] = 1;
+  const std::uint64_t hash = Fnv1a(b.data(), b.size() - sizeof(hash));
+  std::memcpy(b.data() + b.size() - sizeof(hash), &hash, sizeof(hash));
+  WriteBytes(b);
+  EXPECT_EQ(MotorMap::Load(path_).output_weights(), map_->output_weights());
 }
 
 TEST_F(MotorMapFileTest, BadFilesAreClearErrors) {

@@ -159,6 +159,14 @@ def test_the_map_learns_a_python_plant_and_its_weights_are_live_views():
     assert after < 0.005  # deg; measured 0.0013
 
 
+def test_the_phase_credit_learns_each_phase_bins_reward_change():
+    motor_map = mmc.MotorMap(rows=3, cols=3, n_in=1, n_out=1, alpha=[1.0], phase_bins=2, seed=2)
+    for k in range(400):
+        # a reward that only the phase moves: +1 after an action at phase 0, -1 after one at 0.5
+        motor_map.learn(np.zeros(1), float(k % 2), 0.5 * (k % 2))
+    np.testing.assert_allclose(motor_map.phase_means, [1.0, -1.0], atol=0.02)
+
+
 def test_map_errors_name_the_field_and_the_size():
     with pytest.raises(mmc.ConfigError, match=r"MotorMap: field 'rows' is 0, allowed range \[1, 1000\]"):
         mmc.MotorMap(rows=0)

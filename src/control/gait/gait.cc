@@ -71,6 +71,15 @@ std::array<bool, kNumLegs> GaitPhase::Stance() const {
   return s;
 }
 
+double GaitPhase::CyclePhase() const {
+  const LegPhase& p = legs[kFR];
+  const double period = p.stance_duration_s + p.swing_duration_s;
+  if (period <= 0.0) return 0.0;
+  const double into_cycle = p.stance ? p.phase * p.stance_duration_s
+                                     : p.stance_duration_s + p.phase * p.swing_duration_s;
+  return into_cycle / period;
+}
+
 std::array<bool, kNumLegs> GaitPhase::Settled() const {
   std::array<bool, kNumLegs> settled;
   for (int leg = 0; leg < kNumLegs; ++leg) {

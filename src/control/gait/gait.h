@@ -60,6 +60,8 @@ struct GaitPhase {
   // Stance feet away from the impacts of touchdown and lift-off (the middle 80% of
   // stance; a four-legged stand all along): the ones a state estimator should trust.
   std::array<bool, kNumLegs> Settled() const;
+  // Where in its cycle the gait is, in [0, 1): leg FR's phi (offset included).
+  double CyclePhase() const;
 
   template <class A>
   void State(A& ar) {

@@ -102,7 +102,8 @@ bool ToggledOnAt(const AttitudeMotorMapParams& p, double t_s) {
   return on;
 }
 
-void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext&, CompensatorOutput* out) {
+void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& context,
+                              CompensatorOutput* out) {
   const double e_p = s.rpy.y() * kDegPerRad - params_.pitch_ref_deg, edot_p = s.w_B.y() * kDegPerRad;
   const double e_r = s.rpy.x() * kDegPerRad - params_.roll_ref_deg, edot_r = s.w_B.x() * kDegPerRad;
   const double r_p = motormap::PaperReward(e_p, edot_p, params_.beta);
@@ -132,11 +133,12 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext&, Co
   }
   was_enabled_ = true;
   for (auto& f : *f_B) f.setZero();
+  const double phase = context.gait ? context.gait->CyclePhase() : 0.0;
   for (Slot& m : maps_) {
     if (deploy_) {
       m.map.Lookup(m.input, m.output);
     } else {
-      m.map.Learn(m.input, m.reward, m.output);
+      m.map.Learn(m.input, m.reward, m.output, phase);
     }
     const LegVectors f = Project(m.output, m.projection);
     for (int leg = 0; leg < kNumLegs; ++leg) (*f_B)[leg] += f[leg];

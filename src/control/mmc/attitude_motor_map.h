@@ -23,6 +23,9 @@
 // needs all 12 outputs free, so it rejects mirror_symmetric. The clamp at max_force_n
 // limits each component of the sum that is applied.
 //
+// Each learning iteration gives the maps the gait's cycle phase (GaitPhase::CyclePhase),
+// which their phase credit (map.phase_bins > 0) bins.
+//
 // Modes: off; learn (MotorMap::Learn every learn_period_s, the output held in between);
 // deploy (a static lookup every deploy_period_s, up to every physics step); never_ending
 // (learning that keeps a plasticity floor). `toggle_times_s` switches the map off and on
