@@ -66,6 +66,7 @@ class Reader {
   }
   void GetDoubles(double* x, std::size_t n, const char* what) {
     Need(n * sizeof(double), what);
+    if (n == 0) return;  // an empty vector's data() may be null, which memcpy must not get
     std::memcpy(x, buf_.data() + pos_, n * sizeof(double));
     pos_ += n * sizeof(double);
   }
