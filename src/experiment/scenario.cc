@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <system_error>
 
 #include "common/atomic_file.h"
 #include "common/resources.h"
@@ -56,7 +57,9 @@ YAML::Node WithProfile(const YAML::Node& root, const std::string& source) {
   }
   if (profile.empty()) return root;
   const std::string path = DataPath("experiments/profiles/" + profile + ".yaml");
-  if (!std::filesystem::is_regular_file(path)) {
+  // a name, not a path; one too long for the file system is no profile either
+  std::error_code unreadable;
+  if (profile.find('/') != std::string::npos || !std::filesystem::is_regular_file(path, unreadable)) {
     throw ConfigError(source + ": field 'profile': no profile '" + profile + "' (" + path +
                       "); allowed: " + ProfileNames());
   }

@@ -43,6 +43,18 @@ TEST(ProfileTest, AnUnknownProfileNamesTheOnesThatExist) {
   }
 }
 
+TEST(ProfileTest, APathOrAnOverlongNameIsNoProfile) {
+  for (const std::string name : {std::string("../profiles/paper"), std::string(300, 'p')}) {
+    try {
+      Load({"profile=" + name});
+      FAIL() << "no error for " << name;
+    } catch (const ConfigError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("field 'profile': no profile '" + name + "'"), std::string::npos) << m;
+    }
+  }
+}
+
 TEST(ProfileTest, ThePaperProfileLearnsTwelveIndependentOutputs) {
   const Scenario s = Load({"profile=paper"});
   control::AttitudeMotorMap mm(s.compensators.motor_map);
