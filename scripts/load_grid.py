@@ -266,10 +266,11 @@ def targets_table(spec, out, methods):
                 runs = [summary(p) for p in seeds_of(f"{out}/{case}/{setting}/{m}")]
                 limit = TARGET_DEG[setting]
                 p, r = steady_abs(runs, "mean_pitch_deg"), steady_abs(runs, "mean_roll_deg")
+                down = falls(runs)
                 settings += 1
                 runs_total += len(runs)
-                fell += falls(runs)
-                every += not falls(runs) and all(v <= limit for v in p + r)
+                fell += down
+                every += not down and all(v <= limit for v in p + r)
                 mean += bool(p) and statistics.mean(p) <= limit and statistics.mean(r) <= limit
         lines.append(f"| {m} | {every} of {settings} | {mean} of {settings} | {fell} of {runs_total} |")
     return lines + [""]
