@@ -105,7 +105,7 @@ def load_spec(path, seeds=None):
     except yaml.YAMLError as e:
         raise SpecError(f"{path}: not valid YAML ({e})")
     _check_keys(path, "", spec, {"name", "description", "defs", "scenario", "set", "seeds", "seed_keys",
-                                 "layout", "grid", "points", "table", "plots"})
+                                 "layout", "grid", "points", "table", "table_absolute", "plots"})
     here = os.path.dirname(os.path.abspath(path))
     name = _name(path, "name", spec.get("name"))
     base_set = _overrides(path, "set", spec.get("set"))
@@ -234,6 +234,9 @@ def load_spec(path, seeds=None):
     table = spec.get("table")
     if table is not None and not (isinstance(table, list) and all(isinstance(m, str) for m in table)):
         _fail(path, "table", "must be a list of summary values, e.g. [steady.mean_pitch_deg]")
+    table_absolute = spec.get("table_absolute", False)
+    if not isinstance(table_absolute, bool):
+        _fail(path, "table_absolute", "must be true or false")
     plots = spec.get("plots") or []
     if not isinstance(plots, list):
         _fail(path, "plots", "must be a list of plots")
@@ -250,7 +253,8 @@ def load_spec(path, seeds=None):
             return "{out}/" + ref["dir"]
         t["overrides"] = [REF.sub(folder, o) for o in t["overrides"]]
     return {"path": os.path.abspath(path), "name": name, "tasks": tasks, "seed_keys": seed_keys,
-            "axes": [key for key, _ in axes], "table": table, "plots": plots}
+            "axes": [key for key, _ in axes], "table": table, "table_absolute": table_absolute,
+            "plots": plots}
 
 
 # --- running one task -------------------------------------------------------------------------
@@ -269,21 +273,29 @@ def status(folder):
     return None if st == "interrupted" else st
 
 
+def task_args(spec, out, t):
+    """The scenario and the overrides of task t's run."""
+    args = [t["scenario"]]
+    for key in spec["seed_keys"]:
+        args += ["--set", f"{key}={t['seed']}"]
+    for o in t["overrides"]:
+        args += ["--set", o.replace("{out}", out).replace("{seed}", str(t["seed"]))]
+    return args
+
+
 def run_task(spec, out, index):
     """Runs one task's scenario; one whose run was stopped (a Ctrl-C, a cluster's time
-    limit) continues from its checkpoint."""
+    limit) continues from its checkpoint. FOLDER.task records what it runs."""
     t = spec["tasks"][index]
     folder = os.path.join(out, t["dir"])
     os.makedirs(os.path.dirname(folder), exist_ok=True)
     args = [cli(), "run", "--quiet"]
-    if os.path.isfile(os.path.join(folder, "checkpoint.bin")):
+    task = task_args(spec, out, t)
+    if os.path.isfile(os.path.join(folder, "checkpoint.bin")) and recorded(folder) in (None, task):
         args += ["--resume", folder]
     else:
-        args += [t["scenario"], "--out", folder]
-        for key in spec["seed_keys"]:
-            args += ["--set", f"{key}={t['seed']}"]
-        for o in t["overrides"]:
-            args += ["--set", o.replace("{out}", out).replace("{seed}", str(t["seed"]))]
+        write_atomically(folder + ".task", json.dumps(task) + "\n")
+        args += task[:1] + ["--out", folder] + task[1:]
     # a Ctrl-C or a scheduler's SIGTERM reaches the run too, which then saves its
     # checkpoint and ends: wait for it rather than leave it behind
     for sig in (signal.SIGINT, signal.SIGTERM):
@@ -299,8 +311,21 @@ def run_task(spec, out, index):
     return 0 if ok else (rc or 1)
 
 
-def done(out, t):
-    return status(os.path.join(out, t["dir"])) is not None
+def recorded(folder):
+    """The scenario and overrides FOLDER.task says the folder's run had; None if unknown."""
+    try:
+        with open(folder + ".task") as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def done(spec, out, t):
+    """The task's folder holds a finished run of the task as the spec now states it (a
+    folder with no record, from before records were kept, counts as the task's)."""
+    folder = os.path.join(out, t["dir"])
+    record = recorded(folder)
+    return status(folder) is not None and (record is None or record == task_args(spec, out, t))
 
 
 # --- engines ---------------------------------------------------------------------------------
@@ -324,12 +349,16 @@ def stages(spec):
 
 
 def run_local(spec, out, jobs, seeds):
-    """GNU parallel, one stage after the other; --joblog and --resume-failed per stage, so a
-    rerun skips every task that finished and retries the ones that failed."""
+    """GNU parallel, one stage after the other, with a joblog per stage. As on Slurm, a task
+    whose folder holds a summary is not run again: a rerun retries the failed and the new
+    tasks, also after the spec gained points (a joblog's sequence numbers would shift)."""
     meta = meta_dir(spec, out)
     failed = 0
     for k, tasks in enumerate(stages(spec)):
-        cmd = ["parallel", "--will-cite", "--joblog", os.path.join(meta, f"joblog.stage{k}"), "--resume-failed",
+        tasks = [t for t in tasks if not done(spec, out, t)]
+        if not tasks:
+            continue
+        cmd = ["parallel", "--will-cite", "--joblog", os.path.join(meta, f"joblog.stage{k}"),
                "--halt", "never"]
         if jobs:
             cmd += ["--jobs", str(jobs)]
@@ -362,7 +391,7 @@ def run_slurm(spec, out, wait, sbatch_args, seeds):
     logs = os.path.join(meta, "slurm")
     os.makedirs(logs, exist_ok=True)
     job = None
-    todo = [[t for t in tasks if not done(out, t)] for tasks in stages(spec)]
+    todo = [[t for t in tasks if not done(spec, out, t)] for tasks in stages(spec)]
     todo = [tasks for tasks in todo if tasks]
     for k, tasks in enumerate(todo):
         wrap = " ".join(shlex.quote(a) for a in task_command(spec, out, seeds, "INDEX"))
@@ -388,7 +417,7 @@ def run_slurm(spec, out, wait, sbatch_args, seeds):
               ["--wrap", " ".join(shlex.quote(a) for a in agg + (["--seeds", str(seeds)] if seeds else []))]
         print("aggregation: job " + subprocess.check_output(cmd, text=True).strip(), file=sys.stderr)
         return 0
-    return sum(0 if done(out, t) else 1 for t in spec["tasks"])
+    return sum(0 if done(spec, out, t) else 1 for t in spec["tasks"])
 
 
 # --- aggregation -----------------------------------------------------------------------------
@@ -436,6 +465,11 @@ def number(x):
     return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
 
 
+def stats_of(values, absolute):
+    """stats of the values, or of their magnitudes."""
+    return stats([abs(v) if absolute and number(v) else v for v in values])
+
+
 def aggregate(spec, out):
     rows = rows_of(spec, out)
     columns = []
@@ -450,14 +484,16 @@ def aggregate(spec, out):
     write_atomically(os.path.join(meta, "results.csv"), buf.getvalue())
 
     metrics = spec["table"] or ["steady.mean_pitch_deg", "steady.mean_roll_deg", "steady.rms_pitch_deg"]
-    lines = [f"# {spec['name']}", "", "Mean and standard deviation over seeds; falls counted.", "",
+    absolute = spec["table_absolute"]
+    what = "of each seed's |value|" if absolute else "over seeds"
+    lines = [f"# {spec['name']}", "", f"Mean and standard deviation {what}; falls counted.", "",
              "| point | seeds | falls | " + " | ".join(metrics) + " |",
              "|---|---|---|" + "---|" * len(metrics)]
     for point in dict.fromkeys(r["point"] for r in rows):
         group = [r for r in rows if r["point"] == point]
         cells = []
         for m in metrics:
-            mean, sd = stats([r.get(m) for r in group])
+            mean, sd = stats_of([r.get(m) for r in group], absolute)
             cells.append("n/a" if math.isnan(mean) else f"{mean:.3f} ± {sd:.3f}" if len(group) > 1 else f"{mean:.3f}")
         falls = sum(r.get("status") == "fell" for r in group)
         missing = sum(r.get("status") == "missing" for r in group)
@@ -528,7 +564,7 @@ def draw(spec, plot, i, rows, meta):
         for x in xs:
             vals = [r.get(metric) for r in rows
                     if group_of(r, x_key) == x and (not hue_key or group_of(r, hue_key) == hue)]
-            mean, sd = stats([abs(v) if plot.get("absolute") and number(v) else v for v in vals])
+            mean, sd = stats_of(vals, plot.get("absolute"))
             means.append(mean)
             sds.append(0.0 if math.isnan(sd) else sd)
         pos = [j + (h - (len(hues) - 1) / 2) * width for j in range(len(xs))]
@@ -573,7 +609,7 @@ def main():
     try:
         if a.command == "list":
             for t in spec["tasks"]:
-                print(f"{t['index']}\tstage {t['stage']}\t{t['dir']}\t{'done' if done(out, t) else 'todo'}")
+                print(f"{t['index']}\tstage {t['stage']}\t{t['dir']}\t{'done' if done(spec, out, t) else 'todo'}")
             return 0
         if a.command == "task":
             if a.index is None or not 0 <= a.index < len(spec["tasks"]):

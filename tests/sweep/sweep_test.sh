@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The local sweep engine: a sweep stopped midway by Ctrl-C continues without rerunning the
-# points that had finished, and ends with the table of a sweep never stopped; a bad spec
-# is bad input.
+# points that had finished, and ends with the table of a sweep never stopped; a spec that
+# gained points runs only those; a bad spec is bad input.
 # usage: sweep_test.sh   (CHEETAH_MMC_CLI names the binary)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -41,16 +41,44 @@ fi
 if ! diff "$work/whole/_sweep/resume/results.csv" "$work/stopped/_sweep/resume/results.csv"; then
   echo "FAIL: the resumed sweep's table differs from the whole sweep's"; exit 1
 fi
-# a bad spec is an error naming the file and the field, with exit code 2
-printf 'name: bad\nscenario: %s\ngrid:\n  load.front_leg_mass_scale: []\n' "$root/experiments/trot_in_place.yaml" > "$work/bad.yaml"
-set +e
-"${sweep[@]}" list "$work/bad.yaml" > "$work/bad.txt" 2>&1
-code=$?
-set -e
-expected="error: $work/bad.yaml: field 'grid.load.front_leg_mass_scale' must be a non-empty list"
-if [[ $code -ne 2 ]] || ! grep -qF "$expected" "$work/bad.txt"; then
-  echo "FAIL: a bad spec gave exit $code and: $(cat "$work/bad.txt")"; exit 1
+# a spec that gained points (here before the old ones, so every task's index moves) runs
+# only the new ones
+sed -e "s|^scenario: .*|scenario: $root/experiments/trot_in_place.yaml|" \
+    -e "s|load.front_leg_mass_scale: \[1, 2\]|load.front_leg_mass_scale: [1.5, 1, 2]|" "$spec" > "$work/grown.yaml"
+done_before=$(find "$work/whole" -name summary.json -exec stat -c "%n %i %.9Y" {} + | sort)
+"${sweep[@]}" run "$work/grown.yaml" --out "$work/whole" --jobs 1 > "$work/grown.txt" 2>&1 ||
+  { echo "FAIL: the grown sweep failed"; cat "$work/grown.txt"; exit 1; }
+grown=$(grep -c ': exit 0' "$work/grown.txt" || true)
+if [[ $grown -ne 2 ]] || ! grep -q 'front_leg_mass_scale=1.5' "$work/grown.txt"; then
+  echo "FAIL: the grown sweep ran $grown points, not the 2 new ones"; cat "$work/grown.txt"; exit 1
 fi
+if [[ $(find "$work/whole" -name summary.json -exec stat -c "%n %i %.9Y" {} + | sort | grep -vF "scale=1.5_") != "$done_before" ]]; then
+  echo "FAIL: the grown sweep ran a finished point again"; exit 1
+fi
+# a task whose overrides changed is no longer done
+sed -e "s|duration_s=8|duration_s=7|" "$work/grown.yaml" > "$work/changed.yaml"
+listed=$("${sweep[@]}" list "$work/grown.yaml" --out "$work/whole" | grep -c $'\tdone$' || true)
+changed=$("${sweep[@]}" list "$work/changed.yaml" --out "$work/whole" | grep -c $'\tdone$' || true)
+if [[ $listed -ne 6 || $changed -ne 0 ]]; then
+  echo "FAIL: $listed of 6 tasks listed as done, and $changed after their overrides changed (expected 0)"; exit 1
+fi
+
+# a bad spec is an error naming the file and the field, with exit code 2
+bad_spec() {  # bad_spec NAME BODY EXPECTED: the spec NAME.yaml holding BODY gives EXPECTED
+  printf '%s' "$2" > "$work/$1.yaml"
+  set +e
+  "${sweep[@]}" list "$work/$1.yaml" > "$work/$1.txt" 2>&1
+  local code=$?
+  set -e
+  if [[ $code -ne 2 ]] || ! grep -qF "error: $work/$1.yaml: $3" "$work/$1.txt"; then
+    echo "FAIL: the spec $1 gave exit $code and: $(cat "$work/$1.txt")"; exit 1
+  fi
+}
+scenario="scenario: $root/experiments/trot_in_place.yaml"
+bad_spec empty_axis "$(printf 'name: bad\n%s\ngrid:\n  load.front_leg_mass_scale: []\n' "$scenario")" \
+  "field 'grid.load.front_leg_mass_scale' must be a non-empty list"
+bad_spec table_absolute "$(printf 'name: bad\n%s\ntable_absolute: yes please\n' "$scenario")" \
+  "field 'table_absolute' must be true or false"
 
 # a cut is taken against the base point of the same grid combination, over its seeds
 /usr/bin/python3 - "$root/scripts" <<'PY'
