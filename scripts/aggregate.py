@@ -97,6 +97,7 @@ COMPARISON = [
     ("oracle", "oracle (knows the load)"),
     ("map", "pitch motor map (the paper's)"),
     ("att", "attitude motor map"),
+    ("rt", "attitude motor map, 25 Hz, roll torque"),
     ("map_pi", "pitch motor map + attitude PI"),
 ]
 
@@ -161,7 +162,7 @@ def comparison_section(root):
             if runs["slopes"] else float("nan")
         all_runs = sum(runs.values(), [])
         t = times.get(key)
-        if key in ("map", "att") and f"{key}_learning" in times:
+        if f"{key}_learning" in times:
             t = "%.1f / %.1f learning" % (t, times[f"{key}_learning"])
         elif t is not None:
             t = "%.1f" % t

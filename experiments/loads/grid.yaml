@@ -35,6 +35,13 @@ methods:
                             motor_map.map.phase_bins=13, motor_map.learn_period_s=0.04,
                             motor_map.map.iterations_per_epoch=5, motor_map.map.epochs=500],
                       learns: true}
+  # and the roll map's output one torque about the body's x axis, applied as vertical
+  # forces, rather than 12 forces (motor_map.output, explored at motor_map.torque_alpha_nm)
+  attitude_map_roll_torque: {set: [motor_map.axes=roll_pitch, motor_map.map.explore_ref_reward=1,
+                                   motor_map.map.phase_bins=13, motor_map.learn_period_s=0.04,
+                                   motor_map.map.iterations_per_epoch=5, motor_map.map.epochs=500,
+                                   motor_map.output=roll_torque],
+                             learns: true}
 # The step runs every method above, and these beside them; `map` names the method whose
 # learned map a method starts from (its own by default).
 step:

@@ -20,6 +20,7 @@ grid:
     phase: [motor_map.map.phase_bins=26]
     phase_scaled: [motor_map.map.phase_bins=26, motor_map.map.explore_ref_reward=1]
 table: [steady.mean_pitch_deg, steady.mean_roll_deg]
+table_absolute: true
 plots:
   - {metric: steady.mean_pitch_deg, x: case, hue: credit, absolute: true, file: pitch.png,
      ylabel: "|mean pitch|, deg", title: "pitch over the last 20 s, mean and sd over seeds"}

@@ -26,6 +26,7 @@ grid:
     40ms_no_phase_credit: [motor_map.learn_period_s=0.04, motor_map.map.iterations_per_epoch=5,
                            motor_map.map.epochs=500]
 table: [steady.mean_pitch_deg, steady.mean_roll_deg]
+table_absolute: true
 plots:
   - {metric: steady.mean_pitch_deg, x: case, hue: hold, absolute: true, file: pitch.png,
      ylabel: "|mean pitch|, deg", title: "pitch over the last 20 s, mean and sd over seeds"}

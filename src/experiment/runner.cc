@@ -90,7 +90,7 @@ void ExportAppliedForces(const control::AttitudeMotorMap& mm, int k, const model
   file.Commit();
 }
 
-constexpr char kCheckpointMagic[] = "MMC-CHECKPOINT-2";
+constexpr char kCheckpointMagic[] = "MMC-CHECKPOINT-3";
 
 std::string ReadFile(const std::string& path) {
   std::ifstream f(path, std::ios::binary);

@@ -179,6 +179,7 @@ TEST(AttitudeMotorMapTest, TheJointMapSeesFourInputsAndAllTwelveOutputs) {
   AttitudeMotorMap mm(RollPitch("joint"));
   ASSERT_EQ(mm.num_maps(), 1);
   EXPECT_EQ(mm.map().params().n_in, 4);
+  EXPECT_EQ(mm.map().params().n_out, 12);
   EXPECT_EQ(mm.map().params().input_scale, (std::vector<double>{1, 10, 1, 10}));
   FillOutputs(&mm, Pattern());
   RobotState s;
@@ -188,6 +189,84 @@ TEST(AttitudeMotorMapTest, TheJointMapSeesFourInputsAndAllTwelveOutputs) {
   EXPECT_EQ(mm.input(), Eigen::Vector4d(0.0, 0.0, 3.0, 0.0));
   for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_EQ(out.f_B[leg], Pattern().segment<3>(3 * leg));
   EXPECT_NEAR(mm.last_reward(), -9.0, 1e-12);
+}
+
+// The body pitched 10 deg nose-down over feet 0.2 m fore and aft of its origin and 0.1 m
+// to each side, 0.3 m below it, in B.
+RobotState PitchedOverARectangle() {
+  RobotState s;
+  s.rpy.y() = 10.0 / kDegPerRad;
+  s.R_WB = Eigen::AngleAxisd(s.rpy.y(), Vec3::UnitY()).toRotationMatrix();
+  s.p_WB = Vec3(1.0, 2.0, 0.3);
+  const std::array<Vec3, kNumLegs> p_BF = {Vec3(0.2, -0.1, -0.3), Vec3(0.2, 0.1, -0.3),
+                                          Vec3(-0.2, -0.1, -0.3), Vec3(-0.2, 0.1, -0.3)};
+  for (int leg = 0; leg < kNumLegs; ++leg) s.p_WF[leg] = s.p_WB + s.R_WB * p_BF[leg];
+  return s;
+}
+
+TEST(AttitudeMotorMapTest, BodyTorqueBecomesVerticalForcesWithThatMomentAndNoNetForce) {
+  AttitudeMotorMapParams p = RollPitch("split");
+  p.output = "body_torque";
+  AttitudeMotorMap mm(p);
+  ASSERT_EQ(mm.num_maps(), 2);
+  FillOutputs(&mm, Eigen::VectorXd::Constant(1, 4.0));  // pitch map: tau_y = 4 N m
+  auto& roll = mm.map(1);
+  for (int i = 0; i < roll.size(); ++i) {
+    roll.SetNeuron(i, roll.input_weights().row(i).transpose(), Eigen::VectorXd::Constant(1, -2.0));
+  }
+  CompensatorOutput out;
+  mm.Update(PitchedOverARectangle(), {}, &out);
+  // least-norm over a 0.4 x 0.2 m rectangle: f_z = tau_y / (4 x 0.2) at the front legs
+  // and minus that at the hind ones, plus -tau_x / (4 x 0.1) on the left and its opposite
+  EXPECT_NEAR(out.f_B[kFR].z(), 5.0 - 5.0, 1e-9);
+  EXPECT_NEAR(out.f_B[kFL].z(), 5.0 + 5.0, 1e-9);
+  EXPECT_NEAR(out.f_B[kHR].z(), -5.0 - 5.0, 1e-9);
+  EXPECT_NEAR(out.f_B[kHL].z(), -5.0 + 5.0, 1e-9);
+  for (const Vec3& f : out.f_B) EXPECT_EQ(f.head<2>(), Eigen::Vector2d::Zero());
+  // each map alone: the moment of the reactions -f_z at the feet, and no net force
+  const RobotState s = PitchedOverARectangle();
+  for (int k = 0; k < 2; ++k) {
+    const LegVectors f = mm.Applied(mm.map(k).output_weights().row(0).transpose(), k);
+    Vec3 moment = Vec3::Zero(), net = Vec3::Zero();
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const Vec3 p_BF = s.R_WB.transpose() * (s.p_WF[leg] - s.p_WB);
+      moment += p_BF.cross(-f[leg]);
+      net += f[leg];
+    }
+    EXPECT_NEAR(moment.x(), k == 0 ? 0.0 : -2.0, 1e-9) << k;
+    EXPECT_NEAR(moment.y(), k == 0 ? 4.0 : 0.0, 1e-9) << k;
+    EXPECT_NEAR(net.norm(), 0.0, 1e-9) << k;
+  }
+}
+
+TEST(AttitudeMotorMapTest, RollTorqueKeepsThePitchMapsForces) {
+  AttitudeMotorMapParams p = RollPitch("split");
+  p.output = "roll_torque";
+  p.torque_alpha_nm = 1.5;
+  AttitudeMotorMap mm(p);
+  ASSERT_EQ(mm.num_maps(), 2);
+  EXPECT_EQ(mm.map(0).params().n_out, 12);
+  EXPECT_EQ(mm.map(1).params().n_out, 1);
+  EXPECT_EQ(mm.map(1).params().alpha, std::vector<double>{1.5});
+  FillOutputs(&mm, Pattern());
+  CompensatorOutput out;
+  mm.Update(PitchedOverARectangle(), {}, &out);
+  EXPECT_EQ(out.f_B[kFL], Vec3(8.0, 1.0, 30.0));  // the mirrored forces, as without torque
+  // tau_x 0.4 N m over feet 0.1 m to each side: -0.4 / (4 x 0.1) N on the left feet
+  EXPECT_TRUE(mm.Applied(Eigen::VectorXd::Constant(1, 0.4), 1)[kFL].isApprox(Vec3(0.0, 0.0, -1.0), 1e-12));
+}
+
+TEST(AttitudeMotorMapTest, TheJointMapsBodyTorqueIsPitchThenRoll) {
+  AttitudeMotorMapParams p = RollPitch("joint");
+  p.output = "body_torque";
+  AttitudeMotorMap mm(p);
+  ASSERT_EQ(mm.map().params().n_out, 2);
+  FillOutputs(&mm, Eigen::Vector2d(4.0, 0.0));
+  CompensatorOutput out;
+  mm.Update(PitchedOverARectangle(), {}, &out);
+  EXPECT_NEAR(out.f_B[kFL].z(), 5.0, 1e-9);
+  EXPECT_NEAR(out.f_B[kFR].z(), 5.0, 1e-9);
+  EXPECT_NEAR(out.f_B[kHL].z(), -5.0, 1e-9);
 }
 
 TEST(AttitudeMotorMapTest, InconsistentLayoutsAreConfigErrors) {
@@ -205,6 +284,10 @@ TEST(AttitudeMotorMapTest, InconsistentLayoutsAreConfigErrors) {
   AttitudeMotorMapParams pitch = Deployed();
   pitch.structure = "joint";
   EXPECT_NE(error(pitch).find("needs axes: roll_pitch"), std::string::npos);
+  AttitudeMotorMapParams torque = RollPitch("joint");
+  torque.output = "roll_torque";
+  EXPECT_NE(error(torque).find("'output' is 'roll_torque', which needs axes: roll_pitch and structure: split"),
+            std::string::npos);
 }
 
 TEST(AttitudeMotorMapTest, TheRollMapIsSavedAndLoadedBesideThePitchMap) {

@@ -3,6 +3,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "common/resources.h"
 #include "experiment/closed_loop.h"
@@ -92,25 +94,35 @@ TEST(MotorMapLoopTest, ASavedMapReloadsToIdenticalBehaviour) {
 
 // The mean roll over [30, 40) s of a run in place with 4.5 kg (half the robot's mass) at
 // (0.05, -0.05, 0.06) m, the map (if any) learning from a fresh one from 2 s on.
-double LateralPayloadRoll(const std::string& axes) {
-  const RunResult r = RunScenario(
-      LoadScenario(DataPath("experiments/loads/learn_grid.yaml"),
-                   {"duration_s=40", "log.metrics_start_s=30", "load.payload_kg=4.5",
-                    "load.payload_pos_m=[0.05, -0.05, 0.06]", "motor_map.save_file=\"\"",
-                    axes.empty() ? "motor_map.mode=off" : "motor_map.axes=" + axes}),
-      "");
+// The mean roll over 30..40 s with 4.5 kg at (0.05, -0.05, 0.06) m, the map learning from
+// 2 s with `sets` (none: MPC-WBIC alone).
+double LateralPayloadRoll(std::vector<std::string> sets) {
+  if (sets.empty()) sets = {"motor_map.mode=off"};
+  for (const char* s : {"duration_s=40", "log.metrics_start_s=30", "load.payload_kg=4.5",
+                        "load.payload_pos_m=[0.05, -0.05, 0.06]", "motor_map.save_file=\"\""}) {
+    sets.push_back(s);
+  }
+  const RunResult r = RunScenario(LoadScenario(DataPath("experiments/loads/learn_grid.yaml"), sets), "");
   EXPECT_EQ(r.status, "completed") << r.fall_reason;
   return r.steady.roll_deg.mean();
 }
 
 TEST(MotorMapLoopTest, TheAttitudeMapCancelsMostOfALateralPayloadsRoll) {
-  const double alone = LateralPayloadRoll("");
-  const double attitude_map = LateralPayloadRoll("roll_pitch");
-  // measured: 6.90 deg alone, -0.46 deg with the attitude map after 28 s of learning
+  const double alone = LateralPayloadRoll({});
+  const double attitude_map = LateralPayloadRoll({"motor_map.axes=roll_pitch"});
+  // the load grid's attitude_map_roll_torque: 25 Hz, its schedule over 100 s
+  const double roll_torque = LateralPayloadRoll(
+      {"motor_map.axes=roll_pitch", "motor_map.output=roll_torque", "motor_map.map.explore_ref_reward=1",
+       "motor_map.map.phase_bins=13", "motor_map.learn_period_s=0.04", "motor_map.map.iterations_per_epoch=5",
+       "motor_map.map.epochs=500"});
+  // measured: 6.90 deg alone; after 28 s of learning -0.46 deg with the attitude map, 1.20
+  // with the roll torque
   EXPECT_GT(alone, 4.5);
   EXPECT_LT(alone, 9.0);
   EXPECT_LT(std::abs(attitude_map), 0.5 * alone);
   EXPECT_LT(std::abs(attitude_map), 1.4);
+  EXPECT_LT(std::abs(roll_torque), 0.5 * alone);
+  EXPECT_LT(std::abs(roll_torque), 2.4);
 }
 
 TEST(MotorMapLoopTest, BadMapFileIsAClearConfigError) {

@@ -13,6 +13,14 @@ defs:
   map: &map ["motor_map.load_file={point:learn}/map.bin"]
   att: &att [motor_map.axes=roll_pitch]
   amap: &amap [motor_map.axes=roll_pitch, "motor_map.load_file={point:learn_att}/map.bin"]
+  # the attitude map as the load grid's attitude_map_roll_torque: exploration scaled to the
+  # error, the phase credit, each action held 40 ms, the roll map's output a torque; it is
+  # deployed at the 25 Hz it learned at (at 10 kHz it leaves 0.98 deg pitch where it
+  # learned 0.08, seed 1)
+  rt: &rt [motor_map.axes=roll_pitch, motor_map.output=roll_torque, motor_map.map.explore_ref_reward=1,
+           motor_map.map.phase_bins=13, motor_map.learn_period_s=0.04,
+           motor_map.map.iterations_per_epoch=5, motor_map.map.epochs=500]
+  rtmap: &rtmap [*rt, "motor_map.load_file={point:learn_rt}/map.bin", motor_map.deploy_period_s=0.04]
   pi: &pi [attitude_pi.enabled=true]
   l1: &l1 [l1_adaptive.enabled=true]
   off: &off [motor_map.mode=off]
@@ -27,6 +35,8 @@ points:
   - {name: learn_nominal, scenario: ../../paper/learn_in_place.yaml, set: [*nominal]}
   - {name: learn_att, scenario: ../../paper/learn_in_place.yaml, set: [*att]}
   - {name: learn_att_nominal, scenario: ../../paper/learn_in_place.yaml, set: [*att, *nominal]}
+  - {name: learn_rt, scenario: ../../paper/learn_in_place.yaml, set: [*rt]}
+  - {name: learn_rt_nominal, scenario: ../../paper/learn_in_place.yaml, set: [*rt, *nominal]}
 
   # in place, 10 kHz: the baselines, the map always on, the on/off test of Fig. 9
   - {name: inplace_mpc, scenario: ../../paper/test_in_place.yaml, seeds: [1], set: [*inplace, *off]}
@@ -39,6 +49,7 @@ points:
   - {name: inplace_onoff, scenario: ../../paper/test_in_place.yaml, set: [*map]}
   - {name: inplace_map_pi, scenario: ../../paper/test_in_place.yaml, set: [*inplace, *map, *always_on, *pi]}
   - {name: inplace_att, scenario: ../../paper/test_in_place.yaml, set: [*inplace, *amap, *always_on]}
+  - {name: inplace_rt, scenario: ../../paper/test_in_place.yaml, set: [*inplace, *rtmap, *always_on]}
   # the same map looked up at 100 Hz and 500 Hz instead of 10 kHz
   - {name: inplace_map_100hz, scenario: ../../paper/test_in_place.yaml,
      set: [*inplace, *map, *always_on, motor_map.deploy_period_s=0.01]}
@@ -60,6 +71,7 @@ points:
   - {name: walk_onoff, scenario: ../../paper/walk_1mps.yaml, set: [*map]}
   - {name: walk_map_pi, scenario: ../../paper/walk_1mps.yaml, set: [*walk, *map, *always_on, *pi]}
   - {name: walk_att, scenario: ../../paper/walk_1mps.yaml, set: [*walk, *amap, *always_on]}
+  - {name: walk_rt, scenario: ../../paper/walk_1mps.yaml, set: [*walk, *rtmap, *always_on]}
   - {name: walk0.5_mpc, scenario: ../../paper/walk_1mps.yaml, seeds: [1],
      set: [*walk, locomotion.command.vx_mps=0.5, motor_map.mode=off]}
   - {name: walk0.5_map, scenario: ../../paper/walk_1mps.yaml,
@@ -80,6 +92,7 @@ points:
   - {name: slopes_fresh, scenario: ../../paper/slopes.yaml, set: ['motor_map.load_file=""']}
   - {name: slopes_map_pi, scenario: ../../paper/slopes.yaml, set: [*map, *pi]}
   - {name: slopes_att, scenario: ../../paper/slopes.yaml, set: [*amap]}
+  - {name: slopes_rt, scenario: ../../paper/slopes.yaml, set: [*rtmap]}
 
   # the payload step while walking (the unloaded robot; 3 kg on at 10 s, off at 25 s); the
   # maps learn on, from the ones learned on the unloaded robot; no oracle for a changing load
@@ -94,3 +107,5 @@ points:
      set: [*ne, "motor_map.load_file={point:learn_nominal}/map.bin", *pi]}
   - {name: step_att, scenario: ../../loads/payload_step_walk.yaml,
      set: [*ne, *att, "motor_map.load_file={point:learn_att_nominal}/map.bin"]}
+  - {name: step_rt, scenario: ../../loads/payload_step_walk.yaml,
+     set: [*ne, *rt, "motor_map.load_file={point:learn_rt_nominal}/map.bin"]}

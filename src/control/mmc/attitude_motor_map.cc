@@ -1,5 +1,6 @@
 #include "control/mmc/attitude_motor_map.h"
 
+#include <cmath>
 #include <filesystem>
 
 namespace mmc::control {
@@ -16,9 +17,18 @@ motormap::MotorMap MakeMap(const motormap::MotorMapParams& params, const std::st
   }
 }
 
-// One axis's map parameters over both axes: (pitch error, pitch rate, roll error, roll rate).
-motormap::MotorMapParams JointParams(motormap::MotorMapParams p) {
+// A torque map's parameters: `map`'s with one output explored at torque_alpha_nm.
+motormap::MotorMapParams TorqueParams(motormap::MotorMapParams p, double alpha_nm) {
+  p.n_out = 1;
+  p.alpha = {alpha_nm};
+  return p;
+}
+
+// One axis's map parameters over both axes: (pitch error, pitch rate, roll error, roll rate),
+// with n_out outputs: the 12 forces, or a torque map's (tau_y, tau_x).
+motormap::MotorMapParams JointParams(motormap::MotorMapParams p, int n_out) {
   p.n_in = 2 * AttitudeMotorMap::kInputsPerAxis;
+  p.n_out = n_out;
   for (std::vector<double>* v : {&p.input_scale, &p.input_init_lo, &p.input_init_hi}) {
     if (v->size() != 1) v->insert(v->end(), v->begin(), v->end());
   }
@@ -36,7 +46,10 @@ void Check(const AttitudeMotorMapParams& p) {
   if (p.map.n_in != AttitudeMotorMap::kInputsPerAxis || p.map.n_out != AttitudeMotorMap::kNumOutputs) {
     throw ConfigError("motor_map.map: the attitude controller needs n_in " +
                       std::to_string(AttitudeMotorMap::kInputsPerAxis) + " (one axis's error and rate) and n_out " +
-                      std::to_string(AttitudeMotorMap::kNumOutputs));
+                      std::to_string(AttitudeMotorMap::kNumOutputs) + " (a force per leg; a torque map takes one)");
+  }
+  if (p.output == "roll_torque" && !(p.axes == "roll_pitch" && p.structure == "split")) {
+    throw ConfigError("motor_map: field 'output' is 'roll_torque', which needs axes: roll_pitch and structure: split");
   }
   if (p.axes == "pitch" && p.structure == "joint") {
     throw ConfigError("motor_map: field 'structure' is 'joint', which needs axes: roll_pitch");
@@ -64,21 +77,29 @@ AttitudeMotorMap::AttitudeMotorMap(const AttitudeMotorMapParams& params)
   Check(params_);
   roll_ = params_.axes == "roll_pitch";
   joint_ = roll_ && params_.structure == "joint";
+  torque_ = params_.output != "leg_forces";
+  const bool pitch_torque = params_.output == "body_torque";
+  const motormap::MotorMapParams torque_map = TorqueParams(params_.map, params_.torque_alpha_nm);
   auto add = [this](const motormap::MotorMapParams& p, const std::string& file, Projection projection) {
-    maps_.push_back(Slot{MakeMap(p, file), projection, Vector::Zero(p.n_in), Vector::Zero(kNumOutputs)});
+    maps_.push_back(Slot{MakeMap(p, file), projection, Vector::Zero(p.n_in), Vector::Zero(p.n_out)});
     maps_.back().map.set_mode(ToMode(params_.mode));
   };
   const bool mirror = params_.mirror_symmetric;
   if (joint_) {
-    add(JointParams(params_.map), params_.load_file, Projection::kNone);
+    add(pitch_torque ? JointParams(torque_map, 2) : JointParams(params_.map, kNumOutputs), params_.load_file,
+        pitch_torque ? Projection::kPitchRollTorque : Projection::kNone);
     return;
   }
-  add(params_.map, params_.load_file, mirror ? Projection::kSymmetric : Projection::kNone);
+  if (pitch_torque) {
+    add(torque_map, params_.load_file, Projection::kPitchTorque);
+  } else {
+    add(params_.map, params_.load_file, mirror ? Projection::kSymmetric : Projection::kNone);
+  }
   if (roll_) {
-    motormap::MotorMapParams roll = params_.map;
+    motormap::MotorMapParams roll = torque_ ? torque_map : params_.map;
     ++roll.seed;
     add(roll, params_.load_file.empty() ? "" : RollFile(params_.load_file),
-        mirror ? Projection::kAntisymmetric : Projection::kNone);
+        torque_ ? Projection::kRollTorque : mirror ? Projection::kAntisymmetric : Projection::kNone);
   }
 }
 
@@ -133,6 +154,7 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
   }
   was_enabled_ = true;
   for (auto& f : *f_B) f.setZero();
+  if (torque_) UpdateTorqueAllocation(s);
   const double phase = context.gait ? context.gait->CyclePhase() : 0.0;
   for (Slot& m : maps_) {
     if (deploy_) {
@@ -148,8 +170,30 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
   for (Vec3& f : *f_B) f = f.cwiseMax(-params_.max_force_n).cwiseMin(params_.max_force_n);
 }
 
+void AttitudeMotorMap::UpdateTorqueAllocation(const RobotState& s) {
+  Eigen::Matrix<double, 3, kNumLegs> a;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 p_BF = s.R_WB.transpose() * (s.p_WF[leg] - s.p_WB);
+    a.col(leg) << -p_BF.y(), p_BF.x(), 1.0;
+  }
+  const Mat3 aat = a * a.transpose();
+  // feet on a line (or not yet known) cannot hold both torques: keep the last allocation
+  if (!(std::abs(aat.determinant()) > 1e-9)) return;
+  torque_to_fz_ = (a.transpose() * aat.inverse()).leftCols<2>();
+}
+
 LegVectors AttitudeMotorMap::Project(const Vector& output, Projection projection) const {
   LegVectors f_B;
+  if (projection == Projection::kPitchTorque || projection == Projection::kRollTorque ||
+      projection == Projection::kPitchRollTorque) {
+    Eigen::Vector2d tau_B = Eigen::Vector2d::Zero();  // (tau_x, tau_y)
+    if (projection == Projection::kRollTorque) tau_B.x() = output[0];
+    if (projection != Projection::kRollTorque) tau_B.y() = output[0];
+    if (projection == Projection::kPitchRollTorque) tau_B.x() = output[1];
+    const Eigen::Matrix<double, kNumLegs, 1> f_z = torque_to_fz_ * tau_B;
+    for (int leg = 0; leg < kNumLegs; ++leg) f_B[leg] = Vec3(0.0, 0.0, f_z[leg]);
+    return f_B;
+  }
   for (int leg = 0; leg < kNumLegs; ++leg) f_B[leg] = output.segment<3>(3 * leg);
   if (projection == Projection::kNone) return f_B;
   const Vec3 mirror(1.0, -1.0, 1.0);

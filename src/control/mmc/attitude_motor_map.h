@@ -4,9 +4,18 @@
 // Per axis a, the map sees the error and the rate, in deg and deg/s:
 //   pitch: e_p = theta - theta_ref, edot_p = w_B,y        roll: e_r = phi - phi_ref, edot_r = w_B,x
 // and is rewarded with the paper's eq. 2, R_a = -e_a^2 - beta edot_a^2 / (e_a^4 + 1).
-// Outputs: 12 forces, (f_x, f_y, f_z) per leg in the body frame B, in the leg
-// controller's convention: the force the foot applies to the ground, so
+// Outputs, `output: leg_forces` (the paper): 12 forces, (f_x, f_y, f_z) per leg in the body
+// frame B, in the leg controller's convention: the force the foot applies to the ground, so
 // tau_ff,i = J_i^T f_i (J_i = d p_BF / d q). A stance leg gets its force; a swing leg none.
+// `output: body_torque`: each axis's map has one output, the torque it asks of the ground
+// about that axis (tau_x for roll, tau_y for pitch, N m, in B), explored with the amplitude
+// torque_alpha_nm; `roll_torque`: the pitch map's 12 forces and the roll map's torque. A
+// torque goes to the feet as the least-norm vertical forces that sum to zero:
+//   f_z = G tau,   G = A^T (A A^T)^-1 [first two columns],
+//   A = [-y_i; x_i; 1] over the feet i (3 x 4),  p_BF,i = R_WB^T (p_WF,i - p_WB) (m)
+// since a vertical reaction -f_z,i at p_BF,i has the moment (-y_i f_z,i, x_i f_z,i) about B.
+// A map then searches only the one direction its reward sees, where 12 forces also drift
+// in the directions it does not (opposite couples at the front and hind legs, a net force).
 //
 // axes pitch: one map over (e_p, edot_p), reward R_p.
 // axes roll_pitch, structure split: the pitch map above plus a roll map over (e_r, edot_r)
@@ -20,8 +29,8 @@
 //   roll map,  antisymmetric:  f_L = d,  f_R = -M d,   d = P (O_L - M O_R) / 2
 // so over a gait cycle the pitch map cannot roll the robot and the roll map cannot pitch
 // it; the roll map drops the opposite fore-aft forces, which would only yaw it. The joint map
-// needs all 12 outputs free, so it rejects mirror_symmetric. The clamp at max_force_n
-// limits each component of the sum that is applied.
+// needs all 12 outputs free, so it rejects mirror_symmetric; a torque map ignores it. The
+// clamp at max_force_n limits each component of the sum that is applied.
 //
 // Each learning iteration gives the maps the gait's cycle phase (GaitPhase::CyclePhase),
 // which their phase credit (map.phase_bins > 0) bins.
@@ -48,6 +57,8 @@ struct AttitudeMotorMapParams {
   std::string mode = "off";          // off | learn | deploy | never_ending
   std::string axes = "pitch";        // pitch | roll_pitch
   std::string structure = "split";   // split | joint: how roll_pitch is learned
+  std::string output = "leg_forces"; // leg_forces | body_torque | roll_torque (see above)
+  double torque_alpha_nm = 2.0;      // a torque map's exploration amplitude, N m
   double learn_period_s = 0.01;      // 100 Hz (Table 1)
   double deploy_period_s = 0.0001;   // 10 kHz; must be a multiple of the physics step
   double beta = 0.001;               // reward weight of the rate term
@@ -86,6 +97,8 @@ struct AttitudeMotorMapParams {
     v("mode", mode, Choices{"off", "learn", "deploy", "never_ending"});
     v("axes", axes, Choices{"pitch", "roll_pitch"});
     v("structure", structure, Choices{"split", "joint"});
+    v("output", output, Choices{"leg_forces", "body_torque", "roll_torque"});
+    v("torque_alpha_nm", torque_alpha_nm, Range{0.0, 100.0});
     v("learn_period_s", learn_period_s, Range{1e-4, 1.0});
     v("deploy_period_s", deploy_period_s, Range{1e-5, 1.0});
     v("beta", beta, Range{0.0, 100.0});
@@ -113,7 +126,7 @@ std::string RollFile(const std::string& file);
 class AttitudeMotorMap final : public WithState<AttitudeMotorMap, Compensator> {
  public:
   static constexpr int kInputsPerAxis = 2;           // error, rate
-  static constexpr int kNumOutputs = 3 * kNumLegs;   // a force per leg
+  static constexpr int kNumOutputs = 3 * kNumLegs;   // a force per leg (leg_forces)
   using Vector = motormap::MotorMap::Vector;
 
   explicit AttitudeMotorMap(const AttitudeMotorMapParams& params);
@@ -148,8 +161,11 @@ class AttitudeMotorMap final : public WithState<AttitudeMotorMap, Compensator> {
   }
   // The reward of the last update, summed over the axes the maps see.
   double last_reward() const { return reward_; }
-  // The forces map k alone applies for its output: its projection, then the clamp.
+  // The forces map k alone applies for its output: its projection, then the clamp
+  // (a torque map's: through the feet of the last update).
   LegVectors Applied(const Vector& output, int k = 0) const;
+  // A torque map's G of the last update: column 0 takes tau_x, column 1 tau_y to f_z (1/m).
+  const Eigen::Matrix<double, kNumLegs, 2>& torque_to_fz() const { return torque_to_fz_; }
   // Lookups and learning iterations so far, while on.
   std::int64_t updates() const { return updates_; }
   // Saves map 0 to `file` and a split roll map to RollFile(file). Throws std::runtime_error.
@@ -158,11 +174,12 @@ class AttitudeMotorMap final : public WithState<AttitudeMotorMap, Compensator> {
   template <class A>
   void State(A& ar) {
     for (Slot& m : maps_) ar(m.map)(m.input)(m.output)(m.reward);
-    ar(reward_)(updates_)(was_enabled_)(override_);
+    ar(reward_)(updates_)(was_enabled_)(override_)(torque_to_fz_);
   }
 
  private:
-  enum class Projection { kNone, kSymmetric, kAntisymmetric };
+  // kNone, kSymmetric, kAntisymmetric: 12 forces; the others: torques about B's axes
+  enum class Projection { kNone, kSymmetric, kAntisymmetric, kPitchTorque, kRollTorque, kPitchRollTorque };
   struct Slot {
     motormap::MotorMap map;
     Projection projection;
@@ -171,16 +188,20 @@ class AttitudeMotorMap final : public WithState<AttitudeMotorMap, Compensator> {
   };
   // The projected forces of one map's output, unclamped.
   LegVectors Project(const Vector& output, Projection projection) const;
+  // G from the feet in `s`; kept as it was if the feet do not span a plane.
+  void UpdateTorqueAllocation(const RobotState& s);
 
   AttitudeMotorMapParams params_;
   bool deploy_ = false;  // params_.mode, decided once
   bool roll_ = false;    // axes roll_pitch
   bool joint_ = false;   // one map over both axes
+  bool torque_ = false;  // some map outputs a torque
   std::vector<Slot> maps_;
   double reward_ = 0.0;
   std::int64_t updates_ = 0;
   bool was_enabled_ = false;
   std::optional<bool> override_;
+  Eigen::Matrix<double, kNumLegs, 2> torque_to_fz_ = Eigen::Matrix<double, kNumLegs, 2>::Zero();
 };
 
 }  // namespace mmc::control
