@@ -81,7 +81,7 @@ BENCHMARK(BM_ControlPeriod)->Unit(benchmark::kMicrosecond);
 
 // Each method of the comparison, labelled as in its table (scripts/aggregate.py) and
 // switched on by its scenario keys; the maps fresh, deployed at the physics rate (0.5 ms
-// here), learning at 100 Hz.
+// here), learning at 100 Hz (rt_learning: 25 Hz).
 struct Method {
   const char* name;
   std::vector<std::string> sets;
@@ -100,6 +100,12 @@ const std::vector<Method>& Methods() {
       {"att_learning",
        {"motor_map.mode=never_ending", "motor_map.enabled=true", "motor_map.axes=roll_pitch"}},
       {"map_pi", {"motor_map.mode=deploy", "motor_map.enabled=true", "attitude_pi.enabled=true"}},
+      {"rt", {"motor_map.mode=deploy", "motor_map.enabled=true", "motor_map.axes=roll_pitch",
+              "motor_map.output=roll_torque"}},
+      {"rt_learning",
+       {"motor_map.mode=never_ending", "motor_map.enabled=true", "motor_map.axes=roll_pitch",
+        "motor_map.output=roll_torque", "motor_map.learn_period_s=0.04", "motor_map.map.phase_bins=13",
+        "motor_map.map.explore_ref_reward=1"}},
   };
   return methods;
 }

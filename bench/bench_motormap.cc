@@ -2,7 +2,9 @@
 // outputs, 2 or 4 inputs), and the attitude compensator's whole update per layout.
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <random>
+#include <vector>
 
 #include "control/gait/gait.h"
 #include "control/mmc/attitude_motor_map.h"
@@ -57,8 +59,9 @@ void BM_Learn(benchmark::State& st) {
 BENCHMARK(BM_Learn)->Args({10, 2})->Args({3, 2})->Args({1, 2})->Args({10, 4})->Args({3, 4});
 
 // The attitude compensator's Update: inputs, reward, every map's lookup or learning step,
-// the projections and the clamp, on a trot's clock. Args: layout (0 pitch, 1 split,
-// 2 joint), learning (0/1), the phase credit's bins (0: the paper's DeltaR).
+// the projections and the clamp, on a trot's clock, the feet under the hips. Args: layout
+// (0 pitch, 1 split, 2 joint), learning (0/1), the phase credit's bins (0: the paper's
+// DeltaR), output (0 leg_forces, 1 roll_torque, 2 body_torque).
 void BM_AttitudeUpdate(benchmark::State& st) {
   control::AttitudeMotorMapParams p;
   p.axes = st.range(0) == 0 ? "pitch" : "roll_pitch";
@@ -66,26 +69,38 @@ void BM_AttitudeUpdate(benchmark::State& st) {
   p.mirror_symmetric = st.range(0) != 2;
   p.mode = st.range(1) ? "never_ending" : "deploy";
   p.map.phase_bins = static_cast<int>(st.range(2));
+  p.output = std::array{"leg_forces", "roll_torque", "body_torque"}[st.range(3)];
   control::AttitudeMotorMap mm(p);
   const control::GaitScheduler trot(control::NamedGait("trot"));
   RobotState s;
+  s.p_WB = Vec3(0.0, 0.0, 0.29);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    s.p_WF[leg] = Vec3(leg < 2 ? 0.19 : -0.19, leg % 2 ? 0.11 : -0.11, 0.0);
+  }
   control::CompensatorOutput out;
+  // the gait's phases of one 0.26 s cycle, every 10 ms, computed outside the timing: the
+  // controller computes them once per tick for everyone
+  std::vector<control::GaitPhase> cycle;
+  for (int k = 0; k < 26; ++k) cycle.push_back(trot.PhaseAt(0.01 * k));
   std::mt19937 rng(1);
   std::normal_distribution<double> n(0.0, 0.05);
-  double t = 0.0;
+  std::size_t k = 0;
   for (auto _ : st) {
     s.rpy = Vec3(n(rng), n(rng), 0.0);
     s.w_B = Vec3(5 * n(rng), 5 * n(rng), 0.0);
-    const control::GaitPhase gait = trot.PhaseAt(t += 0.01);
-    mm.Update(s, control::CompensatorContext{&gait}, &out);
+    mm.Update(s, control::CompensatorContext{&cycle[k]}, &out);
+    k = (k + 1) % cycle.size();
     benchmark::DoNotOptimize(out.f_B.data());
   }
 }
 BENCHMARK(BM_AttitudeUpdate)
-    ->ArgNames({"layout", "learn", "phase_bins"})
-    ->ArgsProduct({{0, 1, 2}, {0, 1}, {0}})
-    ->Args({1, 1, 26})
-    ->Args({2, 1, 26});
+    ->ArgNames({"layout", "learn", "phase_bins", "output"})
+    ->ArgsProduct({{0, 1, 2}, {0, 1}, {0}, {0}})
+    ->Args({1, 1, 26, 0})
+    ->Args({2, 1, 26, 0})
+    ->Args({1, 0, 13, 1})
+    ->Args({1, 1, 13, 1})
+    ->Args({1, 1, 13, 2});
 
 }  // namespace
 }  // namespace mmc::motormap

@@ -32,9 +32,10 @@ if command -v xvfb-run > /dev/null; then
     --camera side --snapshot 3.5,7.5 --video "$out/seed_1/walk_onoff/side.mp4" \
     --out "$out/seed_1/walk_onoff" > /dev/null
 fi
-# each method's controller time per control period, on the idle machine: 5 repetitions
+# each method's controller time per control period, on the idle machine: 5 repetitions,
+# interleaved, so that a change of the machine's speed does not fall on a few methods
 "$root/build/bin/bench_control" --benchmark_filter=BM_ControllerPeriod \
-  --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true \
   --benchmark_format=json > "$out/bench_control.json"
 /usr/bin/python3 "$root/scripts/aggregate.py" "$out" "$root/docs/RESULTS.md"  # and docs/learning_seeds.png
 echo "results: $root/docs/RESULTS.md; runs and figures: $out"

@@ -44,7 +44,7 @@ TEST(ProfileTest, AnUnknownProfileNamesTheOnesThatExist) {
 }
 
 TEST(ProfileTest, APathOrAnOverlongNameIsNoProfile) {
-  for (const std::string name : {std::string("../profiles/paper"), std::string(300, 'p')}) {
+  for (const std::string& name : {std::string("../profiles/paper"), std::string(300, 'p')}) {
     try {
       Load({"profile=" + name});
       FAIL() << "no error for " << name;
