@@ -14,6 +14,7 @@ Bad specs exit 2 with the file, the field and what is allowed.
 """
 import argparse
 import csv
+import fcntl
 import io
 import itertools
 import json
@@ -285,10 +286,17 @@ def task_args(spec, out, t):
 
 def run_task(spec, out, index):
     """Runs one task's scenario; one whose run was stopped (a Ctrl-C, a cluster's time
-    limit) continues from its checkpoint. FOLDER.task records what it runs."""
+    limit) continues from its checkpoint. FOLDER.task records what it runs.
+
+    The run holds FOLDER.lock for as long as it lives, and a task starts only once it has
+    the lock: a run whose task was killed (GNU parallel kills a task that outlives a
+    Ctrl-C by 375 ms) may still be writing its checkpoint, and a rerun waits for it rather
+    than write into the same folder."""
     t = spec["tasks"][index]
     folder = os.path.join(out, t["dir"])
     os.makedirs(os.path.dirname(folder), exist_ok=True)
+    lock = os.open(folder + ".lock", os.O_CREAT | os.O_RDWR, 0o644)
+    fcntl.flock(lock, fcntl.LOCK_EX)
     args = [cli(), "run", "--quiet"]
     task = task_args(spec, out, t)
     if os.path.isfile(os.path.join(folder, "checkpoint.bin")) and recorded(folder) in (None, task):
@@ -301,7 +309,7 @@ def run_task(spec, out, index):
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, signal.SIG_IGN)
     with open(folder + ".stdout", "w") as log:
-        child = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT,
+        child = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, pass_fds=(lock,),
                                  preexec_fn=lambda: [signal.signal(s, signal.SIG_DFL)
                                                      for s in (signal.SIGINT, signal.SIGTERM)])
         rc = child.wait()

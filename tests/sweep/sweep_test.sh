@@ -55,6 +55,20 @@ fi
 if [[ $(find "$work/whole" -name summary.json -exec stat -c "%n %i %.9Y" {} + | sort | grep -vF "scale=1.5_") != "$done_before" ]]; then
   echo "FAIL: the grown sweep ran a finished point again"; exit 1
 fi
+# a task waits for a run of it that outlived its task (the run holds FOLDER.lock)
+first="$work/locked/front_leg_mass_scale=1_enabled=false/seed_1"
+mkdir -p "$(dirname "$first")"
+flock "$first.lock" sleep 2 &
+holder=$!
+sleep 0.2
+start=$(date +%s%N)
+"${sweep[@]}" task "$spec" 0 --out "$work/locked" > /dev/null
+waited_ms=$(( ($(date +%s%N) - start) / 1000000 ))
+wait "$holder"
+if (( waited_ms < 1700 )); then
+  echo "FAIL: the task ended $waited_ms ms after it began, under a lock held 1.8 s more"; exit 1
+fi
+
 # a task whose overrides changed is no longer done
 sed -e "s|duration_s=8|duration_s=7|" "$work/grown.yaml" > "$work/changed.yaml"
 listed=$("${sweep[@]}" list "$work/grown.yaml" --out "$work/whole" | grep -c $'\tdone$' || true)
