@@ -299,7 +299,7 @@ def run_task(spec, out, index):
     fcntl.flock(lock, fcntl.LOCK_EX)
     args = [cli(), "run", "--quiet"]
     task = task_args(spec, out, t)
-    if os.path.isfile(os.path.join(folder, "checkpoint.bin")) and recorded(folder) in (None, task):
+    if os.path.isfile(os.path.join(folder, "checkpoint.bin")) and holds(folder, task):
         args += ["--resume", folder]
     else:
         write_atomically(folder + ".task", json.dumps(task) + "\n")
@@ -328,12 +328,16 @@ def recorded(folder):
         return None
 
 
+def holds(folder, task):
+    """The folder's run is of `task` (task_args) as the spec now states it; a folder with no
+    record, from before records were kept, counts as the task's."""
+    return recorded(folder) in (None, task)
+
+
 def done(spec, out, t):
-    """The task's folder holds a finished run of the task as the spec now states it (a
-    folder with no record, from before records were kept, counts as the task's)."""
+    """The task's folder holds a finished run of the task."""
     folder = os.path.join(out, t["dir"])
-    record = recorded(folder)
-    return status(folder) is not None and (record is None or record == task_args(spec, out, t))
+    return status(folder) is not None and holds(folder, task_args(spec, out, t))
 
 
 # --- engines ---------------------------------------------------------------------------------
