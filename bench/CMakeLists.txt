@@ -6,7 +6,7 @@ function(mmc_bench name)
 endfunction()
 
 mmc_bench(bench_sim SOURCES bench_sim.cc LIBS mmc_sim)
-mmc_bench(bench_motormap SOURCES bench_motormap.cc LIBS mmc_control)
+mmc_bench(bench_motormap SOURCES bench_motormap.cc LIBS mmc_compensators)
 if(MMC_WITH_ALGLIB)
   mmc_bench(bench_qp SOURCES bench_qp.cc LIBS mmc_qp mmc_qp_alglib)
 endif()

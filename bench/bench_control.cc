@@ -28,7 +28,7 @@ void BM_MpcBuildAndSolve(benchmark::State& st) {
   auto sim = TrottingRobot();
   const control::LocomotionController& loco = *sim->locomotion();
   control::ConvexMpc mpc = loco.mpc();
-  control::GaitScheduler gait(control::NamedGait("trot"));
+  control::GaitScheduler gait(control::NamedGait(control::GaitType::kTrot));
   control::ContactPlan plan;
   gait.ContactSchedule<control::kMaxHorizon>(sim->time_s(), mpc.period_s(), mpc.params().horizon, &plan);
   const control::MpcCommand cmd = loco.mpc_command();

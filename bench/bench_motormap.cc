@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "control/gait/gait.h"
-#include "control/mmc/attitude_motor_map.h"
+#include "compensators/motor_map/attitude_motor_map.h"
 #include "motormap/motor_map.h"
 
 namespace mmc::motormap {
@@ -61,34 +61,46 @@ BENCHMARK(BM_Learn)->Args({10, 2})->Args({3, 2})->Args({1, 2})->Args({10, 4})->A
 // The attitude compensator's Update: inputs, reward, every map's lookup or learning step,
 // the projections and the clamp, on a trot's clock, the feet under the hips. Args: layout
 // (0 pitch, 1 split, 2 joint), learning (0/1), the phase credit's bins (0: the paper's
-// DeltaR), output (0 leg_forces, 1 roll_torque, 2 body_torque).
+// DeltaR), output (0 leg_forces, 1 roll_torque, 2 body_torque, 3 leg_forces projected for
+// the stance feet onto the map's own axis and low-passed over a stride).
 void BM_AttitudeUpdate(benchmark::State& st) {
-  control::AttitudeMotorMapParams p;
-  p.axes = st.range(0) == 0 ? "pitch" : "roll_pitch";
-  p.structure = st.range(0) == 2 ? "joint" : "split";
+  using namespace compensators;
+  AttitudeMotorMapParams p;
+  p.axes = st.range(0) == 0 ? MapAxes::kPitch : MapAxes::kRollPitch;
+  p.structure = st.range(0) == 2 ? MapStructure::kJoint : MapStructure::kSplit;
   p.mirror_symmetric = st.range(0) != 2;
-  p.mode = st.range(1) ? "never_ending" : "deploy";
+  p.mode = st.range(1) ? MapMode::kNeverEnding : MapMode::kDeploy;
   p.map.phase_bins = static_cast<int>(st.range(2));
-  p.output = std::array{"leg_forces", "roll_torque", "body_torque"}[st.range(3)];
-  control::AttitudeMotorMap mm(p);
-  const control::GaitScheduler trot(control::NamedGait("trot"));
+  p.output = std::array{MapOutput::kLegForces, MapOutput::kRollTorque, MapOutput::kBodyTorque,
+                        MapOutput::kLegForces}[st.range(3)];
+  if (st.range(3) == 3) {
+    p.stance_projection = StanceProjection::kOwnAxis;
+    p.output_filter_s = 0.26;
+  }
+  AttitudeMotorMap mm(p);
+  const control::GaitScheduler trot(control::NamedGait(control::GaitType::kTrot));
   RobotState s;
   s.p_WB = Vec3(0.0, 0.0, 0.29);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     s.p_WF[leg] = Vec3(leg < 2 ? 0.19 : -0.19, leg % 2 ? 0.11 : -0.11, 0.0);
   }
   control::CompensatorOutput out;
-  // the gait's phases of one 0.26 s cycle, every 10 ms, computed outside the timing: the
+  // the contexts of one 0.26 s cycle, every 10 ms, computed outside the timing: the
   // controller computes them once per tick for everyone
-  std::vector<control::GaitPhase> cycle;
-  for (int k = 0; k < 26; ++k) cycle.push_back(trot.PhaseAt(0.01 * k));
+  std::vector<control::CompensatorContext> cycle(26);
+  for (int k = 0; k < 26; ++k) {
+    const control::GaitPhase g = trot.PhaseAt(0.01 * k);
+    cycle[k].stance = g.Stance();
+    cycle[k].cycle_phase = g.CyclePhase();
+    cycle[k].gait_period_s = 0.26;
+  }
   std::mt19937 rng(1);
   std::normal_distribution<double> n(0.0, 0.05);
   std::size_t k = 0;
   for (auto _ : st) {
     s.rpy = Vec3(n(rng), n(rng), 0.0);
     s.w_B = Vec3(5 * n(rng), 5 * n(rng), 0.0);
-    mm.Update(s, control::CompensatorContext{&cycle[k]}, &out);
+    mm.Update(s, cycle[k], &out);
     k = (k + 1) % cycle.size();
     benchmark::DoNotOptimize(out.f_B.data());
   }
@@ -100,7 +112,9 @@ BENCHMARK(BM_AttitudeUpdate)
     ->Args({2, 1, 26, 0})
     ->Args({1, 0, 13, 1})
     ->Args({1, 1, 13, 1})
-    ->Args({1, 1, 13, 2});
+    ->Args({1, 1, 13, 2})
+    ->Args({0, 0, 0, 3})
+    ->Args({0, 1, 0, 3});
 
 }  // namespace
 }  // namespace mmc::motormap

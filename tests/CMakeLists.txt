@@ -52,10 +52,12 @@ if(NOT MMC_SANITIZE)  # the sanitizers own malloc
 endif()
 mmc_test(control_test SOURCES control/gait_test.cc control/swing_test.cc control/mpc_test.cc
          control/wbic_test.cc control/leg_controller_test.cc control/kalman_test.cc
-         control/ground_plane_test.cc control/attitude_motor_map_test.cc
-         control/locomotion_test.cc control/mit_integral_test.cc control/attitude_pi_test.cc
-         control/l1_adaptive_test.cc
+         control/ground_plane_test.cc control/locomotion_test.cc control/compensator_stack_test.cc
+         control/stance_projection_test.cc
          LIBS mmc_control mmc_sim)
+mmc_test(compensators_test SOURCES compensators/attitude_motor_map_test.cc compensators/mit_integral_test.cc
+         compensators/attitude_pi_test.cc compensators/l1_adaptive_test.cc
+         LIBS mmc_compensators mmc_sim)
 if(NOT MMC_SANITIZE)  # the sanitizers own malloc
   mmc_test(control_no_alloc_test SOURCES control/no_alloc_test.cc LIBS mmc_control mmc_alloc_counter)
 endif()

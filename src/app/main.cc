@@ -147,14 +147,14 @@ class ProgressObserver final : public mmc::experiment::Observer {
     const double t = sim.time_s();
     const auto& rpy = sim.truth().rpy;
     char line[160];
-    int n = std::snprintf(line, sizeof line, "\r t %.1f / %.1f s  %.1fx real time  pitch %+.2f deg  roll %+.2f deg",
+    std::snprintf(line, sizeof line, "\r t %.1f / %.1f s  %.1fx real time  pitch %+.2f deg  roll %+.2f deg",
                           t, sim.scenario().duration_s, t / std::max(wall, 1e-9),
                           rpy.y() * mmc::kDegPerRad, rpy.x() * mmc::kDegPerRad);
-    if (const auto* mm = sim.motor_map()) {
-      std::snprintf(line + n, sizeof line - n, "  map %s, %lld updates", mm->state_at(t),
-                    static_cast<long long>(mm->updates()));
+    std::cout << line;
+    for (const auto& p : sim.plugins()) {
+      if (const std::string status = p->Status(t); !status.empty()) std::cout << "  " << p->name() << " " << status;
     }
-    std::cout << line << "\033[K" << std::flush;
+    std::cout << "\033[K" << std::flush;
     shown_ = true;
   }
   void OnEnd(const mmc::experiment::ClosedLoop&, const mmc::experiment::RunResult&) override {
@@ -180,16 +180,22 @@ void StopOnSignals() {
 
 // Says on stderr why a run did not complete, and gives the exit code.
 int ExitCode(const mmc::experiment::RunResult& r) {
-  if (r.status == "fell") std::cerr << "the robot fell: " << r.fall_reason << "\n";
-  if (r.status == "diverged") {
-    std::cerr << "error: the simulation diverged: a NaN or infinity in the "
-              << r.diverged_component << " at t = " << r.diverged_at_s << " s\n";
+  using mmc::experiment::RunStatus;
+  switch (r.status) {
+    case RunStatus::kCompleted:
+      return 0;
+    case RunStatus::kFell:
+      std::cerr << "the robot fell: " << r.fall_reason << "\n";
+      return 1;
+    case RunStatus::kDiverged:
+      std::cerr << "error: the simulation diverged: a NaN or infinity in the " << r.diverged_component
+                << " at t = " << r.diverged_at_s << " s\n";
+      return 1;
+    case RunStatus::kInterrupted:
+      std::cerr << "interrupted by signal " << r.signal << " at t = " << r.end_time_s << " s\n";
+      return 128 + r.signal;
   }
-  if (r.status == "interrupted") {
-    std::cerr << "interrupted by signal " << r.signal << " at t = " << r.end_time_s << " s\n";
-    return 128 + r.signal;
-  }
-  return r.status == "completed" ? 0 : 1;
+  return 1;
 }
 
 int Render(const Scenario& s, const RenderOptions& o) {
@@ -215,7 +221,7 @@ int main(int argc, char** argv) {
   run->add_option("scenario", scenario_path, "Scenario YAML file");
   run->add_option("--resume", resume_dir,
                   "Continue the run in this folder from its last checkpoint "
-                  "(motor_map.checkpoint_period_s), exactly as if it had never stopped");
+                  "(checkpoint_period_s), exactly as if it had never stopped");
   run->add_option("--set", overrides, "Override a scenario field (repeatable)")
       ->type_name("KEY=VALUE");
   run->add_option("--out", out_dir, "Output folder (default: out/<scenario name>)");

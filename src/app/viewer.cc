@@ -119,7 +119,7 @@ void Apply(ViewerState* v, ViewerAction a, GLFWwindow* w) {
   switch (a) {
     case ViewerAction::kToggleMap:
       v->map_on = !v->map_on;
-      if (auto* mm = v->driver->sim().motor_map()) mm->SetEnabled(v->map_on);
+      for (const auto& p : v->driver->sim().plugins()) p->SetEnabled(v->map_on);
       break;
     case ViewerAction::kToggleLoad: {
       v->load_on = !v->load_on;
@@ -276,19 +276,21 @@ int RunViewer(const experiment::Scenario& scenario) {
     mjr_render(view, &scn, &con);
 
     // overlay: time, attitude, speed, the map's state, the load
-    const auto* mm = sim.motor_map();
-    const char* map_state = mm ? mm->state_at(s.time_s) : "off";
+    std::string map_state = "none";
+    for (const auto& p : sim.plugins()) {
+      if (const std::string status = p->Status(s.time_s); !status.empty()) map_state = std::string(p->name()) + ": " + status;
+    }
     const experiment::RunResult& run = v.driver->result();
     const std::string status = !run.fall_reason.empty() ? "FELL: " + run.fall_reason + " (Backspace resets)"
                                : v.driver->ended() ? "ENDED (Backspace resets)"
                                : v.paused          ? "PAUSED"
                                                    : "";
     char labels[512], values[512];
-    std::snprintf(labels, sizeof(labels), "time\npitch\nroll\nspeed\ncommand\nmotor map\nfront legs\n%s",
+    std::snprintf(labels, sizeof(labels), "time\npitch\nroll\nspeed\ncommand\ncompensator\nfront legs\n%s",
                   status.c_str());
     std::snprintf(values, sizeof(values), "%.2f s\n%+.2f deg\n%+.2f deg\n%.2f m/s\n%.1f m/s\n%s\nx%.0f\n",
                   s.time_s, s.rpy.y() * kDegPerRad, s.rpy.x() * kDegPerRad, s.v_WB.x(),
-                  v.command.vx_mps, map_state, sim.plant().load().front_leg_mass_scale);
+                  v.command.vx_mps, map_state.c_str(), sim.plant().load().front_leg_mass_scale);
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, view, labels, values, &con);
 
     // live pitch plot

@@ -14,6 +14,12 @@ std::string FormatRange(const Range& r) {
   return s.str();
 }
 
+std::string FormatNumber(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
 std::string Entry(const std::string& field, std::size_t i, const Labels& labels) {
   std::string e = field + "[" + std::to_string(i) + "]";
   if (i < labels.size()) e += " (" + labels[i] + ")";

@@ -4,7 +4,8 @@
 //
 //   template <class V> void Visit(V& v) {
 //     v("kp", kp, {0.0, 1e4});           // a number with its allowed closed range
-//     v("gait", gait, {"stand", "trot"}); // a string with its allowed values
+//     v("name", name);                   // a string
+//     v("gait", gait, kGaitNames);       // an enum, by the names of its values
 //     v.Section("swing", swing);         // a nested struct
 //   }
 //
@@ -44,7 +45,46 @@ using Choices = std::vector<std::string>;
 // Names of a fixed-size list's entries, quoted in errors beside the index.
 using Labels = std::vector<std::string>;
 
+// The YAML spelling of each value of an enum field, e.g.
+//   inline constexpr Names<Gait, 2> kGaitNames = {{{Gait::kStand, "stand"}, {Gait::kTrot, "trot"}}};
+// Files hold the names; the code switches on the enum, which the compiler checks.
+template <class E>
+struct Named {
+  E value;
+  const char* name;
+};
+template <class E, std::size_t N>
+using Names = std::array<Named<E>, N>;
+
+// The name of x ("?" for a value not in the table).
+template <class E, std::size_t N>
+constexpr const char* NameOf(E x, const Names<E, N>& names) {
+  for (const auto& n : names) {
+    if (n.value == x) return n.name;
+  }
+  return "?";
+}
+// The names, as the allowed values of a string field.
+template <class E, std::size_t N>
+Choices ChoicesOf(const Names<E, N>& names) {
+  Choices c;
+  for (const auto& n : names) c.push_back(n.name);
+  return c;
+}
+// The value named `name`; a ConfigError naming `field` and the allowed names otherwise.
+template <class E, std::size_t N>
+E ValueOf(const std::string& name, const Names<E, N>& names, const std::string& field) {
+  for (const auto& n : names) {
+    if (name == n.name) return n.value;
+  }
+  std::string allowed;
+  for (const auto& n : names) allowed += (allowed.empty() ? "" : ", ") + std::string(n.name);
+  throw ConfigError(field + " is '" + name + "', allowed values: " + allowed);
+}
+
 std::string FormatRange(const Range& r);
+// A number as errors quote it (six significant digits).
+std::string FormatNumber(double x);
 
 // "field[i]", or "field[i] (label)" when the entry has a label.
 std::string Entry(const std::string& field, std::size_t i, const Labels& labels);
@@ -63,6 +103,12 @@ class YamlReader {
   void operator()(const char* key, std::uint64_t& x);
   void operator()(const char* key, bool& x);
   void operator()(const char* key, std::string& x, const Choices& choices = {});
+  template <class E, std::size_t N>
+  void operator()(const char* key, E& x, const Names<E, N>& names) {
+    std::string name = NameOf(x, names);
+    (*this)(key, name, ChoicesOf(names));
+    x = ValueOf(name, names, Path(key));
+  }
   void operator()(const char* key, std::vector<double>& x, Range r);
   // A list of names: each non-empty, none twice.
   void operator()(const char* key, std::vector<std::string>& x);
@@ -126,6 +172,10 @@ class YamlWriter {
   void operator()(const char* key, const T& x, Rest&&...) {
     node_[key] = x;
   }
+  template <class E, std::size_t N>
+  void operator()(const char* key, const E& x, const Names<E, N>& names) {
+    node_[key] = NameOf(x, names);
+  }
   template <std::size_t N, class... Rest>
   void operator()(const char* key, const std::array<double, N>& x, Rest&&...) {
     node_[key] = std::vector<double>(x.begin(), x.end());
@@ -174,6 +224,10 @@ class ParamChecker {
   void operator()(const char*, const std::uint64_t&) {}
   void operator()(const char*, const bool&) {}
   void operator()(const char* key, const std::string& x, const Choices& choices = {});
+  template <class E, std::size_t N>
+  void operator()(const char* key, const E& x, const Names<E, N>& names) {
+    (*this)(key, std::string(NameOf(x, names)), ChoicesOf(names));
+  }
   void operator()(const char* key, const std::vector<double>& x, Range r) {
     for (double e : x) CheckValue(source_, prefix_ + key, e, r);
   }

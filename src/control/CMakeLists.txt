@@ -8,10 +8,7 @@ add_library(mmc_control
   wbc/wbic.cc
   leg/leg_controller.cc
   locomotion/locomotion.cc
-  mmc/attitude_motor_map.cc
-  compensators/attitude_pi.cc
-  compensators/l1_adaptive.cc
-  compensators/mit_integral.cc
-  compensators/registry.cc)
+  compensation/compensator_stack.cc
+  compensation/stance_projection.cc)
 mmc_layer(mmc_control control)
-target_link_libraries(mmc_control PUBLIC mmc_model mmc_qp mmc_motormap mmc_common)
+target_link_libraries(mmc_control PUBLIC mmc_model mmc_qp mmc_common)

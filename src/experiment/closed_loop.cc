@@ -15,11 +15,13 @@ ClosedLoop::ClosedLoop(const Scenario& s)
       terrain_(s.terrain),
       plant_(nominal_.model.get(), robot_, s.load, s.actuator, s.plant, s.seed),
       clock_(s.plant.physics_dt_s) {
-  CheckParams(scenario_, "scenario '" + s.name + "'");
-  if (s.compensators.motor_map.mode != "off" && s.controller != "locomotion") {
-    throw ConfigError("scenario '" + s.name + "': field 'motor_map.mode' is '" +
-                      s.compensators.motor_map.mode + "', which needs controller: locomotion (it is '" +
-                      s.controller + "')");
+  CheckParams(scenario_, s.source);
+  for (const compensators::EnabledCompensator& c : compensators::Registry::Enabled(s.compensators)) {
+    if (s.controller != ControllerType::kLocomotion) {
+      throw ConfigError(s.source + ": field '" + c.switch_field + "' switches on " + c.section +
+                        ", which needs controller: locomotion (it is '" +
+                        NameOf(s.controller, kControllerTypeNames) + "')");
+    }
   }
   for (const model::LoadEvent& e : s.load_events) {
     event_steps_.push_back(std::llround(e.t_s / s.plant.physics_dt_s));
@@ -27,15 +29,26 @@ ClosedLoop::ClosedLoop(const Scenario& s)
   plant_.Reset(s.initial);
   plant_.ReadState(&truth_);
   estimate_ = truth_;
-  if (s.estimator.type == "kalman") {
+  if (s.estimator.type == EstimatorType::kKalman) {
     kalman_ = std::make_unique<control::KalmanEstimator>(s.estimator.kalman, robot_);
     kalman_->Reset(truth_);
   }
   const double dt = s.plant.physics_dt_s;
-  if (s.controller == "stand_up") {
+  if (s.controller == ControllerType::kStandUp) {
     controller_ = std::make_unique<control::StandUp>(s.stand_up, robot_, dt);
-  } else if (s.controller == "locomotion") {
-    control::MpcBody body = control::MpcBodyFor(robot_, s.locomotion.friction_mu);
+  } else if (s.controller == ControllerType::kLocomotion) {
+    compensators::RunSetup setup;
+    setup.source = s.source;
+    setup.robot = &robot_;
+    setup.physics_dt_s = dt;
+    setup.duration_s = s.duration_s;
+    setup.stride_s = s.locomotion.gait_period_s;
+    setup.metrics_start_s = s.log.metrics_start_s;
+    setup.window_settle_s = s.log.window_settle_s;
+    plugins_ = compensators::Registry::Make(s.compensators, setup);
+    std::vector<std::unique_ptr<control::Compensator>> compensators;
+    for (const auto& p : plugins_) compensators.push_back(p->TakeCompensator());
+    control::BodyModel body = control::BodyModelFor(robot_, s.locomotion.friction_mu);
     if (s.controller_knows_load) {
       // the oracle: the controller's model carries the load; the MPC its mass, its COM and
       // the inertia it adds about the COM in the stand pose (the diagonal the MPC keeps)
@@ -49,7 +62,7 @@ ClosedLoop::ClosedLoop(const Scenario& s)
     }
     auto loco = std::make_unique<control::LocomotionController>(
         controller_model_.get(), robot_, s.locomotion, body,
-        control::MakeCompensators(s.compensators), dt);
+        control::CompensatorStack(std::move(compensators), control::CompensationLimitsFor(robot_), dt), dt);
     loco_ = loco.get();
     controller_ = std::move(loco);
   }
@@ -84,8 +97,8 @@ void ClosedLoop::Step() {
   // the controller's tick: every stage whose rate is due now
   Vec12 tau = controller_ ? controller_->Update(now, estimate_) : Vec12::Zero();
   if (inject_ == "torques") tau[0] = NAN;
-  if (loco_) {
-    if (std::string stage = loco_->NonFiniteStage(); !stage.empty()) return diverge(stage);
+  if (controller_) {
+    if (std::string stage = controller_->NonFiniteStage(); !stage.empty()) return diverge(stage);
   }
   if (!tau.allFinite()) return diverge("torques");
   // the plant: motor model and physics
@@ -98,6 +111,12 @@ void ClosedLoop::Step() {
   inject_.clear();
   if (!Finite(next)) return diverge("state");
   truth_ = next;
+}
+
+const LegVectors& ClosedLoop::compensation_f_B() const {
+  static const LegVectors kNone = ZeroLegVectors();
+  const control::CompensatorStack* stack = controller_ ? controller_->compensators() : nullptr;
+  return stack ? stack->applied().f_B : kNone;
 }
 
 void ClosedLoop::SaveState(StateWriter& w) const {

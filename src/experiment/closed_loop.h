@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/clock.h"
+#include "compensators/plugin.h"
 #include "control/controller.h"
 #include "control/estimator/kalman.h"
 #include "control/locomotion/locomotion.h"
@@ -54,13 +55,16 @@ class ClosedLoop {
   const RobotState& truth() const { return truth_; }
   sim::Plant& plant() { return plant_; }
   const sim::Plant& plant() const { return plant_; }
+  // The controller, or null for none (passive).
+  const control::Controller* controller() const { return controller_.get(); }
   // The locomotion controller, or null for the other controllers.
   control::LocomotionController* locomotion() { return loco_; }
   const control::LocomotionController* locomotion() const { return loco_; }
-  // The motor map, or null when motor_map.mode is off.
-  control::AttitudeMotorMap* motor_map() const {
-    return loco_ ? loco_->Find<control::AttitudeMotorMap>() : nullptr;
-  }
+  // The plug-ins of the compensators the scenario switches on, in the registry's order.
+  const std::vector<std::unique_ptr<compensators::Plugin>>& plugins() const { return plugins_; }
+  // The compensators' summed forces after the safety stage, as applied at the last step
+  // (per leg, B, N; zero without compensators).
+  const LegVectors& compensation_f_B() const;
 
   // How many of the scenario's load events the plant has taken so far.
   int load_events_applied() const { return static_cast<int>(next_event_); }
@@ -81,6 +85,7 @@ class ClosedLoop {
   RobotState estimate_, truth_;
   SensorData sensors_;
   std::unique_ptr<control::KalmanEstimator> kalman_;
+  std::vector<std::unique_ptr<compensators::Plugin>> plugins_;
   std::unique_ptr<control::Controller> controller_;  // null: no torque (passive)
   control::LocomotionController* loco_ = nullptr;     // controller_, when it is that
   std::vector<std::int64_t> event_steps_;            // the physics step of each load event

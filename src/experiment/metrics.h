@@ -1,4 +1,5 @@
-// Running statistics of a run's steady window.
+// The run's own measurements: the steady window's whole attitude and motion, and the
+// attitude's answer to each load event.
 #pragma once
 
 #include <algorithm>
@@ -6,76 +7,57 @@
 #include <cstdint>
 
 #include "common/robot_state.h"
+#include "common/stats.h"
 
 namespace mmc::experiment {
 
-// Mean and standard deviation by Welford's update.
-class RunningStat {
- public:
-  void Add(double x) {
-    ++n_;
-    const double d = x - mean_;
-    mean_ += d / static_cast<double>(n_);
-    m2_ += d * (x - mean_);
-    sum_sq_ += x * x;
-  }
-  std::int64_t count() const { return n_; }
-  double mean() const { return n_ ? mean_ : NAN; }
-  double stddev() const { return n_ > 1 ? std::sqrt(m2_ / static_cast<double>(n_ - 1)) : NAN; }
-  double rms() const { return n_ ? std::sqrt(sum_sq_ / static_cast<double>(n_)) : NAN; }
-  template <class A>
-  void State(A& ar) {
-    ar(n_)(mean_)(m2_)(sum_sq_);
-  }
-
- private:
-  std::int64_t n_ = 0;
-  double mean_ = 0, m2_ = 0, sum_sq_ = 0;
-};
-
 struct Metrics {
-  RunningStat pitch_deg, abs_pitch_deg, roll_deg, height_m, vx_mps, vy_mps;
+  AttitudeStats attitude;          // roll and pitch, deg, with strides of one gait cycle
+  RunningStat abs_pitch_deg, height_m, vx_mps, vy_mps;
   Vec3 p_start = Vec3::Zero();
   Vec3 p_end = Vec3::Zero();
   bool started = false;
+
+  explicit Metrics(double stride_s = 1.0) : attitude(stride_s) {}
 
   // height_above_ground_m: torso height above the terrain under it.
   void Add(const RobotState& s, double height_above_ground_m) {
     if (!started) p_start = s.p_WB;
     started = true;
     p_end = s.p_WB;
-    pitch_deg.Add(s.rpy.y() * kDegPerRad);
+    attitude.Add(s.time_s, s.rpy.x() * kDegPerRad, s.rpy.y() * kDegPerRad);
     abs_pitch_deg.Add(std::abs(s.rpy.y()) * kDegPerRad);
-    roll_deg.Add(s.rpy.x() * kDegPerRad);
     height_m.Add(height_above_ground_m);
     vx_mps.Add(s.v_WB.x());
     vy_mps.Add(s.v_WB.y());
   }
   template <class A>
   void State(A& ar) {
-    ar(pitch_deg)(abs_pitch_deg)(roll_deg)(height_m)(vx_mps)(vy_mps)(p_start)(p_end)(started);
+    ar(attitude)(abs_pitch_deg)(height_m)(vx_mps)(vy_mps)(p_start)(p_end)(started);
   }
 };
 
 // The attitude's answer to a load event at t_s: the largest |roll| and |pitch| after it
-// (deg), and the settle time, from the event until both stay within `band_deg` of zero
-// for `hold_s` (NaN while they have not).
+// (deg, raw), and the settle time, from the event until both, each averaged over the last
+// gait cycle, stay within `band_deg` of zero for `hold_s` (NaN while they have not). The
+// trot's own ripple would otherwise decide a narrow band.
 struct LoadResponse {
   double t_s = 0.0;
   double peak_abs_pitch_deg = 0.0, peak_abs_roll_deg = 0.0;
   double settle_s = NAN;
 
-  void Add(const RobotState& s, double band_deg, double hold_s) {
-    const double pitch = std::abs(s.rpy.y()) * kDegPerRad, roll = std::abs(s.rpy.x()) * kDegPerRad;
-    peak_abs_pitch_deg = std::max(peak_abs_pitch_deg, pitch);
-    peak_abs_roll_deg = std::max(peak_abs_roll_deg, roll);
+  // roll and pitch raw and over the last gait cycle, deg
+  void Add(double time_s, double roll_deg, double pitch_deg, double roll_cycle_deg, double pitch_cycle_deg,
+           double band_deg, double hold_s) {
+    peak_abs_pitch_deg = std::max(peak_abs_pitch_deg, std::abs(pitch_deg));
+    peak_abs_roll_deg = std::max(peak_abs_roll_deg, std::abs(roll_deg));
     if (!std::isnan(settle_s)) return;
-    if (pitch > band_deg || roll > band_deg) {
+    if (std::abs(pitch_cycle_deg) > band_deg || std::abs(roll_cycle_deg) > band_deg) {
       inside_since_s_ = NAN;
       return;
     }
-    if (std::isnan(inside_since_s_)) inside_since_s_ = s.time_s;
-    if (s.time_s - inside_since_s_ >= hold_s) settle_s = inside_since_s_ - t_s;
+    if (std::isnan(inside_since_s_)) inside_since_s_ = time_s;
+    if (time_s - inside_since_s_ >= hold_s) settle_s = inside_since_s_ - t_s;
   }
   template <class A>
   void State(A& ar) {

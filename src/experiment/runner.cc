@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/atomic_file.h"
+#include "common/stats_json.h"
 #include "experiment/signals.h"
 
 namespace mmc::experiment {
@@ -20,26 +21,6 @@ static_assert(std::atomic<int>::is_always_lock_free, "a signal handler stores it
 
 double WallSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-// The windows between the motor map's toggles.
-std::vector<Window> MakeWindows(const Scenario& s) {
-  const control::AttitudeMotorMapParams& mm = s.compensators.motor_map;
-  std::vector<Window> w;
-  if (mm.mode == "off") return w;
-  std::vector<double> edges = {0.0};
-  for (double t : mm.toggle_times_s) {
-    if (t < s.duration_s) edges.push_back(t);
-  }
-  edges.push_back(s.duration_s);
-  for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
-    Window win;
-    win.from_s = edges[i];
-    win.to_s = edges[i + 1];
-    win.map_on = control::MotorMapEnabledAt(mm, 0.5 * (edges[i] + edges[i + 1]));
-    w.push_back(win);
-  }
-  return w;
 }
 
 // Empty when the state is safe, otherwise the reason.
@@ -68,29 +49,7 @@ void PrepareOutputFolder(const std::string& dir) {
   std::filesystem::remove(probe, ec);
 }
 
-// What each neuron's output of map k applies, per leg (Fig. 6 shows applied forces, not
-// weights).
-void ExportAppliedForces(const control::AttitudeMotorMap& mm, int k, const model::RobotDescription& robot,
-                         const std::string& path) {
-  AtomicFile file(path);
-  std::ofstream& f = file.stream();
-  f.precision(9);
-  const auto& map = mm.map(k);
-  f << "neuron";
-  for (int j = 0; j < map.params().n_in; ++j) f << ",in_" << j;
-  for (const std::string& leg : robot.params.leg_names) f << ",fx_" << leg << ",fy_" << leg << ",fz_" << leg;
-  f << "\n";
-  for (int i = 0; i < map.size(); ++i) {
-    f << i;
-    for (int j = 0; j < map.params().n_in; ++j) f << "," << map.input_weights()(i, j);
-    const LegVectors applied = mm.Applied(map.output_weights().row(i).transpose(), k);
-    for (const Vec3& force : applied) f << "," << force.x() << "," << force.y() << "," << force.z();
-    f << "\n";
-  }
-  file.Commit();
-}
-
-constexpr char kCheckpointMagic[] = "MMC-CHECKPOINT-3";
+constexpr char kCheckpointMagic[] = "MMC-CHECKPOINT-4";
 
 std::string ReadFile(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
@@ -115,7 +74,7 @@ std::uint64_t RestoreCheckpoint(const std::string& dir, RunDriver* driver) {
   const std::string path = dir + "/checkpoint.bin";
   if (!std::filesystem::is_regular_file(path)) {
     throw ConfigError(path + ": no checkpoint to resume from (a run saves one when a "
-                      "signal stops it, and every motor_map.checkpoint_period_s until it ends)");
+                      "signal stops it, and every checkpoint_period_s until it ends)");
   }
   std::string bytes = ReadFile(path);
   std::uint64_t sum = 0;
@@ -155,9 +114,11 @@ RunDriver::RunDriver(const Scenario& s)
     : scenario_(s),
       sim_(std::make_unique<ClosedLoop>(s)),
       steps_(std::llround(s.duration_s / s.plant.physics_dt_s)),
+      roll_cycle_deg_(std::llround(s.locomotion.gait_period_s / s.plant.physics_dt_s)),
+      pitch_cycle_deg_(std::llround(s.locomotion.gait_period_s / s.plant.physics_dt_s)),
       wall_start_s_(WallSeconds()) {
   result_.initial_state = sim_->truth();
-  result_.windows = MakeWindows(s);
+  result_.steady = Metrics(s.locomotion.gait_period_s);
 }
 
 bool RunDriver::Step() {
@@ -167,14 +128,14 @@ bool RunDriver::Step() {
     for (Observer* o : observers_) o->OnStart(*sim_);
   }
   if (const int signal = StopRequested()) {
-    result_.status = "interrupted";
+    result_.status = RunStatus::kInterrupted;
     result_.signal = signal;
     ended_ = true;
     return false;
   }
   sim_->Step();
   if (const auto& d = sim_->diverged()) {
-    result_.status = "diverged";
+    result_.status = RunStatus::kDiverged;
     result_.diverged_component = d->component;
     result_.diverged_at_s = d->time_s;
     ended_ = true;
@@ -183,37 +144,25 @@ bool RunDriver::Step() {
   ++result_.physics_steps;
   const RobotState& state = sim_->truth();
   const double height = sim_->HeightAboveGround();
-  // metrics
+  // metrics: the steady window's, and each compensator's own
   const LogParams& log = scenario_.log;
-  if (state.time_s >= log.metrics_start_s) {
-    result_.steady.Add(state, height);
-    if (const auto* mm = sim_->motor_map()) {
-      result_.reward.Add(mm->last_reward());
-      // each input the map acted on, once: between updates it holds the same one
-      if (mm->updates() != measured_updates_) {
-        measured_updates_ = mm->updates();
-        mm->map().Measure(mm->input(), &result_.coverage);
-      }
-    }
-  }
-  for (Window& w : result_.windows) {
-    if (state.time_s >= w.from_s + log.window_settle_s && state.time_s < w.to_s) {
-      w.pitch_deg.Add(state.rpy.y() * kDegPerRad);
-      w.roll_deg.Add(state.rpy.x() * kDegPerRad);
-      w.vx_mps.Add(state.v_WB.x());
-    }
-  }
+  const bool steady = state.time_s >= log.metrics_start_s;
+  if (steady) result_.steady.Add(state, height);
+  for (const auto& p : sim_->plugins()) p->Observe({state, steady});
   // the answer to the latest load event, until the next one
+  const double roll_deg = state.rpy.x() * kDegPerRad, pitch_deg = state.rpy.y() * kDegPerRad;
+  const double roll_cycle = roll_cycle_deg_.Add(roll_deg), pitch_cycle = pitch_cycle_deg_.Add(pitch_deg);
   if (const int k = sim_->load_events_applied(); k > 0) {
     if (static_cast<int>(result_.load_responses.size()) < k) {
       result_.load_responses.emplace_back().t_s = scenario_.load_events[k - 1].t_s;
     }
-    result_.load_responses.back().Add(state, log.settle_band_deg, log.settle_hold_s);
+    result_.load_responses.back().Add(state.time_s, roll_deg, pitch_deg, roll_cycle, pitch_cycle,
+                                      log.settle_band_deg, log.settle_hold_s);
   }
   // safety
   if (state.time_s >= scenario_.safety.arm_after_s) {
     result_.fall_reason = FallReason(scenario_.safety, state, height);
-    if (!result_.fall_reason.empty()) result_.status = "fell";
+    if (!result_.fall_reason.empty()) result_.status = RunStatus::kFell;
   }
   for (Observer* o : observers_) o->OnStep(*sim_, result_);
   ended_ = !result_.fall_reason.empty() || result_.physics_steps >= steps_;
@@ -229,21 +178,26 @@ const RunResult& RunDriver::Finish() {
     result_.mpc_failures = loco->mpc_failures();
     result_.wbic_failures = loco->wbic_failures();
   }
+  if (const auto* c = sim_->controller(); c && c->compensators()) result_.safety = c->compensators()->counts();
+  result_.compensators = nlohmann::json::object();
+  for (const auto& p : sim_->plugins()) p->Summarize(&result_.compensators);
   result_.wall_time_s = WallSeconds() - wall_start_s_;
   for (Observer* o : observers_) o->OnEnd(*sim_, result_);
   return result_;
 }
 
 void RunDriver::SaveState(StateWriter& w) const {
-  w(result_)(measured_updates_)(started_);
+  w(result_)(started_)(roll_cycle_deg_)(pitch_cycle_deg_);
+  for (const auto& p : sim_->plugins()) p->SaveState(w);
   sim_->SaveState(w);
 }
 
 void RunDriver::RestoreState(StateReader& r) {
-  r(result_)(measured_updates_)(started_);
+  r(result_)(started_)(roll_cycle_deg_)(pitch_cycle_deg_);
+  for (const auto& p : sim_->plugins()) p->RestoreState(r);
   sim_->RestoreState(r);
   // a checkpoint written when a signal stopped the run continues as a running one
-  result_.status = "completed";
+  result_.status = RunStatus::kCompleted;
   result_.signal = 0;
 }
 
@@ -270,11 +224,11 @@ RunResult Execute(const Scenario& s, const std::string& out_dir, bool resume,
       SaveScenario(s, out_dir + "/scenario.resolved.yaml");
       SaveRobot(driver.sim().robot().params, out_dir + "/robot.resolved.yaml");
     }
-    log = std::make_unique<LogObserver>(out_dir, StandardSignals(driver.sim().robot()),
-                                        s.log.period_s, s.plant.physics_dt_s, log_bytes);
+    log = std::make_unique<LogObserver>(out_dir, StandardSignals(driver.sim()), s.log.period_s,
+                                        s.plant.physics_dt_s, log_bytes);
     driver.AddObserver(log.get());
-    if (const double period = s.compensators.motor_map.checkpoint_period_s; period > 0) {
-      checkpoints.emplace("motor_map.checkpoint_period_s", period, s.plant.physics_dt_s);
+    if (s.checkpoint_period_s > 0) {
+      checkpoints.emplace("checkpoint_period_s", s.checkpoint_period_s, s.plant.physics_dt_s);
     }
   }
   while (driver.Step()) {
@@ -283,25 +237,13 @@ RunResult Execute(const Scenario& s, const std::string& out_dir, bool resume,
     }
   }
   // a stopped run can always be resumed; one that ended has nothing left to resume
-  const bool interrupted = driver.result().status == "interrupted";
+  const bool interrupted = driver.result().status == RunStatus::kInterrupted;
   if (!out_dir.empty() && interrupted) WriteCheckpoint(out_dir, driver, log->Flush());
   const RunResult result = driver.Finish();
   if (!out_dir.empty() && !interrupted) std::filesystem::remove(out_dir + "/checkpoint.bin");
-
-  if (const auto* mm = result.status == "diverged" ? nullptr : driver.sim().motor_map()) {
-    std::string save = s.compensators.motor_map.save_file;
-    if (!save.empty() && std::filesystem::path(save).is_relative() && !out_dir.empty()) {
-      save = out_dir + "/" + save;
-    }
-    if (!save.empty()) mm->Save(save);
-    if (!out_dir.empty()) {
-      // a split structure's roll map beside its pitch map
-      for (int k = 0; k < mm->num_maps(); ++k) {
-        auto file = [&](const std::string& name) { return out_dir + "/" + (k ? control::RollFile(name) : name); };
-        mm->map(k).ExportCsv(file("map_weights.csv"));
-        ExportAppliedForces(*mm, k, driver.sim().robot(), file("map_applied.csv"));
-      }
-    }
+  // a diverged run's state is not worth keeping
+  if (result.status != RunStatus::kDiverged) {
+    for (const auto& p : driver.sim().plugins()) p->Export(out_dir);
   }
   if (!out_dir.empty()) {
     WriteFileAtomically(out_dir + "/summary.json", SummaryJson(s, result).dump(2) + "\n");
@@ -323,12 +265,11 @@ RunResult ResumeScenario(const Scenario& s, const std::string& out_dir,
 }
 
 nlohmann::json SummaryJson(const Scenario& s, const RunResult& r) {
-  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
   const Metrics& m = r.steady;
   nlohmann::json j;
   j["scenario"] = s.name;
   j["seed"] = s.seed;
-  j["status"] = r.status;
+  j["status"] = NameOf(r.status, kRunStatusNames);
   if (!r.fall_reason.empty()) j["fall_reason"] = r.fall_reason;
   if (r.signal) j["signal"] = r.signal;
   if (!r.diverged_component.empty()) {
@@ -338,48 +279,27 @@ nlohmann::json SummaryJson(const Scenario& s, const RunResult& r) {
   j["physics_steps"] = r.physics_steps;
   j["wall_time_s"] = r.wall_time_s;
   j["real_time_factor"] = r.end_time_s / std::max(r.wall_time_s, 1e-9);
-  j["steady"] = {
-      {"from_s", s.log.metrics_start_s},
-      {"samples", m.pitch_deg.count()},
-      {"mean_pitch_deg", num(m.pitch_deg.mean())},
-      {"mean_abs_pitch_deg", num(m.abs_pitch_deg.mean())},
-      {"std_pitch_deg", num(m.pitch_deg.stddev())},
-      {"rms_pitch_deg", num(m.pitch_deg.rms())},
-      {"mean_roll_deg", num(m.roll_deg.mean())},
-      {"mean_height_m", num(m.height_m.mean())},
-      {"mean_vx_mps", num(m.vx_mps.mean())},
-      {"mean_vy_mps", num(m.vy_mps.mean())},
-      {"drift_xy_m", num((m.p_end - m.p_start).head<2>().norm())},
-  };
+  nlohmann::json steady = {{"from_s", s.log.metrics_start_s}, {"samples", m.attitude.pitch().count()}};
+  AddAttitudeJson(m.attitude, &steady);
+  steady["mean_abs_pitch_deg"] = JsonNumber(m.abs_pitch_deg.mean());
+  steady["mean_height_m"] = JsonNumber(m.height_m.mean());
+  steady["mean_vx_mps"] = JsonNumber(m.vx_mps.mean());
+  steady["mean_vy_mps"] = JsonNumber(m.vy_mps.mean());
+  steady["drift_xy_m"] = JsonNumber((m.p_end - m.p_start).head<2>().norm());
+  j["steady"] = steady;
   // over the whole run
   j["lateral_drift_m"] = std::abs(r.final_state.p_WB.y() - r.initial_state.p_WB.y());
   j["distance_x_m"] = r.final_state.p_WB.x() - r.initial_state.p_WB.x();
   j["mpc_failures"] = r.mpc_failures;
-  if (!r.windows.empty()) {
-    j["motor_map"] = {{"mode", s.compensators.motor_map.mode},
-                      {"axes", s.compensators.motor_map.axes},
-                      {"mean_reward", num(r.reward.mean())},
-                      {"coverage", num(r.coverage.inputs ? r.coverage.fraction() : NAN)},
-                      {"quantisation_error", num(r.coverage.inputs ? r.coverage.mean_quantisation() : NAN)}};
-    if (s.compensators.motor_map.axes == "roll_pitch") {
-      j["motor_map"]["structure"] = s.compensators.motor_map.structure;
-    }
-    for (const Window& w : r.windows) {
-      j["windows"].push_back({{"from_s", w.from_s},
-                              {"to_s", w.to_s},
-                              {"map_on", w.map_on},
-                              {"mean_pitch_deg", num(w.pitch_deg.mean())},
-                              {"std_pitch_deg", num(w.pitch_deg.stddev())},
-                              {"rms_pitch_deg", num(w.pitch_deg.rms())},
-                              {"mean_roll_deg", num(w.roll_deg.mean())},
-                              {"mean_vx_mps", num(w.vx_mps.mean())}});
-    }
-  }
+  j["safety"] = {{"norm_clamped_steps", r.safety.norm_clamped},
+                 {"rate_limited_steps", r.safety.rate_limited},
+                 {"non_finite_steps", r.safety.non_finite}};
+  j.update(r.compensators);
   for (const LoadResponse& e : r.load_responses) {
     j["load_events"].push_back({{"t_s", e.t_s},
                                 {"peak_abs_pitch_deg", e.peak_abs_pitch_deg},
                                 {"peak_abs_roll_deg", e.peak_abs_roll_deg},
-                                {"settle_s", num(e.settle_s)}});
+                                {"settle_s", JsonNumber(e.settle_s)}});
   }
   j["wbic_failures"] = r.wbic_failures;
   return j;

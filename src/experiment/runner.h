@@ -5,32 +5,30 @@
 #pragma once
 
 #include <memory>
+#include <ostream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "common/stats.h"
 #include "experiment/closed_loop.h"
 #include "experiment/metrics.h"
 #include "experiment/scenario.h"
-#include "motormap/motor_map.h"
 
 namespace mmc::experiment {
 
-// The motor map's on/off windows: stats over [from_s + settle, to_s).
-struct Window {
-  double from_s = 0.0, to_s = 0.0;
-  bool map_on = false;
-  RunningStat pitch_deg, roll_deg, vx_mps;
+// How a run ended: completed, fell, interrupted (a stop request: a signal) or diverged
+// (a NaN or an infinity).
+enum class RunStatus { kCompleted, kFell, kInterrupted, kDiverged };
+inline constexpr Names<RunStatus, 4> kRunStatusNames = {{{RunStatus::kCompleted, "completed"},
+                                                         {RunStatus::kFell, "fell"},
+                                                         {RunStatus::kInterrupted, "interrupted"},
+                                                         {RunStatus::kDiverged, "diverged"}}};
 
-  template <class A>
-  void State(A& ar) {
-    ar(from_s)(to_s)(map_on)(pitch_deg)(roll_deg)(vx_mps);
-  }
-};
+inline std::ostream& operator<<(std::ostream& o, RunStatus s) { return o << NameOf(s, kRunStatusNames); }
 
 struct RunResult {
-  // completed | fell | interrupted (a stop request: a signal) | diverged (NaN or infinity)
-  std::string status = "completed";
+  RunStatus status = RunStatus::kCompleted;
   std::string fall_reason;
   int signal = 0;                    // interrupted: the signal's number
   std::string diverged_component;    // diverged: where, and when
@@ -41,15 +39,16 @@ struct RunResult {
   Metrics steady;                    // over [log.metrics_start_s, end]
   RobotState initial_state, final_state;
   int mpc_failures = 0, wbic_failures = 0;
-  std::vector<Window> windows;       // with a motor map configured
-  RunningStat reward;                // the map's reward, over the steady window
-  motormap::Coverage coverage;       // of map 0's inputs, over the steady window while on
+  control::SafetyCounts safety;      // the compensators' safety stage
   std::vector<LoadResponse> load_responses;  // one per load event applied
+  // what each compensator's plug-in reports (its sections of summary.json), at the end
+  nlohmann::json compensators = nlohmann::json::object();
 
+  bool ok() const { return status == RunStatus::kCompleted; }
   template <class A>
   void State(A& ar) {
     ar(status)(fall_reason)(signal)(physics_steps)(steady)(initial_state)(mpc_failures)
-        (wbic_failures)(windows)(reward)(coverage)(load_responses);
+        (wbic_failures)(load_responses);
   }
 };
 
@@ -104,16 +103,16 @@ class RunDriver {
   RunResult result_;
   std::int64_t steps_;
   bool started_ = false, ended_ = false, finished_ = false;
-  std::int64_t measured_updates_ = 0;  // the map updates whose input coverage has counted
+  MovingAverage roll_cycle_deg_, pitch_cycle_deg_;  // over the last gait cycle, for settle times
   double wall_start_s_;
 };
 
 // Runs `s`; with a non-empty out_dir, creates it and writes scenario.resolved.yaml,
-// robot.resolved.yaml, log.csv (and log.units.json), summary.json and, with a motor map,
-// map_weights.csv and the saved map (not after a divergence). Every file appears whole
-// or not at all (common/atomic_file.h). It saves out_dir/checkpoint.bin when it is
-// interrupted, and with motor_map.checkpoint_period_s also at that period; the checkpoint
-// goes once the run has ended otherwise. `observers` (not owned) watch the run too.
+// robot.resolved.yaml, log.csv (and log.units.json), summary.json and each compensator's
+// files (not after a divergence). Every file appears whole or not at all
+// (common/atomic_file.h). It saves out_dir/checkpoint.bin when it is interrupted, and with
+// checkpoint_period_s also at that period; the checkpoint goes once the run has ended
+// otherwise. `observers` (not owned) watch the run too.
 RunResult RunScenario(const Scenario& s, const std::string& out_dir,
                       const std::vector<Observer*>& observers = {});
 // Continues the run whose folder is out_dir from its checkpoint: `s` must be the

@@ -74,6 +74,7 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
   ApplyOverrides(root, overrides);
   root = WithProfile(root, source);
   Scenario s = LoadParams<Scenario>(root, source);
+  s.source = source;
   for (std::size_t i = 1; i < s.load_events.size(); ++i) {
     if (s.load_events[i].t_s <= s.load_events[i - 1].t_s) {
       throw ConfigError(source + ": field 'load_events[" + std::to_string(i) +
@@ -84,9 +85,17 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
     throw ConfigError(source + ": field 'load_events': the oracle (controller_knows_load) knows "
                       "one load; it cannot follow load events");
   }
+  const double stride_s = s.locomotion.gait_period_s;
+  if (s.duration_s - s.log.metrics_start_s < stride_s) {
+    throw ConfigError(source + ": field 'log.metrics_start_s' is " + FormatNumber(s.log.metrics_start_s) +
+                      ", which leaves " + FormatNumber(s.duration_s - s.log.metrics_start_s) +
+                      " s of the run (duration_s " + FormatNumber(s.duration_s) +
+                      ") to measure, shorter than one gait cycle (" + FormatNumber(stride_s) +
+                      " s); allowed range " + FormatRange({0.0, s.duration_s - stride_s}));
+  }
   if (s.robot.empty()) s.robot = model::DefaultRobotPath();
   ResolveBeside(dir, &s.robot);
-  ResolveBeside(dir, &s.compensators.motor_map.load_file);
+  compensators::Registry::ResolvePaths(s.compensators, dir);
   if (!std::filesystem::is_regular_file(s.robot)) {
     throw ConfigError(source + ": field 'robot': file '" + s.robot + "' not found");
   }

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "common/config.h"
-#include "control/compensators/registry.h"
+#include "compensators/registry.h"
 #include "control/estimator/kalman.h"
 #include "control/locomotion/locomotion.h"
 #include "control/stand_up/stand_up.h"
@@ -35,23 +35,28 @@ struct SafetyParams {
 
 // What the controller sees: the simulator's true state ("cheater mode", the default) or
 // the linear Kalman filter on the IMU (plant.*_noise) and leg kinematics.
+enum class EstimatorType { kGroundTruth, kKalman };
+inline constexpr Names<EstimatorType, 2> kEstimatorTypeNames = {
+    {{EstimatorType::kGroundTruth, "ground_truth"}, {EstimatorType::kKalman, "kalman"}}};
+
 struct EstimatorParams {
-  std::string type = "ground_truth";  // ground_truth | kalman
+  EstimatorType type = EstimatorType::kGroundTruth;
   control::KalmanParams kalman;
 
   template <class V>
   void Visit(V& v) {
-    v("type", type, Choices{"ground_truth", "kalman"});
+    v("type", type, kEstimatorTypeNames);
     v.Section("kalman", kalman);
   }
 };
 
 struct LogParams {
   double period_s = 0.002;        // log.csv row period
-  double metrics_start_s = 0.0;   // steady-state metrics average over [this, end]
-  double window_settle_s = 1.0;   // per on/off window of the motor map, skip this much
-  // a load event's response has settled when |roll| and |pitch| stay within this band
-  // for this long
+  // steady-state metrics average over [this, end], which must hold one gait cycle
+  double metrics_start_s = 0.0;
+  double window_settle_s = 1.0;   // per on/off window of a compensator, skip this much
+  // a load event's response has settled when |roll| and |pitch|, each averaged over the
+  // last gait cycle, stay within this band for this long
   double settle_band_deg = 0.5;
   double settle_hold_s = 2.0;
 
@@ -65,6 +70,11 @@ struct LogParams {
   }
 };
 
+enum class ControllerType { kStandUp, kLocomotion, kPassive };
+inline constexpr Names<ControllerType, 3> kControllerTypeNames = {{{ControllerType::kStandUp, "stand_up"},
+                                                                   {ControllerType::kLocomotion, "locomotion"},
+                                                                   {ControllerType::kPassive, "passive"}}};
+
 struct Scenario {
   std::string name = "unnamed";
   // A named set of defaults under this file's fields (experiments/profiles/NAME.yaml):
@@ -73,7 +83,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   double duration_s = 5.0;
   std::string robot;               // robot YAML; relative to the scenario file; empty: shipped
-  std::string controller = "stand_up";
+  ControllerType controller = ControllerType::kStandUp;
   // The oracle baseline: the controller's model carries the load too (and the MPC's mass
   // grows by the load's mass). Off, as it must be for every other run.
   bool controller_knows_load = false;
@@ -87,10 +97,16 @@ struct Scenario {
   sim::InitialPose initial;
   control::StandUpParams stand_up;
   control::LocomotionParams locomotion;
-  control::CompensatorParams compensators;  // their sections sit at the top level
+  compensators::CompensatorParams compensators;  // their sections sit at the top level
   EstimatorParams estimator;
   SafetyParams safety;
   LogParams log;
+  // how often a run with an output folder saves a checkpoint of everything it would need
+  // to continue (cheetah-mmc run --resume DIR), s of simulated time; 0: only when a
+  // signal stops it
+  double checkpoint_period_s = 0.0;
+  // Where it was loaded from, for errors found after loading; not a field of the file.
+  std::string source = "scenario";
 
   template <class V>
   void Visit(V& v) {
@@ -99,7 +115,7 @@ struct Scenario {
     v("seed", seed);
     v("duration_s", duration_s, Range{0.0, 1e5});
     v("robot", robot);
-    v("controller", controller, Choices{"stand_up", "locomotion", "passive"});
+    v("controller", controller, kControllerTypeNames);
     v("controller_knows_load", controller_knows_load);
     v.Section("plant", plant);
     v.Section("actuator", actuator);
@@ -113,6 +129,7 @@ struct Scenario {
     v.Section("estimator", estimator);
     v.Section("safety", safety);
     v.Section("log", log);
+    v("checkpoint_period_s", checkpoint_period_s, Range{0.0, 1e6});
   }
 };
 

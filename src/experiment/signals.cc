@@ -7,7 +7,8 @@
 
 namespace mmc::experiment {
 
-std::vector<Signal> StandardSignals(const model::RobotDescription& robot) {
+std::vector<Signal> StandardSignals(const ClosedLoop& loop) {
+  const model::RobotDescription& robot = loop.robot();
   std::vector<Signal> c;
   auto add = [&](std::string name, std::string unit, std::function<double(const ClosedLoop&)> f) {
     c.push_back({std::move(name), std::move(unit), std::move(f)});
@@ -41,36 +42,35 @@ std::vector<Signal> StandardSignals(const model::RobotDescription& robot) {
         [leg](const ClosedLoop& sim) { return sim.truth().contact[leg] ? 1.0 : 0.0; });
   }
   add("load_events", "1", [](const ClosedLoop& sim) { return double(sim.load_events_applied()); });
-  add("mm_on", "1", [](const ClosedLoop& sim) {
-    const auto* mm = sim.motor_map();
-    return mm && mm->enabled_at(sim.truth().time_s) ? 1.0 : 0.0;
-  });
-  add("mm_reward", "1", [](const ClosedLoop& sim) {
-    const auto* mm = sim.motor_map();
-    return mm ? mm->last_reward() : 0.0;
-  });
+  // every compensator's forces summed, after the safety stage (B, N, the foot on the ground)
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    for (int k : {0, 2}) {
-      add(std::string("mm_f") + kAxes[k] + "_" + robot.params.leg_names[leg], "N",
-          [leg, k](const ClosedLoop& sim) {
-            const auto* loco = sim.locomotion();
-            return loco ? loco->compensation().f_B[leg][k] : 0.0;
-          });
+    for (int k = 0; k < 3; ++k) {
+      add(std::string("comp_f") + kAxes[k] + "_" + robot.params.leg_names[leg], "N",
+          [leg, k](const ClosedLoop& sim) { return sim.compensation_f_B()[leg][k]; });
     }
   }
-  // the pitch moment about the COM, in B: what the ground applied, and what the MPC planned
-  add("ground_my_B", "N m", [](const ClosedLoop& sim) {
-    return (sim.truth().R_WB.transpose() * sim.plant().ground_moment_W()).y();
-  });
-  add("mpc_my_B", "N m", [](const ClosedLoop& sim) {
-    const auto* loco = sim.locomotion();
-    if (!loco) return 0.0;
-    const RobotState& s = sim.estimate();
-    const Vec3 p_com = s.p_WB + s.R_WB * loco->mpc().com_offset_B();
-    Vec3 m_W = Vec3::Zero();
-    for (int leg = 0; leg < kNumLegs; ++leg) m_W += (s.p_WF[leg] - p_com).cross(loco->mpc().forces()[leg]);
-    return (s.R_WB.transpose() * m_W).y();
-  });
+  // the roll and pitch moments about the COM, in B: what the ground applied, and what the
+  // MPC planned
+  for (int k = 0; k < 2; ++k) {
+    add(std::string("ground_m") + kAxes[k] + "_B", "N m", [k](const ClosedLoop& sim) {
+      return (sim.truth().R_WB.transpose() * sim.plant().ground_moment_W())[k];
+    });
+    add(std::string("mpc_m") + kAxes[k] + "_B", "N m", [k](const ClosedLoop& sim) {
+      const auto* loco = sim.locomotion();
+      if (!loco) return 0.0;
+      const RobotState& s = sim.estimate();
+      const Vec3 p_com = s.p_WB + s.R_WB * loco->mpc().com_offset_B();
+      Vec3 m_W = Vec3::Zero();
+      for (int leg = 0; leg < kNumLegs; ++leg) m_W += (s.p_WF[leg] - p_com).cross(loco->mpc().forces()[leg]);
+      return (s.R_WB.transpose() * m_W)[k];
+    });
+  }
+  // each compensator's own columns
+  for (const auto& p : loop.plugins()) {
+    for (compensators::Column& col : p->Columns()) {
+      add(col.name, col.unit, [read = std::move(col.read)](const ClosedLoop& sim) { return read(sim.truth()); });
+    }
+  }
   return c;
 }
 

@@ -20,9 +20,10 @@ struct Signal {
   std::function<double(const ClosedLoop&)> read;
 };
 
-// The true state, the joints, the contacts and the motor map, named after the robot's
-// legs and joints.
-std::vector<Signal> StandardSignals(const model::RobotDescription& robot);
+// The true state, the joints, the contacts, the compensators' summed forces after the
+// safety stage, the planned and the actual moments, named after the robot's legs and
+// joints; then each compensator's own columns.
+std::vector<Signal> StandardSignals(const ClosedLoop& sim);
 
 // Samples its signals into a row at the run's start and then every period_s, and hands
 // each row to Emit.

@@ -174,6 +174,11 @@ RobotDescription RobotDescription::Build(const mjModel* m, const RobotParams& pa
   r.mpc_mass_kg = params.mpc_mass_kg > 0.0 ? params.mpc_mass_kg : r.mass_kg;
   const Vec3 given(params.mpc_inertia_kg_m2[0], params.mpc_inertia_kg_m2[1], params.mpc_inertia_kg_m2[2]);
   r.mpc_inertia_B = given.minCoeff() > 0.0 ? given : Vec3(r.inertia_stand_B.diagonal());
+  const double weight_n = r.mass_kg * kGravity;
+  r.compensation_max_force_n = params.compensation_max_force_n > 0.0 ? params.compensation_max_force_n : weight_n;
+  r.compensation_max_force_rate_n_per_s = params.compensation_max_force_rate_n_per_s > 0.0
+                                              ? params.compensation_max_force_rate_n_per_s
+                                              : weight_n / 0.001;
   return r;
 }
 

@@ -39,6 +39,10 @@ struct RobotParams {
   // inertia about its centre of mass at the stand pose, both from the MJCF.
   double mpc_mass_kg = 0.0;
   std::array<double, 3> mpc_inertia_kg_m2 = {0.0, 0.0, 0.0};  // diagonal, in B
+  // The controller's safety stage on the compensators' summed force per leg. Zero: from
+  // the robot's weight W = m g, the norm W and the rate W per millisecond.
+  double compensation_max_force_n = 0.0;
+  double compensation_max_force_rate_n_per_s = 0.0;
 
   template <class V>
   void Visit(V& v) {
@@ -52,6 +56,8 @@ struct RobotParams {
     v("body_height_m", body_height_m, Range{0.02, 2.0});
     v("mpc_mass_kg", mpc_mass_kg, Range{0.0, 1000.0});
     v("mpc_inertia_kg_m2", mpc_inertia_kg_m2, Range{0.0, 1000.0});
+    v("compensation_max_force_n", compensation_max_force_n, Range{0.0, 1e5});
+    v("compensation_max_force_rate_n_per_s", compensation_max_force_rate_n_per_s, Range{0.0, 1e8});
   }
 };
 
@@ -108,6 +114,8 @@ struct RobotDescription {
   Mat3 inertia_stand_B = Mat3::Zero();    // about that COM, in B, kg m^2
   double mpc_mass_kg = 0.0;               // the MPC's body model: params or the MJCF's
   Vec3 mpc_inertia_B = Vec3::Zero();
+  double compensation_max_force_n = 0.0;  // the safety stage's limits: params or the weight's
+  double compensation_max_force_rate_n_per_s = 0.0;
 
   // Resolves every name and builds the chains; a model without the named bodies, joints,
   // sites or sensors, or whose legs are not in the stated order, is a ConfigError that

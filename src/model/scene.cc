@@ -29,7 +29,7 @@ Segment SlopeSegment(const TerrainParams& t, int i) {
 std::string BuildSceneXml(const TerrainParams& t, const std::string& robot_file) {
   std::ostringstream x;
   x.precision(10);
-  x << "<mujoco model=\"mini_cheetah_" << t.type << "\">\n"
+  x << "<mujoco model=\"mini_cheetah_" << NameOf(t.type, kTerrainTypeNames) << "\">\n"
     << "  <include file=\"" << robot_file << "\"/>\n"
     << "  <visual><headlight ambient=\"0.4 0.4 0.4\" diffuse=\"0.6 0.6 0.6\"/>"
     << "<global offwidth=\"1280\" offheight=\"720\"/></visual>\n"
@@ -46,7 +46,7 @@ std::string BuildSceneXml(const TerrainParams& t, const std::string& robot_file)
     << "    <light pos=\"0 0 3\" dir=\"0 0 -1\" directional=\"true\"/>\n"
     << "    <geom name=\"floor\" class=\"ground\" type=\"plane\" size=\"0 0 0.05\" "
        "material=\"grid\"/>\n";
-  if (t.type == "slopes") {
+  if (t.type == TerrainType::kSlopes) {
     for (int i = 0; i < t.slope_count; ++i) {
       const Segment s = SlopeSegment(t, i);
       // a box whose top face is the segment: rotate about y, then sink it by half its
@@ -67,7 +67,7 @@ std::string BuildSceneXml(const TerrainParams& t, const std::string& robot_file)
   return x.str();
 }
 
-TerrainProfile::TerrainProfile(const TerrainParams& t) : t_(t), slopes_(t.type == "slopes") {}
+TerrainProfile::TerrainProfile(const TerrainParams& t) : t_(t), slopes_(t.type == TerrainType::kSlopes) {}
 
 double TerrainProfile::Height(double x) const {
   const TerrainParams& t = t_;

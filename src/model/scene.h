@@ -9,9 +9,13 @@
 
 namespace mmc::model {
 
+enum class TerrainType { kFlat, kSlopes };
+inline constexpr Names<TerrainType, 2> kTerrainTypeNames = {{{TerrainType::kFlat, "flat"},
+                                                             {TerrainType::kSlopes, "slopes"}}};
+
 // The terrain under the robot. x is the walking direction.
 struct TerrainParams {
-  std::string type = "flat";    // flat | slopes
+  TerrainType type = TerrainType::kFlat;
   double friction = 0.8;        // ground friction coefficient; it governs every contact
   // slopes: after a flat run-in, `slope_count` planar segments alternate between
   // +slope_deg (uphill) and -slope_deg, each `slope_length_m` long in x, forming ridges.
@@ -22,7 +26,7 @@ struct TerrainParams {
 
   template <class V>
   void Visit(V& v) {
-    v("type", type, Choices{"flat", "slopes"});
+    v("type", type, kTerrainTypeNames);
     v("friction", friction, Range{0.05, 2.0});
     v("slope_deg", slope_deg, Range{0.0, 30.0});
     v("slope_length_m", slope_length_m, Range{0.3, 20.0});

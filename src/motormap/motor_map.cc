@@ -110,7 +110,7 @@ void BlockDistances(const double* w, int stride, const double* x, int n_in, int 
   }
 }
 
-double Schedule(bool exponential, double v0, double v1, double progress) {
+double Scheduled(bool exponential, double v0, double v1, double progress) {
   if (exponential && v0 > 0 && v1 > 0) return v0 * std::pow(v1 / v0, progress);
   return v0 + (v1 - v0) * progress;
 }
@@ -146,9 +146,9 @@ double PaperReward(double e_deg, double edot_deg_s, double beta) {
 
 void MotorMap::Configure(const MotorMapParams& params) {
   params_ = params;
-  euclidean_ = params_.lattice_metric == "euclidean";
-  exponential_ = params_.schedule == "exponential";
-  baseline_always_ = params_.baseline_update == "always";
+  euclidean_ = params_.lattice_metric == LatticeMetric::kEuclidean;
+  exponential_ = params_.schedule == Schedule::kExponential;
+  baseline_always_ = params_.baseline_update == BaselineUpdate::kAlways;
   alpha_.resize(params_.n_out);
   for (int k = 0; k < params_.n_out; ++k) alpha_[k] = params_.alpha[k % params_.alpha.size()];
   inv_scale_.resize(params_.n_in);
@@ -331,9 +331,9 @@ void MotorMap::Learn(ConstRef input, double reward, Ref output, double phase) {
 void MotorMap::AdvanceSchedule() {
   ++epoch_;
   const double p = std::min(1.0, static_cast<double>(epoch_) / params_.epochs);
-  eta_in_now_ = Schedule(exponential_, params_.eta_in, params_.eta_in_final, p);
-  eta_out_now_ = Schedule(exponential_, params_.eta_out, params_.eta_out_final, p);
-  radius_now_ = Schedule(exponential_, params_.radius, params_.radius_final, p);
+  eta_in_now_ = Scheduled(exponential_, params_.eta_in, params_.eta_in_final, p);
+  eta_out_now_ = Scheduled(exponential_, params_.eta_out, params_.eta_out_final, p);
+  radius_now_ = Scheduled(exponential_, params_.radius, params_.radius_final, p);
   if (mode_ == Mode::kNeverEnding) {
     eta_in_now_ = std::max(eta_in_now_, params_.floor_eta_in);
     eta_out_now_ = std::max(eta_out_now_, params_.floor_eta_out);

@@ -46,6 +46,16 @@
 
 namespace mmc::motormap {
 
+enum class Schedule { kLinear, kExponential };
+inline constexpr Names<Schedule, 2> kScheduleNames = {{{Schedule::kLinear, "linear"},
+                                                       {Schedule::kExponential, "exponential"}}};
+enum class LatticeMetric { kChebyshev, kEuclidean };
+inline constexpr Names<LatticeMetric, 2> kLatticeMetricNames = {{{LatticeMetric::kChebyshev, "chebyshev"},
+                                                                 {LatticeMetric::kEuclidean, "euclidean"}}};
+enum class BaselineUpdate { kAlways, kOnUpdate };
+inline constexpr Names<BaselineUpdate, 2> kBaselineUpdateNames = {{{BaselineUpdate::kAlways, "always"},
+                                                                   {BaselineUpdate::kOnUpdate, "on_update"}}};
+
 struct MotorMapParams {
   int rows = 30;
   int cols = 30;
@@ -58,8 +68,8 @@ struct MotorMapParams {
   double eta_out_final = 0.05;
   double radius = 10.0;            // initial neighbourhood radius, lattice cells (Table 1)
   double radius_final = 1.0;
-  std::string schedule = "exponential";     // linear | exponential (geometric)
-  std::string lattice_metric = "chebyshev"; // chebyshev | euclidean
+  Schedule schedule = Schedule::kExponential;           // linear, or geometric
+  LatticeMetric lattice_metric = LatticeMetric::kChebyshev;
   int iterations_per_epoch = 10;   // K: iterations between schedule steps
   int epochs = 1000;               // Table 1
 
@@ -68,7 +78,7 @@ struct MotorMapParams {
   double explore_ref_reward = 0.0; // R_x: 0 = exploration independent of the reward
   double gain_min = 0.1;           // exploration gain floor
   double sigma = 0.8;              // baseline rate (Table 1)
-  std::string baseline_update = "always";  // always | on_update
+  BaselineUpdate baseline_update = BaselineUpdate::kAlways;
   int phase_bins = 0;              // P: bins of the phase credit (0 = the paper's DeltaR)
   double phase_rate = 0.05;        // rho: rate of each bin's running mean of DeltaR
 
@@ -97,8 +107,8 @@ struct MotorMapParams {
     v("eta_out_final", eta_out_final, Range{0.0, 1.0});
     v("radius", radius, Range{0.0, 1000.0});
     v("radius_final", radius_final, Range{0.0, 1000.0});
-    v("schedule", schedule, Choices{"linear", "exponential"});
-    v("lattice_metric", lattice_metric, Choices{"chebyshev", "euclidean"});
+    v("schedule", schedule, kScheduleNames);
+    v("lattice_metric", lattice_metric, kLatticeMetricNames);
     v("iterations_per_epoch", iterations_per_epoch, Range{1, 1e6});
     v("epochs", epochs, Range{1, 1e8});
     v("alpha", alpha, Range{0.0, 1e6});
@@ -106,7 +116,7 @@ struct MotorMapParams {
     v("explore_ref_reward", explore_ref_reward, Range{0.0, 1e9});
     v("gain_min", gain_min, Range{0.0, 1.0});
     v("sigma", sigma, Range{0.0, 1.0});
-    v("baseline_update", baseline_update, Choices{"always", "on_update"});
+    v("baseline_update", baseline_update, kBaselineUpdateNames);
     v("phase_bins", phase_bins, Range{0, 10000});
     v("phase_rate", phase_rate, Range{0.0, 1.0});
     v("input_scale", input_scale, Range{1e-9, 1e9});

@@ -119,7 +119,7 @@ class Simulation {
     driver_ = std::make_unique<RunDriver>(scenario_);
     log_.reset();
     if (record_log_) {
-      log_ = std::make_unique<experiment::MemoryLog>(experiment::StandardSignals(driver_->sim().robot()),
+      log_ = std::make_unique<experiment::MemoryLog>(experiment::StandardSignals(driver_->sim()),
                                                      scenario_.log.period_s, scenario_.plant.physics_dt_s);
       driver_->AddObserver(log_.get());
     }
@@ -160,15 +160,19 @@ class Simulation {
       contact.mutable_at(leg) = x.contact[leg];
       for (int k = 0; k < 3; ++k) {
         p_WF.mutable_at(leg, k) = x.p_WF[leg][k];
-        f_B.mutable_at(leg, k) = sim.locomotion() ? sim.locomotion()->compensation().f_B[leg][k] : 0.0;
+        f_B.mutable_at(leg, k) = sim.compensation_f_B()[leg][k];
       }
     }
     d["contact"] = contact;
     d["p_WF"] = p_WF;
     d["compensation_f_B"] = f_B;
-    const auto* mm = sim.motor_map();
-    d["map_on"] = mm != nullptr && mm->enabled_at(x.time_s);
-    d["map_updates"] = mm ? mm->updates() : 0;
+    nlohmann::json compensators = nlohmann::json::object();
+    for (const auto& p : sim.plugins()) compensators[p->name()] = p->Snapshot(x.time_s);
+    d["compensators"] = FromJson(compensators);
+    // the motor map's, as before the plug-ins
+    const nlohmann::json mm = compensators.value("motor_map", nlohmann::json::object());
+    d["map_on"] = mm.value("on", false);
+    d["map_updates"] = mm.value("updates", std::int64_t{0});
     d["load_events_applied"] = sim.load_events_applied();
     return d;
   }
@@ -268,7 +272,7 @@ PYBIND11_MODULE(cheetah_mmc, m) {
       .def_readwrite("seed", &Scenario::seed)
       .def_readwrite("duration_s", &Scenario::duration_s)
       .def_readonly("profile", &Scenario::profile)
-      .def_readonly("controller", &Scenario::controller)
+      .def_property_readonly("controller", [](const Scenario& s) { return NameOf(s.controller, experiment::kControllerTypeNames); })
       .def("to_yaml", &ScenarioYaml)
       .def("with_overrides",
            [](const Scenario& s, const std::vector<std::string>& overrides) {

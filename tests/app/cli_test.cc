@@ -36,7 +36,7 @@ TEST(CliTest, InfoReportsNominalAndPlantMasses) {
 TEST(CliTest, RunWritesResolvedScenarioLogAndSummary) {
   const std::string out = testing::TempDir() + "/cli_run";
   std::filesystem::remove_all(out);
-  const Output o = RunCli("run " + kStandUp + " --set duration_s=3 --out " + out);
+  const Output o = RunCli("run " + kStandUp + " --set duration_s=3 --set log.metrics_start_s=2 --out " + out);
   ASSERT_EQ(o.code, 0) << o.text;
   std::ifstream summary(out + "/summary.json");
   const auto j = nlohmann::json::parse(summary);
@@ -89,7 +89,7 @@ TEST(CliTest, AnUnusableRobotOrOutputFolderIsBadInput) {
   EXPECT_NE(o.text.find("no body 'body'"), std::string::npos) << o.text;
   // an output folder that cannot exist: below a regular file
   std::ofstream(dir + "/a_file") << "x";
-  o = RunCli("run " + kStandUp + " --set duration_s=0.1 --out " + dir + "/a_file/out");
+  o = RunCli("run " + kStandUp + " --set duration_s=0.3 --set log.metrics_start_s=0 --out " + dir + "/a_file/out");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.text.find("--out '" + dir + "/a_file/out': cannot create the folder"), std::string::npos)
       << o.text;
@@ -102,7 +102,7 @@ std::pair<int, std::string> RunAndSignal(const std::string& name, const char* si
   std::filesystem::remove_all(out);
   const Output o = mmc::testing::RunShell(
       std::string(MMC_CLI) + " run " + mmc::DataPath("experiments/paper/learn_in_place.yaml") +
-      " --set duration_s=60 --out " + out + " > /dev/null 2>&1 & pid=$!; "
+      " --set duration_s=60 --set log.metrics_start_s=50 --out " + out + " > /dev/null 2>&1 & pid=$!; "
       "for i in $(seq 600); do [ -f " + out + "/log.csv.tmp ] && break; sleep 0.01; done; "
       "sleep 1; kill -" + signal + " $pid; wait $pid; exit $?");
   return {o.code, out};
@@ -138,7 +138,7 @@ std::string ReadAll(const std::string& path) {
 // map, the log and the metrics of the same run left alone, to the bit.
 TEST(CliTest, AKilledLearningRunResumesToTheSameMapBitForBit) {
   const std::string scenario = mmc::DataPath("experiments/paper/learn_in_place.yaml") +
-                               " --set duration_s=12 --set motor_map.checkpoint_period_s=0.5";
+                               " --set duration_s=12 --set log.metrics_start_s=6 --set checkpoint_period_s=0.5";
   const std::string alone = testing::TempDir() + "/cli_resume_alone";
   const std::string killed = testing::TempDir() + "/cli_resume_killed";
   std::filesystem::remove_all(alone);
@@ -168,7 +168,7 @@ TEST(CliTest, AKilledLearningRunResumesToTheSameMapBitForBit) {
 TEST(CliTest, ResumingWithoutACheckpointIsBadInput) {
   const std::string out = testing::TempDir() + "/cli_resume_none";
   std::filesystem::remove_all(out);
-  ASSERT_EQ(RunCli("run " + kStandUp + " --set duration_s=0.2 --out " + out).code, 0);
+  ASSERT_EQ(RunCli("run " + kStandUp + " --set duration_s=0.3 --set log.metrics_start_s=0 --out " + out).code, 0);
   const Output o = RunCli("run --resume " + out);
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.text.find(out + "/checkpoint.bin: no checkpoint to resume from"), std::string::npos) << o.text;
@@ -196,7 +196,7 @@ TEST(CliTest, ATerminalShowsAProgressLineAndQuietOrAPipeDoNot) {
   const Output quiet = mmc::testing::RunShell("script -qec '" + run + " --quiet' /dev/null");
   ASSERT_EQ(quiet.code, 0) << quiet.text;
   EXPECT_EQ(quiet.text.find("real time"), std::string::npos);
-  const Output piped = RunCli("run " + mmc::DataPath("experiments/trot_in_place.yaml") + " --set duration_s=4 --out " + out);
+  const Output piped = RunCli("run " + mmc::DataPath("experiments/trot_in_place.yaml") + " --set duration_s=4 --set log.metrics_start_s=1 --out " + out);
   EXPECT_EQ(piped.text.find("real time"), std::string::npos);
 }
 

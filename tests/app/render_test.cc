@@ -39,7 +39,7 @@ TEST(RenderTest, SnapshotShowsTheStandingRobot) {
   const std::string dir = testing::TempDir() + "/render_snap";
   std::filesystem::remove_all(dir);
   const Output o = RunShell(kXvfb + kCli + " render " + kScenario +
-                         " --set locomotion.gait=stand --set duration_s=1 --snapshot 0.8 --out " + dir);
+                         " --set locomotion.gait=stand --set duration_s=1 --set log.metrics_start_s=0 --snapshot 0.8 --out " + dir);
   ASSERT_EQ(o.code, 0) << o.text;
   const std::string png = dir + "/snapshot_0.8s.png";
   ASSERT_GT(std::filesystem::file_size(png), 1000u);
@@ -54,7 +54,7 @@ TEST(RenderTest, SnapshotShowsTheStandingRobot) {
 TEST(RenderTest, TwoSecondVideoHasSixtyFrames) {
   const std::string video = testing::TempDir() + "/render_video.mp4";
   std::filesystem::remove(video);
-  const Output o = RunShell(kXvfb + kCli + " render " + kScenario + " --set duration_s=2 --fps 30 --video " + video);
+  const Output o = RunShell(kXvfb + kCli + " render " + kScenario + " --set duration_s=2 --set log.metrics_start_s=0 --fps 30 --video " + video);
   ASSERT_EQ(o.code, 0) << o.text;
   const Output probe = RunShell("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
                              "stream=nb_read_frames -of csv=p=0 " + video);
@@ -63,7 +63,7 @@ TEST(RenderTest, TwoSecondVideoHasSixtyFrames) {
 
 TEST(RenderTest, WithoutADisplayItSaysSoAndExitsNonZero) {
   const Output o = RunShell("env -u DISPLAY -u WAYLAND_DISPLAY " + kCli + " render " + kScenario +
-                         " --set duration_s=0.1 --snapshot 0 --out " + testing::TempDir());
+                         " --set duration_s=0.3 --set log.metrics_start_s=0 --snapshot 0 --out " + testing::TempDir());
   EXPECT_EQ(o.code, 3) << o.text;
   EXPECT_NE(o.text.find("no OpenGL context"), std::string::npos) << o.text;
   EXPECT_NE(o.text.find("xvfb-run"), std::string::npos) << o.text;

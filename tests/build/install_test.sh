@@ -11,7 +11,7 @@ trap 'rm -rf "$prefix" "$work"' EXIT
 cmake --install "$build" --prefix "$prefix" > /dev/null
 cd "$work"
 "$prefix/bin/cheetah-mmc" run "$prefix/share/cheetah-mmc/experiments/stand_up.yaml" \
-  --set duration_s=3 --out out > run.txt
+  --set duration_s=3 --set log.metrics_start_s=2 --out out > run.txt
 grep -q '"status": "completed"' out/summary.json
 test -s out/log.csv
 # the shipped robot is the installed copy, not the source tree's

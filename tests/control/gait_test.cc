@@ -8,7 +8,7 @@ namespace mmc::control {
 namespace {
 
 TEST(GaitTest, TrotPairsAlternate) {
-  GaitScheduler g(NamedGait("trot"));
+  GaitScheduler g(NamedGait(GaitType::kTrot));
   for (double t = 0.0; t < 1.0; t += 0.0137) {
     const LegPhase fr = g.Phase(kFR, t), fl = g.Phase(kFL, t), hr = g.Phase(kHR, t), hl = g.Phase(kHL, t);
     EXPECT_EQ(fr.stance, hl.stance);
@@ -27,7 +27,7 @@ TEST(GaitTest, TrotPairsAlternate) {
 }
 
 TEST(GaitTest, CyclePhaseIsTimeOverThePeriodInStanceAndSwing) {
-  Gait gait = NamedGait("trot");
+  Gait gait = NamedGait(GaitType::kTrot);
   gait.duty = {0.3, 0.3, 0.3, 0.3};  // unequal stance and swing
   GaitScheduler g(gait);
   for (const double t : {0.0, 0.05, 0.077, 0.1, 0.2, 0.259, 0.3, 0.5}) {
@@ -35,11 +35,11 @@ TEST(GaitTest, CyclePhaseIsTimeOverThePeriodInStanceAndSwing) {
     EXPECT_NEAR(g.PhaseAt(t).CyclePhase(), want, 1e-9) << t;
   }
   // a stand is all stance, on the same clock
-  EXPECT_NEAR(GaitScheduler(NamedGait("stand")).PhaseAt(0.7).CyclePhase(), 0.7 / 0.26 - 2.0, 1e-9);
+  EXPECT_NEAR(GaitScheduler(NamedGait(GaitType::kStand)).PhaseAt(0.7).CyclePhase(), 0.7 / 0.26 - 2.0, 1e-9);
 }
 
 TEST(GaitTest, ContactScheduleSamplesMidStep) {
-  GaitScheduler g(NamedGait("trot"));
+  GaitScheduler g(NamedGait(GaitType::kTrot));
   std::array<std::array<bool, kNumLegs>, 10> plan;
   // an MPC on a phase boundary: step 0 is [0.13, 0.156), where FR swings
   g.ContactSchedule<10>(0.13, 0.026, 10, &plan);
@@ -51,16 +51,18 @@ TEST(GaitTest, ContactScheduleSamplesMidStep) {
 }
 
 TEST(GaitTest, NamedGaitsAndValidation) {
-  EXPECT_TRUE(GaitScheduler(NamedGait("stand")).Phase(kHL, 0.77).stance);
-  const Gait pace = NamedGait("pace");
+  EXPECT_TRUE(GaitScheduler(NamedGait(GaitType::kStand)).Phase(kHL, 0.77).stance);
+  const Gait pace = NamedGait(GaitType::kPace);
   EXPECT_EQ(pace.offset[kFR], pace.offset[kHR]);
-  const Gait bound = NamedGait("bound");
+  const Gait bound = NamedGait(GaitType::kBound);
   EXPECT_EQ(bound.offset[kFR], bound.offset[kFL]);
-  EXPECT_THROW(NamedGait("gallop"), ConfigError);
-  Gait bad = NamedGait("trot");
+  // a gait's name in a file: one of the named gaits, or an error listing them
+  EXPECT_EQ(ValueOf("bound", kGaitTypeNames, "gait"), GaitType::kBound);
+  EXPECT_THROW(ValueOf("gallop", kGaitTypeNames, "gait"), ConfigError);
+  Gait bad = NamedGait(GaitType::kTrot);
   bad.offset[2] = 1.0;
   EXPECT_THROW(ValidateGait(bad, "test"), ConfigError);
-  bad = NamedGait("trot");
+  bad = NamedGait(GaitType::kTrot);
   bad.period_s = std::nan("");
   EXPECT_THROW(ValidateGait(bad, "test"), ConfigError);
 }

@@ -21,7 +21,7 @@ class Constant final : public WithState<Constant, Compensator> {
   void Reset(const RobotState&) override {}
   double period_s() const override { return kDt; }
   void Update(const RobotState&, const CompensatorContext& c, CompensatorOutput* out) override {
-    ASSERT_NE(c.gait, nullptr);
+    ASSERT_GT(c.gait_period_s, 0.0);
     *out = out_;
   }
   std::unique_ptr<Compensator> Clone() const override { return std::make_unique<Constant>(*this); }
@@ -34,8 +34,9 @@ class Constant final : public WithState<Constant, Compensator> {
 
 std::unique_ptr<LocomotionController> Make(std::vector<std::unique_ptr<Compensator>> comp = {}) {
   const auto& mc = support::MiniCheetah();
-  auto c = std::make_unique<LocomotionController>(mc.model.get(), mc.robot, LocomotionParams{},
-                                                  MpcBodyFor(mc.robot, 0.4), std::move(comp), kDt);
+  auto c = std::make_unique<LocomotionController>(
+      mc.model.get(), mc.robot, LocomotionParams{}, BodyModelFor(mc.robot, 0.4),
+      CompensatorStack(std::move(comp), CompensationLimitsFor(mc.robot), kDt), kDt);
   return c;
 }
 

@@ -25,7 +25,7 @@ ContactPlan Plan(bool fr_hl, bool fl_hr) {
 
 TEST(MpcTest, HoldsTheBodyAgainstGravityOnFourFeet) {
   MpcParams p;
-  ConvexMpc mpc(p, MpcBody{});
+  ConvexMpc mpc(p, BodyModel{});
   const RobotState s = StandingState();
   mpc.Reset(s);
   MpcCommand cmd;
@@ -35,16 +35,16 @@ TEST(MpcTest, HoldsTheBodyAgainstGravityOnFourFeet) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     f += mpc.forces()[leg];
     moment += (s.p_WF[leg] - s.p_WB).cross(mpc.forces()[leg]);
-    EXPECT_NEAR(mpc.forces()[leg].z(), MpcBody{}.mass_kg * kGravity / 4, 0.5);
+    EXPECT_NEAR(mpc.forces()[leg].z(), BodyModel{}.mass_kg * kGravity / 4, 0.5);
   }
-  EXPECT_NEAR(f.z(), MpcBody{}.mass_kg * kGravity, 0.02 * MpcBody{}.mass_kg * kGravity);
+  EXPECT_NEAR(f.z(), BodyModel{}.mass_kg * kGravity, 0.02 * BodyModel{}.mass_kg * kGravity);
   EXPECT_LT(f.head<2>().norm(), 0.5);
   EXPECT_LT(moment.norm(), 0.2);
 }
 
 TEST(MpcTest, SwingFeetGetNoForceAndStanceFeetStayInTheCone) {
   MpcParams p;
-  ConvexMpc mpc(p, MpcBody{});
+  ConvexMpc mpc(p, BodyModel{});
   RobotState s = StandingState();
   s.v_WB = Vec3(0.3, -0.1, 0.0);  // moving: the forces lean
   mpc.Reset(s);
@@ -56,8 +56,8 @@ TEST(MpcTest, SwingFeetGetNoForceAndStanceFeetStayInTheCone) {
   for (int leg : {kFR, kHL}) {
     const Vec3& f = mpc.forces()[leg];
     EXPECT_GT(f.z(), 20.0);
-    EXPECT_LE(std::abs(f.x()), MpcBody{}.mu * f.z() + 1e-9);
-    EXPECT_LE(std::abs(f.y()), MpcBody{}.mu * f.z() + 1e-9);
+    EXPECT_LE(std::abs(f.x()), BodyModel{}.mu * f.z() + 1e-9);
+    EXPECT_LE(std::abs(f.y()), BodyModel{}.mu * f.z() + 1e-9);
   }
   // the MPC decelerates the body: net horizontal force against the velocity
   EXPECT_LT((mpc.forces()[kFR] + mpc.forces()[kHL]).x(), 0.0);
@@ -72,7 +72,7 @@ TEST(MpcTest, SwingFeetGetNoForceAndStanceFeetStayInTheCone) {
 
 TEST(MpcTest, AKnownDisturbanceInItsModelIsPlannedAgainst) {
   MpcParams p;
-  const MpcBody body;
+  const BodyModel body;
   ConvexMpc mpc(p, body);
   const RobotState s = StandingState();
   mpc.Reset(s);

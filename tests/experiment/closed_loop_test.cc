@@ -19,7 +19,7 @@ namespace {
 
 Scenario Walk(const std::string& load) {
   return LoadScenario(DataPath("experiments/walk_1mps.yaml"),
-                      {"duration_s=2", "load.front_leg_mass_scale=" + load});
+                      {"duration_s=2", "log.metrics_start_s=1", "load.front_leg_mass_scale=" + load});
 }
 
 TEST(ClosedLoopTest, TwoLoopsSideBySideRunAsTheyDoAlone) {
@@ -85,7 +85,7 @@ TEST(ClosedLoopTest, TheOraclesMpcCarriesThePayloadsMassComAndInertia) {
                                   {"controller_knows_load=true", "load.payload_kg=2",
                                    "load.payload_pos_m=[0.1, 0.0, 0.06]"});
   const ClosedLoop sim(s);
-  const control::MpcBody& body = sim.locomotion()->mpc().body();
+  const control::BodyModel& body = sim.locomotion()->mpc().body();
   const model::RobotDescription& robot = sim.robot();
   // a point mass m joined to a body of mass M at offset d from its COM: the pair's
   // inertia about their common COM grows by mu (|d|^2 - d d^T), mu = m M / (m + M)
@@ -147,14 +147,14 @@ TEST(ClosedLoopTest, ANaNStopsTheRunAsDivergedAndNeverReachesTheLog) {
     std::filesystem::create_directories(dir);
     const Scenario s = Walk("1");
     RunDriver driver(s);
-    LogObserver log(dir, StandardSignals(driver.sim().robot()), s.log.period_s,
+    LogObserver log(dir, StandardSignals(driver.sim()), s.log.period_s,
                     s.plant.physics_dt_s);
     driver.AddObserver(&log);
     while (driver.sim().time_s() < 0.5 - 1e-9) driver.Step();
     const RobotState before = driver.sim().truth();
     driver.sim().InjectNonFiniteForTest(component);
     const RunResult r = driver.Run();
-    EXPECT_EQ(r.status, "diverged");
+    EXPECT_EQ(r.status, RunStatus::kDiverged);
     EXPECT_EQ(r.diverged_component, component);
     EXPECT_NEAR(r.diverged_at_s, 0.5, 1e-9);
     EXPECT_EQ(r.physics_steps, 1000);  // the diverged step is not counted

@@ -18,7 +18,7 @@ TEST(LocomotionTest, NominalTrotInPlaceFor30s) {
   const Scenario s = Load("trot_in_place.yaml");
   ASSERT_EQ(s.duration_s, 30.0);
   const RunResult r = RunScenario(s, "");
-  ASSERT_EQ(r.status, "completed") << r.fall_reason;
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_reason;
   // measured: |pitch| 0.33 deg, height 0.288 m, drift 0.3 mm over the last 25 s
   EXPECT_LT(r.steady.abs_pitch_deg.mean(), 0.5);
   EXPECT_NEAR(r.steady.height_m.mean(), 0.29, 0.005);
@@ -31,11 +31,11 @@ TEST(LocomotionTest, NominalWalkAtOneMetrePerSecond) {
   const Scenario s = Load("walk_1mps.yaml");
   ASSERT_EQ(s.log.metrics_start_s, 4.0);  // the last 8 s of 12
   const RunResult r = RunScenario(s, "");
-  ASSERT_EQ(r.status, "completed") << r.fall_reason;
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_reason;
   // measured: 1.0003 m/s, 0.8 mm sideways over 8 m, 0.19 deg nose-down (2.5 deg with
   // the stance damping dragging the feet and lever arms held over the MPC's horizon)
   EXPECT_NEAR(r.steady.vx_mps.mean(), 1.0, 0.01);
-  EXPECT_LT(std::abs(r.steady.pitch_deg.mean()), 0.5);
+  EXPECT_LT(std::abs(r.steady.attitude.pitch().mean()), 0.5);
   EXPECT_LT(std::abs(r.final_state.p_WB.y() - r.initial_state.p_WB.y()), 0.003);
 }
 
@@ -44,12 +44,12 @@ TEST(LocomotionTest, FrontLoadLeansTheNoseDownWithoutAFall) {
     const Scenario nominal = Load(file, {"duration_s=10"});
     const Scenario loaded = Load(file, {"duration_s=10", "load.front_leg_mass_scale=2"});
     const RunResult rn = RunScenario(nominal, ""), rl = RunScenario(loaded, "");
-    ASSERT_EQ(rl.status, "completed") << file << ": " << rl.fall_reason;
+    ASSERT_EQ(rl.status, RunStatus::kCompleted) << file << ": " << rl.fall_reason;
     // several degrees nose-down (measured 3.0 in place, 2.7 walking), far beyond the
     // nominal robot's lean
-    EXPECT_GT(rl.steady.pitch_deg.mean(), 2.0) << file;
-    EXPECT_LT(rl.steady.pitch_deg.mean(), 7.0) << file;
-    EXPECT_GT(rl.steady.pitch_deg.mean() - rn.steady.pitch_deg.mean(), 2.0) << file;
+    EXPECT_GT(rl.steady.attitude.pitch().mean(), 2.0) << file;
+    EXPECT_LT(rl.steady.attitude.pitch().mean(), 7.0) << file;
+    EXPECT_GT(rl.steady.attitude.pitch().mean() - rn.steady.attitude.pitch().mean(), 2.0) << file;
   }
 }
 
@@ -60,14 +60,14 @@ TEST(LocomotionTest, L1AdaptiveAndTheAttitudePiCancelTheFrontLoad) {
   const std::vector<std::string> loaded = {"duration_s=10", "log.metrics_start_s=5",
                                            "load.front_leg_mass_scale=2", "l1_adaptive.enabled=true"};
   const RunResult l1 = RunScenario(Load("trot_in_place.yaml", loaded), "");
-  ASSERT_EQ(l1.status, "completed") << l1.fall_reason;
-  EXPECT_GT(l1.steady.pitch_deg.mean(), 0.25);
-  EXPECT_LT(l1.steady.pitch_deg.mean(), 1.0);
+  ASSERT_EQ(l1.status, RunStatus::kCompleted) << l1.fall_reason;
+  EXPECT_GT(l1.steady.attitude.pitch().mean(), 0.25);
+  EXPECT_LT(l1.steady.attitude.pitch().mean(), 1.0);
   std::vector<std::string> with_pi = loaded;
   with_pi.push_back("attitude_pi.enabled=true");
   const RunResult both = RunScenario(Load("trot_in_place.yaml", with_pi), "");
-  ASSERT_EQ(both.status, "completed") << both.fall_reason;
-  EXPECT_LT(std::abs(both.steady.pitch_deg.mean()), 0.1);
+  ASSERT_EQ(both.status, RunStatus::kCompleted) << both.fall_reason;
+  EXPECT_LT(std::abs(both.steady.attitude.pitch().mean()), 0.1);
 }
 
 TEST(LocomotionTest, CrossesAlternatingFourteenDegreeSlopes) {
@@ -75,7 +75,7 @@ TEST(LocomotionTest, CrossesAlternatingFourteenDegreeSlopes) {
     const Scenario s = Load("slopes.yaml", {std::string("locomotion.command.vx_mps=") + v});
     ASSERT_EQ(s.terrain.slope_deg, 14.0);
     const RunResult r = RunScenario(s, "");
-    ASSERT_EQ(r.status, "completed") << v << ": " << r.fall_reason;
+    ASSERT_EQ(r.status, RunStatus::kCompleted) << v << ": " << r.fall_reason;
     // slope changes crossed: the boundaries between segments, and onto the first
     int crossed = 0;
     for (int k = 0; k < s.terrain.slope_count; ++k) {
@@ -87,7 +87,7 @@ TEST(LocomotionTest, CrossesAlternatingFourteenDegreeSlopes) {
 
 TEST(LocomotionTest, MpcOnlyModeTrotsInPlaceFor30s) {
   const RunResult r = RunScenario(Load("trot_in_place.yaml", {"locomotion.mode=mpc_only"}), "");
-  ASSERT_EQ(r.status, "completed") << r.fall_reason;
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_reason;
   EXPECT_EQ(r.mpc_failures, 0);
 }
 
@@ -95,7 +95,7 @@ TEST(LocomotionTest, PaceAndBoundInPlaceWithoutAFall) {
   for (const char* gait : {"pace", "bound"}) {
     const RunResult r =
         RunScenario(Load("trot_in_place.yaml", {"duration_s=10", std::string("locomotion.gait=") + gait}), "");
-    EXPECT_EQ(r.status, "completed") << gait << ": " << r.fall_reason;
+    EXPECT_EQ(r.status, RunStatus::kCompleted) << gait << ": " << r.fall_reason;
   }
 }
 

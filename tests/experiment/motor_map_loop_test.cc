@@ -13,6 +13,11 @@
 namespace mmc::experiment {
 namespace {
 
+// A figure of on/off window k of the map's summary.
+double Window(const RunResult& r, int k, const char* key) {
+  return r.compensators.at("windows").at(k).at(key).get<double>();
+}
+
 Scenario Load(const std::string& file, std::vector<std::string> overrides) {
   return LoadScenario(DataPath("experiments/paper/" + file), overrides);
 }
@@ -23,11 +28,12 @@ std::string LearnMap(const std::string& tag, double load, double learn_s, int se
   std::filesystem::remove_all(dir);
   const RunResult r = RunScenario(
       Load("learn_in_place.yaml", {"duration_s=" + std::to_string(2.0 + learn_s),
+                                   "log.metrics_start_s=" + std::to_string(learn_s),
                                    "load.front_leg_mass_scale=" + std::to_string(load),
                                    "log.period_s=1", "seed=" + std::to_string(seed),
                                    "motor_map.map.seed=" + std::to_string(seed)}),
       dir);
-  EXPECT_EQ(r.status, "completed") << r.fall_reason;
+  EXPECT_EQ(r.status, RunStatus::kCompleted) << r.fall_reason;
   return dir + "/map.bin";
 }
 
@@ -44,9 +50,9 @@ RunResult Deploy(const std::string& map, double load, std::vector<std::string> e
 TEST(MotorMapLoopTest, ShortLearningHalvesTheLoadedPitchError) {
   const std::string map = LearnMap("loaded", 2.0, 20.0);
   const RunResult r = Deploy(map, 2.0);
-  ASSERT_EQ(r.status, "completed") << r.fall_reason;
-  ASSERT_EQ(r.windows.size(), 2u);
-  const double off = r.windows[0].pitch_deg.mean(), on = r.windows[1].pitch_deg.mean();
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_reason;
+  ASSERT_EQ(r.compensators.at("windows").size(), 2u);
+  const double off = Window(r, 0, "mean_pitch_deg"), on = Window(r, 1, "mean_pitch_deg");
   EXPECT_GT(off, 2.0);  // the load's lean, map off
   EXPECT_LT(std::abs(on), 0.5 * std::abs(off)) << "off " << off << " on " << on;
 }
@@ -58,12 +64,12 @@ TEST(MotorMapLoopTest, DeployingAtTenKilohertzKeepsTheTrot) {
       Load("test_in_place.yaml", {"duration_s=6", "motor_map.toggle_times_s=[2.0]",
                                   "log.window_settle_s=1.5", "motor_map.load_file=" + map}),
       "");
-  ASSERT_EQ(r.status, "completed") << r.fall_reason;
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_reason;
   EXPECT_EQ(r.wbic_failures, 0);
   EXPECT_EQ(r.mpc_failures, 0);
-  EXPECT_LT(std::abs(r.windows[1].pitch_deg.mean()), std::abs(r.windows[0].pitch_deg.mean()));
-  EXPECT_LT(std::abs(r.steady.roll_deg.mean()), 1.0);
-  EXPECT_LT(std::abs(r.windows[1].vx_mps.mean()), 0.05);  // still trotting in place
+  EXPECT_LT(std::abs(Window(r, 1, "mean_pitch_deg")), std::abs(Window(r, 0, "mean_pitch_deg")));
+  EXPECT_LT(std::abs(r.steady.attitude.roll().mean()), 1.0);
+  EXPECT_LT(std::abs(Window(r, 1, "mean_vx_mps")), 0.05);  // still trotting in place
 }
 
 TEST(MotorMapLoopTest, OnTheNominalRobotTheMapDoesNotHurt) {
@@ -73,8 +79,8 @@ TEST(MotorMapLoopTest, OnTheNominalRobotTheMapDoesNotHurt) {
   for (int seed = 1; seed <= 3; ++seed) {
     const std::string map = LearnMap("nominal_" + std::to_string(seed), 1.0, 60.0, seed);
     const RunResult r = Deploy(map, 1.0);
-    ASSERT_EQ(r.status, "completed") << r.fall_reason;
-    const double off = r.windows[0].pitch_deg.mean(), on = r.windows[1].pitch_deg.mean();
+    ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_reason;
+    const double off = Window(r, 0, "mean_pitch_deg"), on = Window(r, 1, "mean_pitch_deg");
     EXPECT_LT(std::abs(on), 0.5) << "seed " << seed << ": off " << off << " on " << on;
   }
 }
@@ -86,10 +92,10 @@ TEST(MotorMapLoopTest, ASavedMapReloadsToIdenticalBehaviour) {
   a.Save(copy);
   const RunResult r1 = Deploy(map, 2.0, {"duration_s=7", "log.window_settle_s=0.5"});
   const RunResult r2 = Deploy(copy, 2.0, {"duration_s=7", "log.window_settle_s=0.5"});
-  ASSERT_EQ(r1.status, "completed");
+  ASSERT_EQ(r1.status, RunStatus::kCompleted);
   EXPECT_EQ(r1.final_state.p_WB, r2.final_state.p_WB);  // bit-identical runs
   EXPECT_EQ(r1.final_state.q, r2.final_state.q);
-  EXPECT_EQ(r1.windows[1].pitch_deg.mean(), r2.windows[1].pitch_deg.mean());
+  EXPECT_EQ(Window(r1, 1, "mean_pitch_deg"), Window(r2, 1, "mean_pitch_deg"));
 }
 
 // The mean roll over [30, 40) s of a run in place with 4.5 kg (half the robot's mass) at
@@ -103,8 +109,8 @@ double LateralPayloadRoll(std::vector<std::string> sets) {
     sets.push_back(s);
   }
   const RunResult r = RunScenario(LoadScenario(DataPath("experiments/loads/learn_grid.yaml"), sets), "");
-  EXPECT_EQ(r.status, "completed") << r.fall_reason;
-  return r.steady.roll_deg.mean();
+  EXPECT_EQ(r.status, RunStatus::kCompleted) << r.fall_reason;
+  return r.steady.attitude.roll().mean();
 }
 
 TEST(MotorMapLoopTest, TheAttitudeMapCancelsMostOfALateralPayloadsRoll) {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "common/resources.h"
-#include "control/mmc/attitude_motor_map.h"
+#include "compensators/motor_map/attitude_motor_map.h"
 #include "experiment/scenario.h"
 
 namespace mmc::experiment {
@@ -19,17 +19,17 @@ Scenario Load(std::vector<std::string> overrides) {
 TEST(ProfileTest, AProfileSitsUnderTheScenarioAndTheOverrides) {
   const Scenario paper = Load({"profile=paper"});
   EXPECT_EQ(paper.locomotion.mpc.weights[1], 0.25);
-  EXPECT_FALSE(paper.compensators.motor_map.mirror_symmetric);
-  EXPECT_EQ(paper.compensators.motor_map.map.alpha, (std::vector<double>{1, 1, 5}));
+  EXPECT_FALSE(paper.compensators.get<compensators::AttitudeMotorMapParams>().mirror_symmetric);
+  EXPECT_EQ(paper.compensators.get<compensators::AttitudeMotorMapParams>().map.alpha, (std::vector<double>{1, 1, 5}));
   // the scenario's own fields survive the merge, and --set wins over the profile
   EXPECT_EQ(paper.load.front_leg_mass_scale, 2.0);
-  EXPECT_EQ(paper.compensators.motor_map.mode, "learn");
+  EXPECT_EQ(paper.compensators.get<compensators::AttitudeMotorMapParams>().mode, compensators::MapMode::kLearn);
   const Scenario set = Load({"profile=paper", "motor_map.mirror_symmetric=true"});
-  EXPECT_TRUE(set.compensators.motor_map.mirror_symmetric);
+  EXPECT_TRUE(set.compensators.get<compensators::AttitudeMotorMapParams>().mirror_symmetric);
   EXPECT_EQ(set.locomotion.mpc.weights[1], 0.25);
   const Scenario tuned = Load({"profile=tuned"});
   EXPECT_EQ(tuned.locomotion.mpc.weights[1], 3.0);
-  EXPECT_TRUE(tuned.compensators.motor_map.mirror_symmetric);
+  EXPECT_TRUE(tuned.compensators.get<compensators::AttitudeMotorMapParams>().mirror_symmetric);
 }
 
 TEST(ProfileTest, AnUnknownProfileNamesTheOnesThatExist) {
@@ -57,7 +57,7 @@ TEST(ProfileTest, APathOrAnOverlongNameIsNoProfile) {
 
 TEST(ProfileTest, ThePaperProfileLearnsTwelveIndependentOutputs) {
   const Scenario s = Load({"profile=paper"});
-  control::AttitudeMotorMap mm(s.compensators.motor_map);
+  compensators::AttitudeMotorMap mm(s.compensators.get<compensators::AttitudeMotorMapParams>());
   RobotState state;
   control::CompensatorOutput out;
   double max_y = 0.0, max_lr_z = 0.0, max_lr_x = 0.0;
@@ -77,7 +77,7 @@ TEST(ProfileTest, ThePaperProfileLearnsTwelveIndependentOutputs) {
   EXPECT_GT(max_y, 1.0);
   EXPECT_GT(max_lr_x, 1.0);
   EXPECT_GT(max_lr_z, 5.0);
-  control::AttitudeMotorMap tuned(Load({"profile=tuned"}).compensators.motor_map);
+  compensators::AttitudeMotorMap tuned(Load({"profile=tuned"}).compensators.get<compensators::AttitudeMotorMapParams>());
   tuned.Update(state, {}, &out);
   EXPECT_EQ(out.f_B[kFR].z(), out.f_B[kFL].z());
   EXPECT_EQ(out.f_B[kFR].y(), -out.f_B[kFL].y());

@@ -16,7 +16,7 @@ Scenario StandUpScenario(double front_scale) {
 
 TEST(StandUpTest, StandsAtTheKinematicHeightAndLevel) {
   const RunResult r = RunScenario(StandUpScenario(1.0), "");
-  ASSERT_EQ(r.status, "completed") << r.fall_reason;
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_reason;
   // standing value: closed-form foot depth at the stand posture plus the foot radius
   const double stand_height = -support::FootPositionInAbad(0, Vec3(0, -0.8, 1.6)).z() + 0.015;
   EXPECT_NEAR(r.final_state.p_WB.z(), stand_height, 0.01);
@@ -30,20 +30,20 @@ TEST(StandUpTest, StandsAtTheKinematicHeightAndLevel) {
 TEST(StandUpTest, FrontLoadTipsTheNoseDown) {
   const RunResult nominal = RunScenario(StandUpScenario(1.0), "");
   const RunResult loaded = RunScenario(StandUpScenario(2.0), "");
-  ASSERT_EQ(loaded.status, "completed") << loaded.fall_reason;
-  EXPECT_GT(loaded.steady.pitch_deg.mean(), nominal.steady.pitch_deg.mean() + 0.1);
-  EXPECT_GT(loaded.steady.pitch_deg.mean(), 0.0);
+  ASSERT_EQ(loaded.status, RunStatus::kCompleted) << loaded.fall_reason;
+  EXPECT_GT(loaded.steady.attitude.pitch().mean(), nominal.steady.attitude.pitch().mean() + 0.1);
+  EXPECT_GT(loaded.steady.attitude.pitch().mean(), 0.0);
 }
 
 TEST(StandUpTest, FallIsDetectedAndEndsTheRun) {
   // no torque: the robot collapses and the run must stop as fell
   Scenario s = StandUpScenario(1.0);
-  s.controller = "passive";
+  s.controller = ControllerType::kPassive;
   s.initial.p_WB_m = {0, 0, 0.32};
   s.initial.leg_q_rad = {0, -0.8, 1.6};
   s.safety.arm_after_s = 0;
   const RunResult r = RunScenario(s, "");
-  EXPECT_EQ(r.status, "fell");
+  EXPECT_EQ(r.status, RunStatus::kFell);
   EXPECT_NE(r.fall_reason.find("height"), std::string::npos) << r.fall_reason;
   EXPECT_LT(r.end_time_s, s.duration_s);
 }

@@ -64,7 +64,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   load.payload_kg = in.Number(0.0, 20.0);
   for (double& p : load.payload_pos_m) p = in.Number(-0.5, 0.5);
   mmc::model::TerrainParams terrain;
-  terrain.type = in.Byte() % 2 ? "slopes" : "flat";
+  terrain.type = in.Byte() % 2 ? mmc::model::TerrainType::kSlopes : mmc::model::TerrainType::kFlat;
   terrain.friction = in.Number(0.05, 2.0);
   terrain.slope_deg = in.Number(0.0, 30.0);
   terrain.slope_length_m = in.Number(0.3, 20.0);

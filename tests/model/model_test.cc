@@ -202,7 +202,7 @@ TEST(SceneTest, MissingAndMalformedModelsAreClearErrors) {
 
 TEST(SceneTest, SlopesHaveTheRequestedAngles) {
   TerrainParams t;
-  t.type = "slopes";
+  t.type = TerrainType::kSlopes;
   t.slope_deg = 14.0;
   t.slope_length_m = 2.0;
   t.slope_count = 4;

@@ -97,7 +97,7 @@ TEST(MotorMapTest, OneIterationMatchesEquationsThreeToFive) {
 
 TEST(MotorMapTest, NoUpdateWhenRewardIncreaseIsBelowTheBaseline) {
   MotorMapParams p = SmallParams();
-  p.baseline_update = "on_update";
+  p.baseline_update = BaselineUpdate::kOnUpdate;
   MotorMap m(p);
   const Vector in = (Vector(2) << 0.1, 0.1).finished();
   Vector o(3);
@@ -113,7 +113,7 @@ TEST(MotorMapTest, EuclideanNeighbourhoodIsADisc) {
   MotorMapParams p = SmallParams();
   p.rows = p.cols = 9;
   p.radius = p.radius_final = 2.0;
-  p.lattice_metric = "euclidean";
+  p.lattice_metric = LatticeMetric::kEuclidean;
   p.eta_in = 0.5;
   MotorMap m(p);
   // put the winner at the centre cell
@@ -133,7 +133,7 @@ TEST(MotorMapTest, SchedulesStepEveryKIterations) {
   MotorMapParams p = SmallParams();
   p.radius = 8.0;
   p.radius_final = 1.0;
-  p.schedule = "linear";
+  p.schedule = Schedule::kLinear;
   MotorMap m(p);
   Vector o(3);
   for (int i = 0; i < 3; ++i) m.Learn(Vector::Zero(2), 0.0, o);
@@ -147,7 +147,7 @@ TEST(MotorMapTest, SchedulesStepEveryKIterations) {
   EXPECT_EQ(m.epoch(), 26);
   EXPECT_DOUBLE_EQ(m.radius_now(), 1.0);  // holds at the final value after `epochs`
 
-  p.schedule = "exponential";
+  p.schedule = Schedule::kExponential;
   MotorMap e(p);
   for (int i = 0; i < 20; ++i) e.Learn(Vector::Zero(2), 0.0, o);
   EXPECT_NEAR(e.radius_now(), 8.0 * std::pow(1.0 / 8.0, 5.0 / 10), 1e-12);

@@ -15,7 +15,7 @@ CLI = os.environ["CHEETAH_MMC_CLI"]
 PAPER = os.path.join(mmc.data_dir(), "experiments", "paper")
 # 3 s with the heavy front legs, learning from 0.5 s: the map acts, learns and saves
 LEARN = [f"{PAPER}/learn_in_place.yaml",
-         ["profile=tuned", "duration_s=3", "motor_map.toggle_times_s=[0.5]", "seed=4",
+         ["profile=tuned", "duration_s=3", "motor_map.toggle_times_s=[0.5]", "log.window_settle_s=0.1", "seed=4",
           "motor_map.map.seed=4", "log.metrics_start_s=1"]]
 TIMING = ("wall_time_s", "real_time_factor")
 

@@ -4,20 +4,23 @@
 
 namespace mmc::control {
 
-Gait NamedGait(const std::string& name) {
+Gait NamedGait(GaitType type) {
   Gait g;
-  g.name = name;
-  if (name == "stand") {
-    g.duty = {1.0, 1.0, 1.0, 1.0};
-    g.offset = {0.0, 0.0, 0.0, 0.0};
-  } else if (name == "trot") {
-    g.offset = {0.0, 0.5, 0.5, 0.0};
-  } else if (name == "pace") {
-    g.offset = {0.0, 0.5, 0.0, 0.5};
-  } else if (name == "bound") {
-    g.offset = {0.0, 0.0, 0.5, 0.5};
-  } else {
-    throw ConfigError("gait '" + name + "': unknown, allowed values: stand, trot, pace, bound");
+  g.name = NameOf(type, kGaitTypeNames);
+  switch (type) {
+    case GaitType::kStand:
+      g.duty = {1.0, 1.0, 1.0, 1.0};
+      g.offset = {0.0, 0.0, 0.0, 0.0};
+      break;
+    case GaitType::kTrot:
+      g.offset = {0.0, 0.5, 0.5, 0.0};
+      break;
+    case GaitType::kPace:
+      g.offset = {0.0, 0.5, 0.0, 0.5};
+      break;
+    case GaitType::kBound:
+      g.offset = {0.0, 0.0, 0.5, 0.5};
+      break;
   }
   return g;
 }

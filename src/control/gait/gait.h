@@ -32,8 +32,13 @@ struct Gait {
   }
 };
 
-// The named gaits: stand, trot, pace, bound. Throws ConfigError for another name.
-Gait NamedGait(const std::string& name);
+// The named gaits.
+enum class GaitType { kStand, kTrot, kPace, kBound };
+inline constexpr Names<GaitType, 4> kGaitTypeNames = {{{GaitType::kStand, "stand"},
+                                                        {GaitType::kTrot, "trot"},
+                                                        {GaitType::kPace, "pace"},
+                                                        {GaitType::kBound, "bound"}}};
+Gait NamedGait(GaitType type);
 
 // Throws ConfigError unless the gait is well formed (source names it in the message).
 void ValidateGait(const Gait& g, const std::string& source);

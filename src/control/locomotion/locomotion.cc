@@ -8,7 +8,7 @@ namespace {
 Gait MakeGait(const LocomotionParams& p) {
   Gait g = NamedGait(p.gait);
   g.period_s = p.gait_period_s;
-  if (p.gait != "stand") g.duty.fill(p.gait_duty);
+  if (p.gait != GaitType::kStand) g.duty.fill(p.gait_duty);
   return g;
 }
 
@@ -22,8 +22,8 @@ Vec3 VelocityCommand::At(double t_s) const {
   return scale * Vec3(vx_mps, vy_mps, yaw_rate);
 }
 
-MpcBody MpcBodyFor(const model::RobotDescription& robot, double mu) {
-  MpcBody b;
+BodyModel BodyModelFor(const model::RobotDescription& robot, double mu) {
+  BodyModel b;
   b.mass_kg = robot.mpc_mass_kg;
   b.inertia_B = robot.mpc_inertia_B;
   b.com_B = robot.com_stand_B;
@@ -32,26 +32,25 @@ MpcBody MpcBodyFor(const model::RobotDescription& robot, double mu) {
   return b;
 }
 
+CompensationLimits CompensationLimitsFor(const model::RobotDescription& robot) {
+  return {robot.compensation_max_force_n, robot.compensation_max_force_rate_n_per_s};
+}
+
 LocomotionController::LocomotionController(const mjModel* nominal,
                                            const model::RobotDescription& robot,
-                                           const LocomotionParams& params, const MpcBody& body,
-                                           std::vector<std::unique_ptr<Compensator>> compensators,
-                                           double physics_dt_s)
+                                           const LocomotionParams& params, const BodyModel& body,
+                                           CompensatorStack compensators, double physics_dt_s)
     : params_(params),
       control_rate_("locomotion.wbic.period_s", params.wbic.period_s, physics_dt_s),
       mpc_rate_("locomotion.mpc.period_s", params.mpc.period_s, physics_dt_s),
-      damp_to_expected_(params.leg.stance_damping == "expected"),
       gait_(MakeGait(params)),
       mpc_(params.mpc, body),
       swing_(params.swing, robot),
-      leg_(robot) {
+      leg_(robot),
+      compensators_(std::move(compensators)) {
   CheckParams(params_, "locomotion");
   ground_.set_foot_radius(robot.foot_radius_m);
-  if (params_.mode == "wbic") wbic_.emplace(nominal, robot, params_.wbic, params_.friction_mu);
-  for (auto& c : compensators) {
-    const Rate rate(std::string(c->name()) + " period", c->period_s(), physics_dt_s);
-    compensators_.emplace_back(std::move(c), rate);
-  }
+  if (params_.mode == LocomotionMode::kWbic) wbic_.emplace(nominal, robot, params_.wbic, params_.friction_mu);
 }
 
 void LocomotionController::Reset(const RobotState& s) {
@@ -63,11 +62,7 @@ void LocomotionController::Reset(const RobotState& s) {
   v_cmd_.setZero();
   mpc_cmd_ = MpcCommand{};
   leg_cmd_ = LegCommands{};
-  compensation_.SetZero();
-  for (Running& c : compensators_) {
-    c.comp->Reset(s);
-    c.out.SetZero();
-  }
+  compensators_.Reset(s);
   mpc_failures_ = wbic_failures_ = 0;
 }
 
@@ -89,9 +84,10 @@ Vec12 LocomotionController::Update(const Tick& now, const RobotState& s) {
     cmd.v_des = Vec3(v_cmd_.x(), v_cmd_.y(), 0.0);
     cmd.yaw_rate = v_cmd_.z();
     cmd.ground_z_m = ground_.Height(s.p_WB.x(), s.p_WB.y());
-    cmd.rpy_ref = compensation_.rpy_ref_offset;
-    cmd.dw_dt_W = compensation_.dw_dt_W;
-    cmd.dv_dt_W = compensation_.dv_dt_W;
+    const CompensatorOutput& compensation = compensators_.applied();
+    cmd.rpy_ref = compensation.rpy_ref_offset;
+    cmd.dw_dt_W = compensation.dw_dt_W;
+    cmd.dv_dt_W = compensation.dv_dt_W;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       cmd.foothold_W[leg] = gait_phase_.stance(leg) ? s.p_WF[leg] : swing_.footstep(leg);
     }
@@ -108,20 +104,21 @@ Vec12 LocomotionController::Update(const Tick& now, const RobotState& s) {
       MpcOnlyCommands(s);
     }
   }
-  // compensators, each at its own rate; their outputs are held and summed
-  CompensatorContext context{&gait_phase_, v_cmd_, &mpc_.body()};
+  // compensators, each at its own rate, summed and limited by the safety stage
+  CompensatorContext context;
+  context.stance = gait_phase_.Stance();
+  context.cycle_phase = gait_phase_.CyclePhase();
+  context.gait_period_s = params_.gait_period_s;
+  context.v_cmd = v_cmd_;
+  context.body = &mpc_.body();
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (!gait_phase_.stance(leg)) continue;
+    if (!context.stance[leg]) continue;
     context.f_W[leg] = (wbic_ ? wbic_out_.f_W[leg] : mpc_.forces()[leg]) -
-                       s.R_WB * compensation_.f_B[leg];
+                       s.R_WB * compensators_.applied().f_B[leg];
   }
-  compensation_.SetZero();
-  for (Running& c : compensators_) {
-    if (now.Due(c.rate)) c.comp->Update(s, context, &c.out);
-    compensation_ += c.out;
-  }
+  const CompensatorOutput& compensation = compensators_.Update(now, s, context);
   // leg controller: PD, feed-forward and the compensators' forces on stance legs
-  return leg_.Torques(s, leg_cmd_, compensation_.f_B, gait_phase_.Stance());
+  return leg_.Torques(s, leg_cmd_, compensation.f_B, context.stance);
 }
 
 std::string LocomotionController::NonFiniteStage() const {
@@ -133,13 +130,7 @@ std::string LocomotionController::NonFiniteStage() const {
                  wbic_out_.qd_des.allFinite() && finite(wbic_out_.f_W))) {
     return "wbic";
   }
-  for (const Running& c : compensators_) {
-    if (!finite(c.out.f_B) || !c.out.rpy_ref_offset.allFinite() || !c.out.dw_dt_W.allFinite() ||
-        !c.out.dv_dt_W.allFinite()) {
-      return std::string("compensator ") + c.comp->name();
-    }
-  }
-  return "";
+  return compensators_.NonFinite();
 }
 
 void LocomotionController::WholeBodyCommands(const RobotState& s) {
@@ -189,7 +180,7 @@ void LocomotionController::MpcOnlyCommands(const RobotState& s) {
 
 void LocomotionController::StanceDamping(const RobotState& s, int leg, LegCommand* lc) const {
   lc->kd_cart.setConstant(params_.leg.kd_stance_cartesian);
-  if (!damp_to_expected_) return;
+  if (params_.leg.stance_damping == StanceDamping::kZero) return;
   // a foot that stays put while the body moves with the MPC's reference twist
   const auto& ref = mpc_.reference(0);
   const Vec3 w_W = ref.segment<3>(6), v_W = ref.segment<3>(9);

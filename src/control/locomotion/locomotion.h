@@ -21,6 +21,7 @@
 #include "common/clock.h"
 #include "common/config.h"
 #include "common/robot_state.h"
+#include "control/compensation/compensator_stack.h"
 #include "control/controller.h"
 #include "control/estimator/ground_plane.h"
 #include "control/gait/gait.h"
@@ -56,13 +57,17 @@ struct VelocityCommand {
   Vec3 At(double t_s) const;
 };
 
+// What stance damping damps towards: the foot's velocity relative to the body if the body
+// moved as commanded (expected), or zero, which drags a walking robot (zero).
+enum class StanceDamping { kExpected, kZero };
+inline constexpr Names<StanceDamping, 2> kStanceDampingNames = {
+    {{StanceDamping::kExpected, "expected"}, {StanceDamping::kZero, "zero"}}};
+
 struct LegGains {
   std::array<double, 3> kp_joint = {3.0, 3.0, 3.0};     // N m / rad, around the WBIC targets
   std::array<double, 3> kd_joint = {1.0, 0.2, 0.2};     // N m s / rad
   double kd_stance_cartesian = 7.0;                     // N s / m
-  // what stance damping damps towards: the foot's velocity relative to the body if the
-  // body moved as commanded (expected), or zero, which drags a walking robot (held)
-  std::string stance_damping = "expected";              // expected | zero
+  StanceDamping stance_damping = StanceDamping::kExpected;
   std::array<double, 3> kp_swing_cartesian = {700.0, 700.0, 150.0};  // MPC-only mode
   double kd_swing_cartesian = 7.0;
 
@@ -71,15 +76,20 @@ struct LegGains {
     v("kp_joint", kp_joint, Range{0.0, 1000.0});
     v("kd_joint", kd_joint, Range{0.0, 100.0});
     v("kd_stance_cartesian", kd_stance_cartesian, Range{0.0, 1000.0});
-    v("stance_damping", stance_damping, Choices{"expected", "zero"});
+    v("stance_damping", stance_damping, kStanceDampingNames);
     v("kp_swing_cartesian", kp_swing_cartesian, Range{0.0, 1e4});
     v("kd_swing_cartesian", kd_swing_cartesian, Range{0.0, 1000.0});
   }
 };
 
+// How the MPC's forces reach the legs: through the WBIC, or directly (MIT's MPC-only mode).
+enum class LocomotionMode { kWbic, kMpcOnly };
+inline constexpr Names<LocomotionMode, 2> kLocomotionModeNames = {
+    {{LocomotionMode::kWbic, "wbic"}, {LocomotionMode::kMpcOnly, "mpc_only"}}};
+
 struct LocomotionParams {
-  std::string mode = "wbic";        // wbic | mpc_only
-  std::string gait = "trot";        // stand | trot | pace | bound
+  LocomotionMode mode = LocomotionMode::kWbic;
+  GaitType gait = GaitType::kTrot;
   double gait_period_s = 0.26;
   double gait_duty = 0.5;
   double command_filter = 0.1;      // per control period: v <- (1 - a) v + a v_cmd
@@ -92,8 +102,8 @@ struct LocomotionParams {
 
   template <class V>
   void Visit(V& v) {
-    v("mode", mode, Choices{"wbic", "mpc_only"});
-    v("gait", gait, Choices{"stand", "trot", "pace", "bound"});
+    v("mode", mode, kLocomotionModeNames);
+    v("gait", gait, kGaitTypeNames);
     v("gait_period_s", gait_period_s, Range{0.05, 5.0});
     v("gait_duty", gait_duty, Range{0.05, 1.0});
     v("command_filter", command_filter, Range{0.0, 1.0});
@@ -108,19 +118,23 @@ struct LocomotionParams {
 
 // The MPC's body for a robot: the description's MPC mass and inertia, its COM at the
 // stand pose and its trotting height; mu the friction coefficient believed in.
-MpcBody MpcBodyFor(const model::RobotDescription& robot, double mu);
+BodyModel BodyModelFor(const model::RobotDescription& robot, double mu);
+
+// The safety stage's limits on the compensators' forces, from the robot's description.
+CompensationLimits CompensationLimitsFor(const model::RobotDescription& robot);
 
 class LocomotionController final : public WithState<LocomotionController, Controller> {
  public:
   // `nominal` is the controller's model (never the plant's) and `robot` its description;
   // both must outlive this. Every rate must be a whole number of physics_dt_s.
   LocomotionController(const mjModel* nominal, const model::RobotDescription& robot,
-                       const LocomotionParams& params, const MpcBody& body,
-                       std::vector<std::unique_ptr<Compensator>> compensators, double physics_dt_s);
+                       const LocomotionParams& params, const BodyModel& body,
+                       CompensatorStack compensators, double physics_dt_s);
 
   void Reset(const RobotState& s) override;
   Vec12 Update(const Tick& now, const RobotState& estimate) override;
   std::array<bool, kNumLegs> TrustedFeet() const override { return gait_phase_.Settled(); }
+  const CompensatorStack* compensators() const override { return &compensators_; }
   std::unique_ptr<Controller> Clone() const override {
     return std::make_unique<LocomotionController>(*this);
   }
@@ -136,53 +150,22 @@ class LocomotionController final : public WithState<LocomotionController, Contro
   const MpcCommand& mpc_command() const { return mpc_cmd_; }
   const GroundPlane& ground() const { return ground_; }
   const Wbic* wbic() const { return wbic_ ? &*wbic_ : nullptr; }
-  // The compensators' summed output, as applied at the last tick.
-  const CompensatorOutput& compensation() const { return compensation_; }
-  // The first compensator of type C, or null.
-  template <class C>
-  C* Find() const {
-    for (const auto& c : compensators_) {
-      if (auto* p = dynamic_cast<C*>(c.comp.get())) return p;
-    }
-    return nullptr;
-  }
+  // The compensators' summed output after the safety stage, as applied at the last tick.
+  const CompensatorOutput& compensation() const { return compensators_.applied(); }
   int mpc_failures() const { return mpc_failures_; }
   // The first stage whose last output holds a NaN or infinity (mpc, wbic or
   // compensator NAME), or empty.
-  std::string NonFiniteStage() const;
+  std::string NonFiniteStage() const override;
   int wbic_failures() const { return wbic_failures_; }
 
   // The checkpoint's fields (common/state_io.h); the WBIC and the leg controller keep none.
   template <class A>
   void State(A& ar) {
     ar(params_.command)(gait_)(mpc_)(swing_)(ground_)(gait_phase_)(v_cmd_)(mpc_cmd_)(wbic_out_)
-        (leg_cmd_)(compensation_)(mpc_failures_)(wbic_failures_);
-    for (Running& c : compensators_) {
-      ar(c.out);
-      if constexpr (std::is_same_v<A, StateWriter>) {
-        c.comp->SaveState(ar);
-      } else {
-        c.comp->RestoreState(ar);
-      }
-    }
+        (leg_cmd_)(compensators_)(mpc_failures_)(wbic_failures_);
   }
 
  private:
-  // A compensator with its rate and its held output; it copies by cloning.
-  struct Running {
-    std::unique_ptr<Compensator> comp;
-    Rate rate;
-    CompensatorOutput out;
-
-    Running(std::unique_ptr<Compensator> c, Rate r) : comp(std::move(c)), rate(r) {}
-    Running(const Running& o) : comp(o.comp->Clone()), rate(o.rate), out(o.out) {}
-    Running& operator=(const Running& o) {
-      if (this != &o) *this = Running(o);
-      return *this;
-    }
-    Running(Running&&) = default;
-    Running& operator=(Running&&) = default;
-  };
   void WholeBodyCommands(const RobotState& s);
   void MpcOnlyCommands(const RobotState& s);
   // The Cartesian damping of a stance leg: gain and target velocity.
@@ -191,7 +174,6 @@ class LocomotionController final : public WithState<LocomotionController, Contro
   // constant after construction
   LocomotionParams params_;
   Rate control_rate_, mpc_rate_;
-  bool damp_to_expected_;        // params_.leg.stance_damping, decided once
   // components, each with its own state
   GaitScheduler gait_;
   ConvexMpc mpc_;
@@ -199,14 +181,13 @@ class LocomotionController final : public WithState<LocomotionController, Contro
   std::optional<Wbic> wbic_;     // none in mpc_only mode
   LegController leg_;
   GroundPlane ground_;
-  std::vector<Running> compensators_;
+  CompensatorStack compensators_;
   // what the stages pass on
   GaitPhase gait_phase_;
   Vec3 v_cmd_ = Vec3::Zero();    // filtered (vx, vy, yaw rate), yaw frame
   MpcCommand mpc_cmd_;
   WbicOutput wbic_out_;
   LegCommands leg_cmd_{};
-  CompensatorOutput compensation_;
   int mpc_failures_ = 0, wbic_failures_ = 0;
 };
 

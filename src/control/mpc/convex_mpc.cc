@@ -13,8 +13,8 @@ double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 }  // namespace
 
-ConvexMpc::ConvexMpc(const MpcParams& params, const MpcBody& body)
-    : params_(params), body_(body), predicted_arms_(params.lever_arms == "predicted") {
+ConvexMpc::ConvexMpc(const MpcParams& params, const BodyModel& body)
+    : params_(params), body_(body) {
   CheckParams(params_, "mpc");
   const int n = params_.horizon;
   s_diag_.resize(13 * n);
@@ -46,8 +46,8 @@ void ConvexMpc::Discretise(const RobotState& s, const Vec3& p_com, const Contact
   Ad_.block<3, 1>(9, 12) = c_v * dt;
   Ad_.block<3, 1>(0, 12) = Rz.transpose() * c_w * (0.5 * dt * dt);
   Ad_.block<3, 1>(3, 12) = c_v * (0.5 * dt * dt);
-  LegVectors p_F = s.p_WF;
-  if (predicted_arms_) p_F = cmd.foothold_W;
+  const bool predicted = params_.lever_arms == LeverArms::kPredicted;
+  LegVectors p_F = predicted ? cmd.foothold_W : s.p_WF;
   // a foot in the air at step 0 first lands on its footstep; every other touchdown in the
   // horizon lands a stride beyond the foot's last foothold
   std::array<bool, kNumLegs> on_footstep_next{};
@@ -55,11 +55,11 @@ void ConvexMpc::Discretise(const RobotState& s, const Vec3& p_com, const Contact
   const Vec3 stride_W = v_des_W * cmd.gait_period_s;
   for (int k = 0; k < params_.horizon; ++k) {
     Vec3 p_k = p_com;
-    if (predicted_arms_) p_k += v_des_W * ((k + 0.5) * dt);
+    if (predicted) p_k += v_des_W * ((k + 0.5) * dt);
     auto& Bd = Bd_[k];
     Bd.setZero();
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      if (predicted_arms_ && k > 0 && contact[k][leg] && !contact[k - 1][leg]) {
+      if (predicted && k > 0 && contact[k][leg] && !contact[k - 1][leg]) {
         if (on_footstep_next[leg]) {
           on_footstep_next[leg] = false;
         } else {

@@ -33,6 +33,7 @@
 
 #include "common/config.h"
 #include "common/robot_state.h"
+#include "control/body_model.h"
 #include "qp/dual_active_set.h"
 
 namespace mmc::control {
@@ -40,17 +41,22 @@ namespace mmc::control {
 inline constexpr int kMaxHorizon = 30;
 using ContactPlan = std::array<std::array<bool, kNumLegs>, kMaxHorizon>;
 
+enum class LeverArms { kHeld, kPredicted };
+inline constexpr Names<LeverArms, 2> kLeverArmsNames = {{{LeverArms::kHeld, "held"},
+                                                         {LeverArms::kPredicted, "predicted"}}};
+
 struct MpcParams {
   double period_s = 0.026;   // dt_mpc: also the discretisation step
   int horizon = 10;
   // roll, pitch, yaw, x, y, z, wx, wy, wz, vx, vy, vz. MIT's roll and pitch weights are
-  // 0.25 and their alpha 4e-5; on our MuJoCo model those leave the nominal robot 0.85 deg
-  // nose-down in a trot, so roll and pitch are retuned to 3 and alpha to 1e-5 (README).
+  // 0.25 and their alpha 4e-5; on our MuJoCo model those leave the nominal robot leaning
+  // nose-down in a trot, so roll and pitch are retuned to 3 and alpha to 1e-5
+  // (docs/METHOD.md, "Two profiles", has the measured effect).
   std::array<double, 12> weights = {3, 3, 10, 2, 2, 50, 0, 0, 0.3, 0.2, 0.2, 0.1};
   double alpha = 1e-5;       // force regularisation
   double f_max_n = 120.0;
   double max_lead_m = 0.1;   // the reference start stays this close to the body
-  std::string lever_arms = "predicted";  // held | predicted (see above)
+  LeverArms lever_arms = LeverArms::kPredicted;  // see above
 
   template <class V>
   void Visit(V& v) {
@@ -60,17 +66,8 @@ struct MpcParams {
     v("alpha", alpha, Range{0.0, 1.0});
     v("f_max_n", f_max_n, Range{1.0, 2000.0});
     v("max_lead_m", max_lead_m, Range{0.0, 10.0});
-    v("lever_arms", lever_arms, Choices{"held", "predicted"});
+    v("lever_arms", lever_arms, kLeverArmsNames);
   }
-};
-
-// The MPC's belief about the robot: a single rigid body.
-struct MpcBody {
-  double mass_kg = 9.0;
-  Vec3 inertia_B = Vec3(0.07, 0.26, 0.242);  // diagonal, kg m^2
-  Vec3 com_B = Vec3::Zero();    // the COM in the body frame, m
-  double height_m = 0.29;       // the body origin's height reference above the ground
-  double mu = 0.4;              // friction coefficient of the pyramid
 };
 
 // What the body should do: velocities in the yaw-aligned frame and the ground height.
@@ -95,7 +92,7 @@ struct MpcCommand {
 
 class ConvexMpc {
  public:
-  ConvexMpc(const MpcParams& params, const MpcBody& body);
+  ConvexMpc(const MpcParams& params, const BodyModel& body);
 
   void Reset(const RobotState& s);
 
@@ -111,7 +108,7 @@ class ConvexMpc {
   const qp::QpResult& result() const { return result_; }
   const Eigen::Matrix<double, 13, 1>& reference(int k) const { return x_ref_[k]; }
   const Vec3& com_offset_B() const { return body_.com_B; }
-  const MpcBody& body() const { return body_; }
+  const BodyModel& body() const { return body_; }
   // The checkpoint's fields (common/state_io.h): the reference; the QP is rebuilt each call.
   template <class A>
   void State(A& ar) {
@@ -125,8 +122,7 @@ class ConvexMpc {
 
   // constant after construction
   MpcParams params_;
-  MpcBody body_;
-  bool predicted_arms_ = true;   // params_.lever_arms, decided once
+  BodyModel body_;
   Eigen::VectorXd s_diag_;
   // state
   Vec3 p_des_ = Vec3::Zero();    // integrated reference position

@@ -1,8 +1,10 @@
-#include "control/compensators/mit_integral.h"
+#include "compensators/mit_integral/mit_integral.h"
 
 #include <gtest/gtest.h>
 
-namespace mmc::control {
+namespace mmc::compensators {
+using control::CompensatorContext;
+using control::CompensatorOutput;
 namespace {
 
 TEST(MitIntegralTest, OnlyActsWhenMovingAndIsClamped) {
@@ -23,4 +25,4 @@ TEST(MitIntegralTest, OnlyActsWhenMovingAndIsClamped) {
 }
 
 }  // namespace
-}  // namespace mmc::control
+}  // namespace mmc::compensators

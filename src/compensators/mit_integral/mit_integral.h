@@ -9,7 +9,7 @@
 #include "common/config.h"
 #include "control/controller.h"
 
-namespace mmc::control {
+namespace mmc::compensators {
 
 struct MitIntegralParams {
   bool enabled = false;
@@ -28,25 +28,34 @@ struct MitIntegralParams {
   }
 };
 
-class MitIntegral final : public WithState<MitIntegral, Compensator> {
+class MitIntegral final : public control::WithState<MitIntegral, control::Compensator> {
  public:
   explicit MitIntegral(const MitIntegralParams& params);
 
   const char* name() const override { return "mit_integral"; }
-  void Reset(const RobotState&) override { roll_int_ = pitch_int_ = 0.0; }
+  void Reset(const RobotState&) override {
+    roll_int_ = pitch_int_ = 0.0;
+    offset_.setZero();
+  }
   double period_s() const override { return params_.period_s; }
-  void Update(const RobotState& estimate, const CompensatorContext& context,
-              CompensatorOutput* out) override;
-  std::unique_ptr<Compensator> Clone() const override { return std::make_unique<MitIntegral>(*this); }
+  void Update(const RobotState& estimate, const control::CompensatorContext& context,
+              control::CompensatorOutput* out) override;
+  std::unique_ptr<control::Compensator> Clone() const override { return std::make_unique<MitIntegral>(*this); }
+
+  // The integrals (roll, pitch), rad s / m, and the reference offset of the last update, rad.
+  double roll_integral() const { return roll_int_; }
+  double pitch_integral() const { return pitch_int_; }
+  const Vec3& offset() const { return offset_; }
 
   template <class A>
   void State(A& ar) {
-    ar(roll_int_)(pitch_int_);
+    ar(roll_int_)(pitch_int_)(offset_);
   }
 
  private:
   MitIntegralParams params_;
   double roll_int_ = 0.0, pitch_int_ = 0.0;
+  Vec3 offset_ = Vec3::Zero();
 };
 
-}  // namespace mmc::control
+}  // namespace mmc::compensators

@@ -1,10 +1,13 @@
-#include "control/mmc/attitude_motor_map.h"
+#include "compensators/motor_map/attitude_motor_map.h"
 
 #include <cmath>
 #include <filesystem>
 
-namespace mmc::control {
+namespace mmc::compensators {
 namespace {
+
+// The COM the stance projection turns about: the planner's belief, or the body origin.
+Vec3 Com(const CompensatorContext& c) { return c.body ? c.body->com_B : Vec3::Zero(); }
 
 motormap::MotorMap MakeMap(const motormap::MotorMapParams& params, const std::string& file) {
   if (file.empty()) return motormap::MotorMap(params);
@@ -35,9 +38,16 @@ motormap::MotorMapParams JointParams(motormap::MotorMapParams p, int n_out) {
   return p;
 }
 
-motormap::Mode ToMode(const std::string& mode) {
-  if (mode == "learn") return motormap::Mode::kLearn;
-  if (mode == "never_ending") return motormap::Mode::kNeverEnding;
+motormap::Mode ToMode(MapMode mode) {
+  switch (mode) {
+    case MapMode::kLearn:
+      return motormap::Mode::kLearn;
+    case MapMode::kNeverEnding:
+      return motormap::Mode::kNeverEnding;
+    case MapMode::kOff:
+    case MapMode::kDeploy:
+      break;
+  }
   return motormap::Mode::kDeploy;
 }
 
@@ -48,13 +58,14 @@ void Check(const AttitudeMotorMapParams& p) {
                       std::to_string(AttitudeMotorMap::kInputsPerAxis) + " (one axis's error and rate) and n_out " +
                       std::to_string(AttitudeMotorMap::kNumOutputs) + " (a force per leg; a torque map takes one)");
   }
-  if (p.output == "roll_torque" && !(p.axes == "roll_pitch" && p.structure == "split")) {
+  if (p.output == MapOutput::kRollTorque &&
+      !(p.axes == MapAxes::kRollPitch && p.structure == MapStructure::kSplit)) {
     throw ConfigError("motor_map: field 'output' is 'roll_torque', which needs axes: roll_pitch and structure: split");
   }
-  if (p.axes == "pitch" && p.structure == "joint") {
+  if (p.axes == MapAxes::kPitch && p.structure == MapStructure::kJoint) {
     throw ConfigError("motor_map: field 'structure' is 'joint', which needs axes: roll_pitch");
   }
-  if (p.axes == "roll_pitch" && p.structure == "joint" && p.mirror_symmetric) {
+  if (p.axes == MapAxes::kRollPitch && p.structure == MapStructure::kJoint && p.mirror_symmetric) {
     throw ConfigError("motor_map: field 'mirror_symmetric' must be false with structure: joint "
                       "(one map over both axes needs all 12 outputs)");
   }
@@ -73,38 +84,46 @@ std::string RollFile(const std::string& file) {
 }
 
 AttitudeMotorMap::AttitudeMotorMap(const AttitudeMotorMapParams& params)
-    : params_(params), deploy_(params.mode == "deploy") {
+    : params_(params), deploy_(params.mode == MapMode::kDeploy) {
   Check(params_);
-  roll_ = params_.axes == "roll_pitch";
-  joint_ = roll_ && params_.structure == "joint";
-  torque_ = params_.output != "leg_forces";
-  const bool pitch_torque = params_.output == "body_torque";
+  roll_ = params_.axes == MapAxes::kRollPitch;
+  joint_ = roll_ && params_.structure == MapStructure::kJoint;
+  torque_ = params_.output != MapOutput::kLegForces;
+  const bool pitch_torque = params_.output == MapOutput::kBodyTorque;
+  if (deploy_ && params_.output_filter_s > 0.0) {
+    filter_step_ = 1.0 - std::exp(-params_.deploy_period_s / params_.output_filter_s);
+  }
   const motormap::MotorMapParams torque_map = TorqueParams(params_.map, params_.torque_alpha_nm);
-  auto add = [this](const motormap::MotorMapParams& p, const std::string& file, Projection projection) {
-    maps_.push_back(Slot{MakeMap(p, file), projection, Vector::Zero(p.n_in), Vector::Zero(p.n_out)});
+  using control::MomentAxes;
+  auto add = [this](const motormap::MotorMapParams& p, const std::string& file, Projection projection,
+                    MomentAxes axes) {
+    maps_.push_back(Slot{MakeMap(p, file), projection, axes, Vector::Zero(p.n_in), Vector::Zero(p.n_out),
+                         Vector::Zero(p.n_out)});
     maps_.back().map.set_mode(ToMode(params_.mode));
   };
   const bool mirror = params_.mirror_symmetric;
   if (joint_) {
     add(pitch_torque ? JointParams(torque_map, 2) : JointParams(params_.map, kNumOutputs), params_.load_file,
-        pitch_torque ? Projection::kPitchRollTorque : Projection::kNone);
+        pitch_torque ? Projection::kPitchRollTorque : Projection::kNone, MomentAxes::kRollPitch);
     return;
   }
   if (pitch_torque) {
-    add(torque_map, params_.load_file, Projection::kPitchTorque);
+    add(torque_map, params_.load_file, Projection::kPitchTorque, MomentAxes::kPitch);
   } else {
-    add(params_.map, params_.load_file, mirror ? Projection::kSymmetric : Projection::kNone);
+    add(params_.map, params_.load_file, mirror ? Projection::kSymmetric : Projection::kNone, MomentAxes::kPitch);
   }
   if (roll_) {
     motormap::MotorMapParams roll = torque_ ? torque_map : params_.map;
     ++roll.seed;
     add(roll, params_.load_file.empty() ? "" : RollFile(params_.load_file),
-        torque_ ? Projection::kRollTorque : mirror ? Projection::kAntisymmetric : Projection::kNone);
+        torque_ ? Projection::kRollTorque : mirror ? Projection::kAntisymmetric : Projection::kNone,
+        MomentAxes::kRoll);
   }
 }
 
 void AttitudeMotorMap::Reset(const RobotState&) {
   for (Slot& m : maps_) m.map.ClearPending();
+  filter_started_ = false;
 }
 
 double AttitudeMotorMap::period_s() const {
@@ -112,7 +131,7 @@ double AttitudeMotorMap::period_s() const {
 }
 
 bool MotorMapEnabledAt(const AttitudeMotorMapParams& p, double t_s) {
-  return p.mode != "off" && ToggledOnAt(p, t_s);
+  return p.mode != MapMode::kOff && ToggledOnAt(p, t_s);
 }
 
 bool ToggledOnAt(const AttitudeMotorMapParams& p, double t_s) {
@@ -143,31 +162,50 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
   }
   reward_ = roll_ ? r_p + r_r : r_p;
 
-  LegVectors* f_B = &out->f_B;
+  LegVectors& f_B = out->f_B;
   const bool on = enabled_at(s.time_s);
+  for (auto& f : f_B) f.setZero();
   if (!on) {
     // a pause breaks the reward chain: the next action is not credited with it
     if (was_enabled_) Reset(s);
     was_enabled_ = false;
-    for (auto& f : *f_B) f.setZero();
+    f_B_ = f_B;
+    moment_B_.setZero();
     return;
   }
   was_enabled_ = true;
-  for (auto& f : *f_B) f.setZero();
   if (torque_) UpdateTorqueAllocation(s);
-  const double phase = context.gait ? context.gait->CyclePhase() : 0.0;
   for (Slot& m : maps_) {
     if (deploy_) {
       m.map.Lookup(m.input, m.output);
     } else {
-      m.map.Learn(m.input, m.reward, m.output, phase);
+      m.map.Learn(m.input, m.reward, m.output, context.cycle_phase);
     }
-    const LegVectors f = Project(m.output, m.projection);
-    for (int leg = 0; leg < kNumLegs; ++leg) (*f_B)[leg] += f[leg];
+    // the deployed output's low-pass starts from the first lookup after a pause
+    if (filter_started_) {
+      m.filtered += filter_step_ * (m.output - m.filtered);
+    } else {
+      m.filtered = m.output;
+    }
+    LegVectors f = Project(deploy_ ? m.filtered : m.output, m.projection);
+    if (params_.stance_projection == StanceProjection::kOwnAxis) {
+      control::ProjectStanceMoment(s, Com(context), context.stance, m.axes, &f);
+    }
+    for (int leg = 0; leg < kNumLegs; ++leg) f_B[leg] += f[leg];
   }
+  filter_started_ = true;
   ++updates_;
-  // the clamp limits what is applied, after the projections
-  for (Vec3& f : *f_B) f = f.cwiseMax(-params_.max_force_n).cwiseMin(params_.max_force_n);
+  Finish(&f_B);
+  f_B_ = f_B;
+  moment_B_ = control::StanceMoment(s, Com(context), context.stance, f_B);
+}
+
+void AttitudeMotorMap::Finish(LegVectors* f_B) const {
+  const Vec3 scale(params_.output_scale[0], params_.output_scale[1], params_.output_scale[2]);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    Vec3& f = (*f_B)[leg];
+    f = (params_.output_legs[leg] * f.cwiseProduct(scale)).cwiseMax(-params_.max_force_n).cwiseMin(params_.max_force_n);
+  }
 }
 
 void AttitudeMotorMap::UpdateTorqueAllocation(const RobotState& s) {
@@ -210,7 +248,7 @@ LegVectors AttitudeMotorMap::Project(const Vector& output, Projection projection
 
 LegVectors AttitudeMotorMap::Applied(const Vector& output, int k) const {
   LegVectors f_B = Project(output, maps_[k].projection);
-  for (Vec3& f : f_B) f = f.cwiseMax(-params_.max_force_n).cwiseMin(params_.max_force_n);
+  Finish(&f_B);
   return f_B;
 }
 
@@ -219,4 +257,4 @@ void AttitudeMotorMap::Save(const std::string& file) const {
   if (maps_.size() > 1) maps_[1].map.Save(RollFile(file));
 }
 
-}  // namespace mmc::control
+}  // namespace mmc::compensators

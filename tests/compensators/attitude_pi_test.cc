@@ -1,10 +1,12 @@
 // The attitude PI: its integral acts at zero speed, and its anti-windup lets it leave
 // saturation as soon as the error changes sign.
-#include "control/compensators/attitude_pi.h"
+#include "compensators/attitude_pi/attitude_pi.h"
 
 #include <gtest/gtest.h>
 
-namespace mmc::control {
+namespace mmc::compensators {
+using control::CompensatorContext;
+using control::CompensatorOutput;
 namespace {
 
 AttitudePiParams Params() {
@@ -53,4 +55,4 @@ TEST(AttitudePiTest, TheProportionalTermAddsToTheIntegral) {
 }
 
 }  // namespace
-}  // namespace mmc::control
+}  // namespace mmc::compensators

@@ -1,13 +1,16 @@
 // L1-adaptive control on a toy rigid body: the MPC's nominal body standing on four feet,
 // its velocities integrated finely (ten substeps per update) under the commanded forces
 // and a disturbance the controller does not know.
-#include "control/compensators/l1_adaptive.h"
+#include "compensators/l1_adaptive/l1_adaptive.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-namespace mmc::control {
+namespace mmc::compensators {
+using control::BodyModel;
+using control::CompensatorContext;
+using control::CompensatorOutput;
 namespace {
 
 constexpr double kT = 0.002;
@@ -26,16 +29,15 @@ L1AdaptiveParams Params() {
 }
 
 struct ToyBody {
-  MpcBody body;
+  BodyModel body;
   RobotState s;
-  GaitPhase all_stance;
+  std::array<bool, kNumLegs> all_stance{true, true, true, true};
 
   ToyBody() {
     s.p_WB = Vec3(0.0, 0.0, 0.29);
     const double x[4] = {0.19, 0.19, -0.19, -0.19}, y[4] = {-0.11, 0.11, -0.11, 0.11};
     for (int leg = 0; leg < kNumLegs; ++leg) {
       s.p_WF[leg] = Vec3(x[leg], y[leg], 0.0);
-      all_stance.legs[leg].stance = true;
     }
   }
   // Forces that vary in time: a weight share, a fore-aft swing and a lateral push.
@@ -71,7 +73,7 @@ CompensatorOutput Drive(L1Adaptive* l1, ToyBody* toy, int steps, Sigma sigma) {
   CompensatorOutput out;
   for (int k = 0; k < steps; ++k) {
     CompensatorContext c;
-    c.gait = &toy->all_stance;
+    c.stance = toy->all_stance;
     c.body = &toy->body;
     c.f_W = toy->Forces(toy->s.time_s);
     l1->Update(toy->s, c, &out);
@@ -150,4 +152,4 @@ TEST(L1AdaptiveTest, TheOutputIsClampedAndLinearAdaptationCanBeOff) {
 }
 
 }  // namespace
-}  // namespace mmc::control
+}  // namespace mmc::compensators

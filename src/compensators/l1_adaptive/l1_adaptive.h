@@ -20,7 +20,7 @@
 #include "common/config.h"
 #include "control/controller.h"
 
-namespace mmc::control {
+namespace mmc::compensators {
 
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
@@ -51,7 +51,7 @@ struct L1AdaptiveParams {
   }
 };
 
-class L1Adaptive final : public WithState<L1Adaptive, Compensator> {
+class L1Adaptive final : public control::WithState<L1Adaptive, control::Compensator> {
  public:
   explicit L1Adaptive(const L1AdaptiveParams& params);
 
@@ -59,12 +59,12 @@ class L1Adaptive final : public WithState<L1Adaptive, Compensator> {
   void Reset(const RobotState& s) override;
   double period_s() const override { return params_.period_s; }
   // Needs context.body and context.f_W.
-  void Update(const RobotState& estimate, const CompensatorContext& context,
-              CompensatorOutput* out) override;
-  std::unique_ptr<Compensator> Clone() const override { return std::make_unique<L1Adaptive>(*this); }
+  void Update(const RobotState& estimate, const control::CompensatorContext& context,
+              control::CompensatorOutput* out) override;
+  std::unique_ptr<control::Compensator> Clone() const override { return std::make_unique<L1Adaptive>(*this); }
 
   // f(x, u): the nominal model's (dw/dt, dv/dt) for the forces f_W on the stance feet.
-  static Vec6 NominalAcceleration(const RobotState& s, const MpcBody& body,
+  static Vec6 NominalAcceleration(const RobotState& s, const control::BodyModel& body,
                                   const LegVectors& f_W, const std::array<bool, kNumLegs>& stance);
 
   const Vec6& prediction() const { return x_hat_; }      // xh: (w_W, v_W)
@@ -89,4 +89,4 @@ class L1Adaptive final : public WithState<L1Adaptive, Compensator> {
   Vec6 sigma_f_ = Vec6::Zero();
 };
 
-}  // namespace mmc::control
+}  // namespace mmc::compensators

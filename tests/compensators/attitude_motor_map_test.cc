@@ -1,17 +1,21 @@
 // The attitude motor map as a compensator: its inputs in degrees, its on/off switching,
 // the mirror projections, the clamp of what it applies, and its roll-and-pitch layouts.
-#include "control/mmc/attitude_motor_map.h"
+#include "compensators/motor_map/attitude_motor_map.h"
 
 #include <gtest/gtest.h>
 
 #include "control/gait/gait.h"
 
-namespace mmc::control {
+namespace mmc::compensators {
+using control::GaitPhase;
+using control::GaitScheduler;
+using control::GaitType;
+using control::NamedGait;
 namespace {
 
 AttitudeMotorMapParams Deployed() {
   AttitudeMotorMapParams p;
-  p.mode = "deploy";
+  p.mode = MapMode::kDeploy;
   p.map.rows = p.map.cols = 3;
   p.map.epochs = 1;
   return p;
@@ -108,22 +112,22 @@ TEST(AttitudeMotorMapTest, ItsRewardIsInDegrees) {
 TEST(AttitudeMotorMapTest, ItsPeriodIsTheModesRate) {
   AttitudeMotorMapParams p = Deployed();
   EXPECT_EQ(AttitudeMotorMap(p).period_s(), 0.0001);
-  p.mode = "learn";
+  p.mode = MapMode::kLearn;
   EXPECT_EQ(AttitudeMotorMap(p).period_s(), 0.01);
   p.map.n_out = 8;
   EXPECT_THROW(AttitudeMotorMap{p}, ConfigError);
 }
 
-AttitudeMotorMapParams RollPitch(const std::string& structure) {
+AttitudeMotorMapParams RollPitch(MapStructure structure) {
   AttitudeMotorMapParams p = Deployed();
-  p.axes = "roll_pitch";
+  p.axes = MapAxes::kRollPitch;
   p.structure = structure;
-  p.mirror_symmetric = structure == "split";
+  p.mirror_symmetric = structure == MapStructure::kSplit;
   return p;
 }
 
 TEST(AttitudeMotorMapTest, TheSplitRollMapActsInTheAntisymmetricHalf) {
-  AttitudeMotorMap mm(RollPitch("split"));
+  AttitudeMotorMap mm(RollPitch(MapStructure::kSplit));
   ASSERT_EQ(mm.num_maps(), 2);
   const LegVectors f = mm.Applied(Pattern(), 1);
   // d = P (O_L - M O_R) / 2 on the left, -M d on the right: no opposite fore-aft forces
@@ -141,8 +145,8 @@ TEST(AttitudeMotorMapTest, TheSplitRollMapActsInTheAntisymmetricHalf) {
 }
 
 TEST(AttitudeMotorMapTest, SplitMapsLearnEachFromItsOwnAxis) {
-  AttitudeMotorMapParams p = RollPitch("split");
-  p.mode = "learn";
+  AttitudeMotorMapParams p = RollPitch(MapStructure::kSplit);
+  p.mode = MapMode::kLearn;
   AttitudeMotorMap mm(p);
   RobotState s;
   s.rpy = Vec3(-2.0, 1.0, 0.0) / kDegPerRad;  // roll -2 deg, pitch 1 deg
@@ -158,25 +162,26 @@ TEST(AttitudeMotorMapTest, SplitMapsLearnEachFromItsOwnAxis) {
 
 TEST(AttitudeMotorMapTest, ThePhaseCreditBinsTheGaitsCyclePhase) {
   AttitudeMotorMapParams p;
-  p.mode = "learn";
+  p.mode = MapMode::kLearn;
   p.map.rows = p.map.cols = 3;
   p.map.phase_bins = 4;
   p.map.phase_rate = 1.0;  // each bin holds its last DeltaR
   AttitudeMotorMap mm(p);
-  const GaitScheduler trot(NamedGait("trot"));
+  const GaitScheduler trot(NamedGait(GaitType::kTrot));
   RobotState s;
   CompensatorOutput out;
   // pitch 1, 2, 3 deg at cycle phases 0.1, 0.6, 0.85: the changes land in bins 0 and 2
   for (const auto& [t, pitch_deg] : {std::pair{0.026, 1.0}, {0.156, 2.0}, {0.221, 3.0}}) {
-    const GaitPhase gait = trot.PhaseAt(t);
+    CompensatorContext context;
+    context.cycle_phase = trot.PhaseAt(t).CyclePhase();
     s.rpy.y() = pitch_deg / kDegPerRad;
-    mm.Update(s, CompensatorContext{&gait}, &out);
+    mm.Update(s, context, &out);
   }
   EXPECT_EQ(mm.map().phase_means(), Eigen::Vector4d(-3.0, 0.0, -5.0, 0.0));
 }
 
 TEST(AttitudeMotorMapTest, TheJointMapSeesFourInputsAndAllTwelveOutputs) {
-  AttitudeMotorMap mm(RollPitch("joint"));
+  AttitudeMotorMap mm(RollPitch(MapStructure::kJoint));
   ASSERT_EQ(mm.num_maps(), 1);
   EXPECT_EQ(mm.map().params().n_in, 4);
   EXPECT_EQ(mm.map().params().n_out, 12);
@@ -205,8 +210,8 @@ RobotState PitchedOverARectangle() {
 }
 
 TEST(AttitudeMotorMapTest, BodyTorqueBecomesVerticalForcesWithThatMomentAndNoNetForce) {
-  AttitudeMotorMapParams p = RollPitch("split");
-  p.output = "body_torque";
+  AttitudeMotorMapParams p = RollPitch(MapStructure::kSplit);
+  p.output = MapOutput::kBodyTorque;
   AttitudeMotorMap mm(p);
   ASSERT_EQ(mm.num_maps(), 2);
   FillOutputs(&mm, Eigen::VectorXd::Constant(1, 4.0));  // pitch map: tau_y = 4 N m
@@ -240,8 +245,8 @@ TEST(AttitudeMotorMapTest, BodyTorqueBecomesVerticalForcesWithThatMomentAndNoNet
 }
 
 TEST(AttitudeMotorMapTest, RollTorqueKeepsThePitchMapsForces) {
-  AttitudeMotorMapParams p = RollPitch("split");
-  p.output = "roll_torque";
+  AttitudeMotorMapParams p = RollPitch(MapStructure::kSplit);
+  p.output = MapOutput::kRollTorque;
   p.torque_alpha_nm = 1.5;
   AttitudeMotorMap mm(p);
   ASSERT_EQ(mm.num_maps(), 2);
@@ -257,8 +262,8 @@ TEST(AttitudeMotorMapTest, RollTorqueKeepsThePitchMapsForces) {
 }
 
 TEST(AttitudeMotorMapTest, TheJointMapsBodyTorqueIsPitchThenRoll) {
-  AttitudeMotorMapParams p = RollPitch("joint");
-  p.output = "body_torque";
+  AttitudeMotorMapParams p = RollPitch(MapStructure::kJoint);
+  p.output = MapOutput::kBodyTorque;
   AttitudeMotorMap mm(p);
   ASSERT_EQ(mm.map().params().n_out, 2);
   FillOutputs(&mm, Eigen::Vector2d(4.0, 0.0));
@@ -278,22 +283,22 @@ TEST(AttitudeMotorMapTest, InconsistentLayoutsAreConfigErrors) {
     }
     return std::string("no error");
   };
-  AttitudeMotorMapParams joint = RollPitch("joint");
+  AttitudeMotorMapParams joint = RollPitch(MapStructure::kJoint);
   joint.mirror_symmetric = true;
   EXPECT_NE(error(joint).find("'mirror_symmetric' must be false with structure: joint"), std::string::npos);
   AttitudeMotorMapParams pitch = Deployed();
-  pitch.structure = "joint";
+  pitch.structure = MapStructure::kJoint;
   EXPECT_NE(error(pitch).find("needs axes: roll_pitch"), std::string::npos);
-  AttitudeMotorMapParams torque = RollPitch("joint");
-  torque.output = "roll_torque";
+  AttitudeMotorMapParams torque = RollPitch(MapStructure::kJoint);
+  torque.output = MapOutput::kRollTorque;
   EXPECT_NE(error(torque).find("'output' is 'roll_torque', which needs axes: roll_pitch and structure: split"),
             std::string::npos);
 }
 
 TEST(AttitudeMotorMapTest, TheRollMapIsSavedAndLoadedBesideThePitchMap) {
   EXPECT_EQ(RollFile("/a/b/map.bin"), "/a/b/map.roll.bin");
-  AttitudeMotorMapParams p = RollPitch("split");
-  p.mode = "learn";
+  AttitudeMotorMapParams p = RollPitch(MapStructure::kSplit);
+  p.mode = MapMode::kLearn;
   AttitudeMotorMap learned(p);
   RobotState s;
   s.rpy.x() = 0.05;
@@ -310,4 +315,4 @@ TEST(AttitudeMotorMapTest, TheRollMapIsSavedAndLoadedBesideThePitchMap) {
 }
 
 }  // namespace
-}  // namespace mmc::control
+}  // namespace mmc::compensators

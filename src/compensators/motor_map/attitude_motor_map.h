@@ -32,8 +32,20 @@
 // needs all 12 outputs free, so it rejects mirror_symmetric; a torque map ignores it. The
 // clamp at max_force_n limits each component of the sum that is applied.
 //
-// Each learning iteration gives the maps the gait's cycle phase (GaitPhase::CyclePhase),
-// which their phase credit (map.phase_bins > 0) bins.
+// Each learning iteration gives the maps the gait's cycle phase, which their phase credit
+// (map.phase_bins > 0) bins.
+//
+// Two named alternatives beside the paper's rule, both reading only the estimate and the
+// stance flags (docs/ROCKING.md measures why): `stance_projection: own_axis` projects each
+// map's forces, for the feet in stance, onto those whose moment about the COM has no
+// component about the axes the map is not rewarded on (control/compensation/
+// stance_projection.h: the pitch map's keep pitch, the roll map's roll, the joint map's
+// both; yaw never); `output_filter_s` = tau > 0 low-passes each deployed map's output,
+//   o_f <- o_f + (1 - e^(-dt / tau)) (o - o_f),   dt = deploy_period_s,
+// before the projection (a learning map acts with its outputs as drawn, so that each
+// action is credited as it was taken). Then each applied component is scaled by
+// output_scale (f_x, f_y, f_z) and by output_legs (per leg): studies of which forces do
+// what, and the safety stage's test.
 //
 // Modes: off; learn (MotorMap::Learn every learn_period_s, the output held in between);
 // deploy (a static lookup every deploy_period_s, up to every physics step); never_ending
@@ -48,16 +60,43 @@
 
 #include "common/config.h"
 #include "common/robot_state.h"
+#include "control/compensation/stance_projection.h"
 #include "control/controller.h"
 #include "motormap/motor_map.h"
 
-namespace mmc::control {
+namespace mmc::compensators {
+
+using control::CompensatorContext;
+using control::CompensatorOutput;
+
+enum class MapMode { kOff, kLearn, kDeploy, kNeverEnding };
+inline constexpr Names<MapMode, 4> kMapModeNames = {{{MapMode::kOff, "off"},
+                                                     {MapMode::kLearn, "learn"},
+                                                     {MapMode::kDeploy, "deploy"},
+                                                     {MapMode::kNeverEnding, "never_ending"}}};
+enum class MapAxes { kPitch, kRollPitch };
+inline constexpr Names<MapAxes, 2> kMapAxesNames = {{{MapAxes::kPitch, "pitch"},
+                                                     {MapAxes::kRollPitch, "roll_pitch"}}};
+enum class MapStructure { kSplit, kJoint };
+inline constexpr Names<MapStructure, 2> kMapStructureNames = {{{MapStructure::kSplit, "split"},
+                                                               {MapStructure::kJoint, "joint"}}};
+enum class MapOutput { kLegForces, kBodyTorque, kRollTorque };
+inline constexpr Names<MapOutput, 3> kMapOutputNames = {{{MapOutput::kLegForces, "leg_forces"},
+                                                         {MapOutput::kBodyTorque, "body_torque"},
+                                                         {MapOutput::kRollTorque, "roll_torque"}}};
+enum class StanceProjection { kNone, kOwnAxis };
+inline constexpr Names<StanceProjection, 2> kStanceProjectionNames = {
+    {{StanceProjection::kNone, "none"}, {StanceProjection::kOwnAxis, "own_axis"}}};
 
 struct AttitudeMotorMapParams {
-  std::string mode = "off";          // off | learn | deploy | never_ending
-  std::string axes = "pitch";        // pitch | roll_pitch
-  std::string structure = "split";   // split | joint: how roll_pitch is learned
-  std::string output = "leg_forces"; // leg_forces | body_torque | roll_torque (see above)
+  MapMode mode = MapMode::kOff;
+  MapAxes axes = MapAxes::kPitch;
+  MapStructure structure = MapStructure::kSplit;  // how roll_pitch is learned
+  MapOutput output = MapOutput::kLegForces;       // see above
+  StanceProjection stance_projection = StanceProjection::kNone;
+  double output_filter_s = 0.0;      // tau of the deployed output's low-pass, s; 0 none
+  std::array<double, 3> output_scale = {1.0, 1.0, 1.0};       // applied f_x, f_y, f_z
+  std::array<double, kNumLegs> output_legs = {1.0, 1.0, 1.0, 1.0};  // applied per leg
   double torque_alpha_nm = 2.0;      // a torque map's exploration amplitude, N m
   double learn_period_s = 0.01;      // 100 Hz (Table 1)
   double deploy_period_s = 0.0001;   // 10 kHz; must be a multiple of the physics step
@@ -70,10 +109,6 @@ struct AttitudeMotorMapParams {
   std::vector<double> toggle_times_s = {};
   std::string load_file;             // a saved map to start from ("" = fresh); split: + RollFile
   std::string save_file;             // where to save the map at the end ("" = nowhere)
-  // how often a run with an output folder saves a checkpoint of everything it would need
-  // to continue (cheetah-mmc run --resume DIR), s of simulated time; 0: only when a
-  // signal stops it
-  double checkpoint_period_s = 0.0;
   motormap::MotorMapParams map = RobotMapDefaults();
 
   // The library's defaults (Table 1), with the robot's dimensions and two choices
@@ -94,10 +129,14 @@ struct AttitudeMotorMapParams {
 
   template <class V>
   void Visit(V& v) {
-    v("mode", mode, Choices{"off", "learn", "deploy", "never_ending"});
-    v("axes", axes, Choices{"pitch", "roll_pitch"});
-    v("structure", structure, Choices{"split", "joint"});
-    v("output", output, Choices{"leg_forces", "body_torque", "roll_torque"});
+    v("mode", mode, kMapModeNames);
+    v("axes", axes, kMapAxesNames);
+    v("structure", structure, kMapStructureNames);
+    v("output", output, kMapOutputNames);
+    v("stance_projection", stance_projection, kStanceProjectionNames);
+    v("output_filter_s", output_filter_s, Range{0.0, 100.0});
+    v("output_scale", output_scale, Range{-100.0, 100.0}, Labels{"f_x", "f_y", "f_z"});
+    v("output_legs", output_legs, Range{-100.0, 100.0}, Labels{"FR", "FL", "HR", "HL"});
     v("torque_alpha_nm", torque_alpha_nm, Range{0.0, 100.0});
     v("learn_period_s", learn_period_s, Range{1e-4, 1.0});
     v("deploy_period_s", deploy_period_s, Range{1e-5, 1.0});
@@ -110,7 +149,6 @@ struct AttitudeMotorMapParams {
     v("toggle_times_s", toggle_times_s, Range{0.0, 1e6});
     v("load_file", load_file);
     v("save_file", save_file);
-    v("checkpoint_period_s", checkpoint_period_s, Range{0.0, 1e6});
     v.Section("map", map);
   }
 };
@@ -123,7 +161,7 @@ bool ToggledOnAt(const AttitudeMotorMapParams& p, double t_s);
 // The file of the split structure's roll map beside `file`: "dir/map.bin" -> "dir/map.roll.bin".
 std::string RollFile(const std::string& file);
 
-class AttitudeMotorMap final : public WithState<AttitudeMotorMap, Compensator> {
+class AttitudeMotorMap final : public control::WithState<AttitudeMotorMap, control::Compensator> {
  public:
   static constexpr int kInputsPerAxis = 2;           // error, rate
   static constexpr int kNumOutputs = 3 * kNumLegs;   // a force per leg (leg_forces)
@@ -139,7 +177,9 @@ class AttitudeMotorMap final : public WithState<AttitudeMotorMap, Compensator> {
   // Reads the state, learns or looks up, and writes the forces.
   void Update(const RobotState& estimate, const CompensatorContext& context,
               CompensatorOutput* out) override;
-  std::unique_ptr<Compensator> Clone() const override { return std::make_unique<AttitudeMotorMap>(*this); }
+  std::unique_ptr<control::Compensator> Clone() const override {
+    return std::make_unique<AttitudeMotorMap>(*this);
+  }
 
   bool enabled_at(double t_s) const {
     return override_ ? *override_ : ToggledOnAt(params_, t_s);
@@ -161,6 +201,10 @@ class AttitudeMotorMap final : public WithState<AttitudeMotorMap, Compensator> {
   }
   // The reward of the last update, summed over the axes the maps see.
   double last_reward() const { return reward_; }
+  // The forces of the last update, as it output them (B, N, the foot on the ground).
+  const LegVectors& last_forces() const { return f_B_; }
+  // Their reactions' moment about the COM for the feet then in stance (B, N m).
+  const Vec3& last_moment_B() const { return moment_B_; }
   // The forces map k alone applies for its output: its projection, then the clamp
   // (a torque map's: through the feet of the last update).
   LegVectors Applied(const Vector& output, int k = 0) const;
@@ -173,8 +217,8 @@ class AttitudeMotorMap final : public WithState<AttitudeMotorMap, Compensator> {
 
   template <class A>
   void State(A& ar) {
-    for (Slot& m : maps_) ar(m.map)(m.input)(m.output)(m.reward);
-    ar(reward_)(updates_)(was_enabled_)(override_)(torque_to_fz_);
+    for (Slot& m : maps_) ar(m.map)(m.input)(m.output)(m.filtered)(m.reward);
+    ar(reward_)(updates_)(was_enabled_)(override_)(torque_to_fz_)(f_B_)(moment_B_)(filter_started_);
   }
 
  private:
@@ -183,7 +227,9 @@ class AttitudeMotorMap final : public WithState<AttitudeMotorMap, Compensator> {
   struct Slot {
     motormap::MotorMap map;
     Projection projection;
+    control::MomentAxes axes;  // the axes its reward sees
     Vector input, output;
+    Vector filtered;  // the output's low-pass, with output_filter_s
     double reward = 0.0;
   };
   // The projected forces of one map's output, unclamped.
@@ -191,17 +237,24 @@ class AttitudeMotorMap final : public WithState<AttitudeMotorMap, Compensator> {
   // G from the feet in `s`; kept as it was if the feet do not span a plane.
   void UpdateTorqueAllocation(const RobotState& s);
 
+  // Applies output_scale and output_legs, then the clamp.
+  void Finish(LegVectors* f_B) const;
+
   AttitudeMotorMapParams params_;
   bool deploy_ = false;  // params_.mode, decided once
   bool roll_ = false;    // axes roll_pitch
   bool joint_ = false;   // one map over both axes
   bool torque_ = false;  // some map outputs a torque
+  double filter_step_ = 1.0;  // 1 - e^(-dt / tau): 1 without a filter
   std::vector<Slot> maps_;
   double reward_ = 0.0;
+  LegVectors f_B_ = ZeroLegVectors();
+  Vec3 moment_B_ = Vec3::Zero();
+  bool filter_started_ = false;
   std::int64_t updates_ = 0;
   bool was_enabled_ = false;
   std::optional<bool> override_;
   Eigen::Matrix<double, kNumLegs, 2> torque_to_fz_ = Eigen::Matrix<double, kNumLegs, 2>::Zero();
 };
 
-}  // namespace mmc::control
+}  // namespace mmc::compensators

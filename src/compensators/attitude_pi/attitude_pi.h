@@ -11,7 +11,7 @@
 #include "common/config.h"
 #include "control/controller.h"
 
-namespace mmc::control {
+namespace mmc::compensators {
 
 struct AttitudePiParams {
   bool enabled = false;
@@ -36,29 +36,35 @@ struct AttitudePiParams {
   }
 };
 
-class AttitudePi final : public WithState<AttitudePi, Compensator> {
+class AttitudePi final : public control::WithState<AttitudePi, control::Compensator> {
  public:
   explicit AttitudePi(const AttitudePiParams& params);
 
   const char* name() const override { return "attitude_pi"; }
-  void Reset(const RobotState&) override { z_.setZero(); }
+  void Reset(const RobotState&) override {
+    z_.setZero();
+    offset_.setZero();
+  }
   double period_s() const override { return params_.period_s; }
-  void Update(const RobotState& estimate, const CompensatorContext& context,
-              CompensatorOutput* out) override;
-  std::unique_ptr<Compensator> Clone() const override { return std::make_unique<AttitudePi>(*this); }
+  void Update(const RobotState& estimate, const control::CompensatorContext& context,
+              control::CompensatorOutput* out) override;
+  std::unique_ptr<control::Compensator> Clone() const override { return std::make_unique<AttitudePi>(*this); }
 
   // The integral of (roll, pitch) error, rad s.
   const Eigen::Vector2d& integral() const { return z_; }
+  // The reference offset of the last update, rad.
+  const Vec3& offset() const { return offset_; }
 
   template <class A>
   void State(A& ar) {
-    ar(z_);
+    ar(z_)(offset_);
   }
 
  private:
   AttitudePiParams params_;
   double limit_rad_ = 0.0;
   Eigen::Vector2d z_ = Eigen::Vector2d::Zero();
+  Vec3 offset_ = Vec3::Zero();
 };
 
-}  // namespace mmc::control
+}  // namespace mmc::compensators

@@ -1,10 +1,10 @@
-#include "control/compensators/l1_adaptive.h"
+#include "compensators/l1_adaptive/l1_adaptive.h"
 
 #include <cmath>
 
 #include "common/rotation.h"
 
-namespace mmc::control {
+namespace mmc::compensators {
 
 L1Adaptive::L1Adaptive(const L1AdaptiveParams& params) : params_(params) {
   CheckParams(params_, "l1_adaptive");
@@ -31,7 +31,7 @@ void L1Adaptive::Reset(const RobotState& s) {
   sigma_f_.setZero();
 }
 
-Vec6 L1Adaptive::NominalAcceleration(const RobotState& s, const MpcBody& body,
+Vec6 L1Adaptive::NominalAcceleration(const RobotState& s, const control::BodyModel& body,
                                      const LegVectors& f_W,
                                      const std::array<bool, kNumLegs>& stance) {
   const Mat3 Rz = Eigen::AngleAxisd(s.rpy.z(), Vec3::UnitZ()).toRotationMatrix();
@@ -48,13 +48,13 @@ Vec6 L1Adaptive::NominalAcceleration(const RobotState& s, const MpcBody& body,
   return a;
 }
 
-void L1Adaptive::Update(const RobotState& s, const CompensatorContext& context,
-                        CompensatorOutput* out) {
+void L1Adaptive::Update(const RobotState& s, const control::CompensatorContext& context,
+                        control::CompensatorOutput* out) {
   const Vec6 x = Measured(s);
   const Vec6 x_err = x_hat_ - x;
   sigma_hat_ = -adapt_gain_ * x_err;
   sigma_f_ += filter_step_.cwiseProduct(sigma_hat_ - sigma_f_);
-  const Vec6 f = NominalAcceleration(s, *context.body, context.f_W, context.gait->Stance());
+  const Vec6 f = NominalAcceleration(s, *context.body, context.f_W, context.stance);
   x_hat_ += params_.period_s * (f + sigma_hat_ - params_.predictor_pole_per_s * x_err);
   const Vec6 applied = sigma_f_.cwiseMax(-limit_).cwiseMin(limit_);
   out->SetZero();
@@ -62,4 +62,4 @@ void L1Adaptive::Update(const RobotState& s, const CompensatorContext& context,
   out->dv_dt_W = applied.tail<3>();
 }
 
-}  // namespace mmc::control
+}  // namespace mmc::compensators

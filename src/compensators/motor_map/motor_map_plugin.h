@@ -1,0 +1,79 @@
+// The motor map as a plug-in of a run:
+//   windows   the spans between its toggles, each with the whole attitude (mean, sd, RMS,
+//             peak, stride mean, ripple of roll and pitch; the RMS attitude error) and the
+//             forward speed, over [from + log.window_settle_s, to)
+//   steady    its reward, and the Kohonen layer's coverage of map 0's inputs (each input
+//             it acted on, once) while it is on
+//   log       mm_on, mm_reward, mm_f{x,y,z}_LEG (its own forces, B, N, as it output them)
+//             and mm_m{x,y,z}_B (their reactions' moment about the COM for the stance feet)
+//   files     the saved map (save_file), map_weights.csv and map_applied.csv (each neuron's
+//             applied force per leg), and map.roll.* for a split structure's roll map
+//   summary   "motor_map" and "windows"
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/stats.h"
+#include "compensators/motor_map/attitude_motor_map.h"
+#include "compensators/plugin.h"
+
+namespace mmc::compensators {
+
+class MotorMapPlugin final : public PluginWithState<MotorMapPlugin> {
+ public:
+  using Params = AttitudeMotorMapParams;
+  static constexpr const char* kSection = "motor_map";
+  static constexpr const char* kSwitch = "motor_map.mode";
+  static bool Enabled(const Params& p) { return p.mode != MapMode::kOff; }
+  static std::uint32_t UsesOf(const Params&) { return control::kUsesNothingElse; }
+  // A map file to start from is named relative to the scenario's folder.
+  static void ResolvePaths(Params& p, const std::filesystem::path& dir);
+
+  // Throws ConfigError naming the field if a window is shorter than one stride.
+  MotorMapPlugin(const Params& p, const RunSetup& setup);
+
+  const char* name() const override { return kSection; }
+  std::unique_ptr<control::Compensator> TakeCompensator() override { return std::move(owned_); }
+  std::vector<Column> Columns() const override;
+  void Observe(const StepView& v) override;
+  void Summarize(nlohmann::json* j) const override;
+  void Export(const std::string& out_dir) const override;
+  std::string Status(double t_s) const override;
+  nlohmann::json Snapshot(double t_s) const override;
+  bool SetEnabled(bool on) override;
+
+  const AttitudeMotorMap& map() const { return *mm_; }
+
+  struct Window {
+    double from_s = 0.0, to_s = 0.0;
+    bool map_on = false;
+    AttitudeStats attitude;
+    RunningStat vx_mps;
+    template <class A>
+    void State(A& ar) {
+      ar(from_s)(to_s)(map_on)(attitude)(vx_mps);
+    }
+  };
+  const std::vector<Window>& windows() const { return windows_; }
+
+  template <class A>
+  void State(A& ar) {
+    ar(windows_)(reward_)(coverage_)(measured_updates_);
+  }
+
+ private:
+  Params params_;
+  RunSetup setup_;
+  std::unique_ptr<AttitudeMotorMap> owned_;
+  AttitudeMotorMap* mm_;
+  std::vector<Window> windows_;
+  RunningStat reward_;               // over the steady window
+  motormap::Coverage coverage_;      // of map 0's inputs, over the steady window while on
+  std::int64_t measured_updates_ = 0;  // the updates whose input coverage has counted
+};
+
+}  // namespace mmc::compensators

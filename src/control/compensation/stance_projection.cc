@@ -1,0 +1,54 @@
+#include "control/compensation/stance_projection.h"
+
+#include <Eigen/Cholesky>
+
+#include "common/rotation.h"
+
+namespace mmc::control {
+namespace {
+
+Vec3 LeverArm(const RobotState& s, const Vec3& com_B, int leg) {
+  return s.R_WB.transpose() * (s.p_WF[leg] - s.p_WB) - com_B;
+}
+
+}  // namespace
+
+Vec3 StanceMoment(const RobotState& s, const Vec3& com_B, const std::array<bool, kNumLegs>& stance,
+                  const LegVectors& f_B) {
+  Vec3 m = Vec3::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (stance[leg]) m -= LeverArm(s, com_B, leg).cross(f_B[leg]);
+  }
+  return m;
+}
+
+void ProjectStanceMoment(const RobotState& s, const Vec3& com_B, const std::array<bool, kNumLegs>& stance,
+                         MomentAxes keep, LegVectors* f_B) {
+  // the removed axes: always yaw, and roll or pitch unless kept
+  std::array<int, 2> removed{};
+  int rows = 0;
+  if (keep == MomentAxes::kPitch) removed[rows++] = 0;
+  if (keep == MomentAxes::kRoll) removed[rows++] = 1;
+  removed[rows++] = 2;
+  // C: the moment of -f, M = -[r]x f, per removed axis and stance foot
+  Eigen::Matrix<double, 2, 3 * kNumLegs> C = Eigen::Matrix<double, 2, 3 * kNumLegs>::Zero();
+  Eigen::Matrix<double, 3 * kNumLegs, 1> f = Eigen::Matrix<double, 3 * kNumLegs, 1>::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!stance[leg]) continue;
+    const Mat3 minus_skew = -Skew(LeverArm(s, com_B, leg));
+    for (int k = 0; k < rows; ++k) C.block<1, 3>(k, 3 * leg) = minus_skew.row(removed[k]);
+    f.segment<3>(3 * leg) = (*f_B)[leg];
+  }
+  const auto Cd = C.topRows(rows);
+  const Eigen::Matrix2d CCt = (C * C.transpose()).eval();
+  const auto gram = CCt.topLeftCorner(rows, rows);
+  // no stance foot (or a degenerate stance) leaves nothing to project on
+  if (!(gram.determinant() > 1e-12)) return;
+  const Eigen::Matrix<double, 3 * kNumLegs, 1> correction =
+      Cd.transpose() * gram.ldlt().solve(Cd * f);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (stance[leg]) (*f_B)[leg] -= correction.segment<3>(3 * leg);
+  }
+}
+
+}  // namespace mmc::control

@@ -1,0 +1,90 @@
+// Forces projected onto those that turn the body about chosen axes only.
+#include "control/compensation/stance_projection.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace mmc::control {
+namespace {
+
+// A level body at the origin with its feet under the hips of a 0.4 x 0.2 m stance, 0.3 m
+// below; FR and HL in stance, as in one half of a trot.
+RobotState Trot() {
+  RobotState s;
+  const double x[4] = {0.2, 0.2, -0.2, -0.2}, y[4] = {-0.1, 0.1, -0.1, 0.1};
+  for (int leg = 0; leg < kNumLegs; ++leg) s.p_WF[leg] = Vec3(x[leg], y[leg], -0.3);
+  return s;
+}
+constexpr std::array<bool, kNumLegs> kDiagonal = {true, false, false, true};
+
+// A pitch couple: the front foot pushes 10 N more, the hind one 10 N less.
+LegVectors PitchCouple() {
+  LegVectors f = ZeroLegVectors();
+  f[kFR] = Vec3(0.0, 0.0, -10.0);
+  f[kHL] = Vec3(0.0, 0.0, 10.0);
+  f[kFL] = Vec3(1.0, 2.0, 3.0);  // in swing: untouched
+  return f;
+}
+
+TEST(StanceProjectionTest, APitchCoupleOnADiagonalPairAlsoRolls) {
+  // the reactions +10 N at (0.2, -0.1, -0.3) and -10 N at (-0.2, 0.1, -0.3): by hand,
+  // (-1, -2, 0) N m each
+  const Vec3 m = StanceMoment(Trot(), Vec3::Zero(), kDiagonal, PitchCouple());
+  EXPECT_NEAR((m - Vec3(-2.0, -4.0, 0.0)).norm(), 0.0, 1e-12) << m.transpose();
+}
+
+TEST(StanceProjectionTest, KeepingPitchRemovesTheRollAndYawAndLeavesTheSwingLegs) {
+  LegVectors f = PitchCouple();
+  ProjectStanceMoment(Trot(), Vec3::Zero(), kDiagonal, MomentAxes::kPitch, &f);
+  const Vec3 m = StanceMoment(Trot(), Vec3::Zero(), kDiagonal, f);
+  EXPECT_NEAR(m.x(), 0.0, 1e-12);
+  EXPECT_NEAR(m.z(), 0.0, 1e-12);
+  EXPECT_LT(m.y(), -1.0);  // a good part of the pitch moment stays
+  EXPECT_EQ(f[kFL], Vec3(1.0, 2.0, 3.0));
+  // the roll is cancelled mostly by lateral forces, the same on both feet (no yaw)
+  EXPECT_NEAR(f[kFR].y(), f[kHL].y(), 1e-12);
+  EXPECT_GT(std::abs(f[kFR].y()), 1.0);
+}
+
+TEST(StanceProjectionTest, TheProjectionIsTheNearestForcePatternWithNoRollOrYaw) {
+  // its correction is orthogonal to every stance force pattern that makes neither roll nor
+  // yaw: no other pattern with that property is closer to the original
+  const RobotState s = Trot();
+  LegVectors f = PitchCouple();
+  ProjectStanceMoment(s, Vec3::Zero(), kDiagonal, MomentAxes::kPitch, &f);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0.0, 5.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    LegVectors g = ZeroLegVectors();
+    for (int leg : {kFR, kHL}) g[leg] = Vec3(n(rng), n(rng), n(rng));
+    ProjectStanceMoment(s, Vec3::Zero(), kDiagonal, MomentAxes::kPitch, &g);  // now free of roll and yaw
+    double dot = 0.0;
+    for (int leg : {kFR, kHL}) dot += (f[leg] - PitchCouple()[leg]).dot(g[leg]);
+    EXPECT_NEAR(dot, 0.0, 1e-9) << trial;
+  }
+}
+
+TEST(StanceProjectionTest, ATiltedBodyUsesItsOwnFrameAndTheComOffset) {
+  RobotState s = Trot();
+  s.R_WB = Eigen::AngleAxisd(0.2, Vec3::UnitY()).toRotationMatrix();
+  for (auto& p : s.p_WF) p = s.R_WB * p;  // the same feet, seen from the tilted body
+  LegVectors f = PitchCouple();
+  const Vec3 com_B(0.03, 0.0, 0.0);
+  ProjectStanceMoment(s, com_B, kDiagonal, MomentAxes::kRoll, &f);
+  // the lever arms in B from the COM, written out: the body's tilt does not move them
+  const Vec3 r_FR(0.2 - 0.03, -0.1, -0.3), r_HL(-0.2 - 0.03, 0.1, -0.3);
+  const Vec3 m = -(r_FR.cross(f[kFR]) + r_HL.cross(f[kHL]));
+  EXPECT_NEAR(m.y(), 0.0, 1e-12);
+  EXPECT_NEAR(m.z(), 0.0, 1e-12);
+  EXPECT_GT(std::abs(m.x()), 0.5);
+}
+
+TEST(StanceProjectionTest, WithNoFootInStanceNothingChanges) {
+  LegVectors f = PitchCouple();
+  ProjectStanceMoment(Trot(), Vec3::Zero(), {false, false, false, false}, MomentAxes::kPitch, &f);
+  EXPECT_EQ(f[kFR], PitchCouple()[kFR]);
+}
+
+}  // namespace
+}  // namespace mmc::control
