@@ -79,7 +79,7 @@ void BM_ControlPeriod(benchmark::State& st) {
 }
 BENCHMARK(BM_ControlPeriod)->Unit(benchmark::kMicrosecond);
 
-// Each method of the comparison, labelled as in its table (scripts/aggregate.py) and
+// Each method of the comparison, labelled as in its table (scripts/results.py) and
 // switched on by its scenario keys; the maps fresh, deployed at the physics rate (0.5 ms
 // here), learning at 100 Hz (rt_learning: 25 Hz).
 struct Method {
@@ -94,6 +94,9 @@ const std::vector<Method>& Methods() {
       {"l1", {"l1_adaptive.enabled=true"}},
       {"l1_pi", {"l1_adaptive.enabled=true", "attitude_pi.enabled=true"}},
       {"oracle", {"controller_knows_load=true"}},
+      {"raw", {"motor_map.mode=deploy", "motor_map.enabled=true", "motor_map.stance_projection=none",
+               "motor_map.output_filter_cycles=0"}},
+      {"raw_learning", {"motor_map.mode=never_ending", "motor_map.enabled=true", "motor_map.stance_projection=none"}},
       {"map", {"motor_map.mode=deploy", "motor_map.enabled=true"}},
       {"map_learning", {"motor_map.mode=never_ending", "motor_map.enabled=true"}},
       {"att", {"motor_map.mode=deploy", "motor_map.enabled=true", "motor_map.axes=roll_pitch"}},

@@ -75,7 +75,7 @@ void BM_AttitudeUpdate(benchmark::State& st) {
                         MapOutput::kLegForces}[st.range(3)];
   if (st.range(3) == 3) {
     p.stance_projection = StanceProjection::kOwnAxis;
-    p.output_filter_s = 0.26;
+    p.output_filter_cycles = 1.0;
   }
   AttitudeMotorMap mm(p);
   const control::GaitScheduler trot(control::NamedGait(control::GaitType::kTrot));

@@ -28,12 +28,14 @@ import sys
 
 import yaml
 
-from aggregate import stats  # noqa: E402  (this folder's scripts)
+from evidence import number, stats  # noqa: E402  (this folder's scripts)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SEED_KEYS = ["seed", "motor_map.map.seed"]
 TIMING = ("wall_time_s", "real_time_factor")  # differ between runs of the same point
-REF = re.compile(r"\{point:([A-Za-z0-9_.-]+)\}")
+# {point:NAME} or {point:NAME@axis=label,...}: NAME's folder for this task's seed and grid
+# combination, with the named axes set to those labels
+REF = re.compile(r"\{point:([A-Za-z0-9_.-]+)(?:@([^}]*))?\}")
 PLOT_KEYS = {"metric", "metrics", "x", "hue", "file", "title", "ylabel", "absolute", "points", "cut_from"}
 
 
@@ -94,6 +96,28 @@ def _text(value):
 
 def _label(value):
     return re.sub(r"[^A-Za-z0-9_.-]+", "", _text(value).replace(",", "_"))
+
+
+def _point_grid(path, field, value, axes):
+    """The grid axes and values a point is crossed with: all of them (true), none (false),
+    or a map of axis -> the values kept (a named variant's value is its label)."""
+    every = {key: [v["value"] for _, v in variants] for key, variants in axes}
+    if value is True:
+        return every
+    if value is False:
+        return {}
+    if not isinstance(value, dict):
+        _fail(path, field, "must be true, false or a map of grid axes to the labels kept")
+    for key, labels in value.items():
+        if key not in every:
+            _fail(path, f"{field}.{key}", f"names no grid axis (axes: {', '.join(every) or 'none'})")
+        if not isinstance(labels, list) or not labels:
+            _fail(path, f"{field}.{key}", "must be a non-empty list of the axis's values")
+        for label in labels:
+            if _text(label) not in every[key]:
+                _fail(path, f"{field}.{key}", f"holds {label!r}, which is no value of the axis "
+                      f"({', '.join(every[key])})")
+    return {key: ([_text(v) for v in value[key]] if key in value else every[key]) for key in every}
 
 
 def load_spec(path, seeds=None):
@@ -158,7 +182,7 @@ def load_spec(path, seeds=None):
     parsed = []
     for i, p in enumerate(points):
         field = f"points[{i}]"
-        _check_keys(path, field, p, {"name", "scenario", "set", "seeds"})
+        _check_keys(path, field, p, {"name", "scenario", "set", "seeds", "grid"})
         pname = _name(path, f"{field}.name", p.get("name"))
         scenario = p.get("scenario", spec.get("scenario"))
         if not isinstance(scenario, str):
@@ -169,7 +193,8 @@ def load_spec(path, seeds=None):
         pseeds = _seeds(path, f"{field}.seeds", p["seeds"]) if "seeds" in p else all_seeds
         parsed.append({"name": pname, "scenario": scenario,
                        "set": _overrides(path, f"{field}.set", p.get("set")),
-                       "seeds": [s for s in pseeds if s in all_seeds] if seeds else pseeds})
+                       "seeds": [s for s in pseeds if s in all_seeds] if seeds else pseeds,
+                       "grid": _point_grid(path, f"{field}.grid", p.get("grid", True), axes)})
     names = [p["name"] for p in parsed]
     for n in set(names):
         if names.count(n) > 1:
@@ -187,10 +212,10 @@ def load_spec(path, seeds=None):
         if p["name"] in trail:
             _fail(path, "points", "reference each other in a cycle: " + " -> ".join(trail + (p["name"],)))
         if p["name"] not in stage:
-            refs = {r for o in p["set"] for r in REF.findall(o)}
+            refs = {r for o in p["set"] for r, _ in REF.findall(o)}
             for axis_variants in axes:
                 for _, v in axis_variants[1]:
-                    refs |= {r for o in v["points"].get(p["name"], []) for r in REF.findall(o)}
+                    refs |= {r for o in v["points"].get(p["name"], []) for r, _ in REF.findall(o)}
             for r in refs:
                 if r not in names:
                     _fail(path, f"points.{p['name']}.set", f"refers to {{point:{r}}}, which is no point")
@@ -201,11 +226,13 @@ def load_spec(path, seeds=None):
     for p in parsed:
         stage_of(p)
 
-    combos = list(itertools.product(*[variants for _, variants in axes])) if axes else [()]
     tasks = []
     for p in sorted(parsed, key=lambda p: stage[p["name"]]):
+        point_axes = [(key, [(label, v) for label, v in variants if v["value"] in p["grid"][key]])
+                      for key, variants in axes if key in p["grid"]]
+        combos = list(itertools.product(*[variants for _, variants in point_axes])) if point_axes else [()]
         for combo in combos:
-            labels = {key: label for (key, _), (label, _) in zip(axes, combo)}
+            labels = {key: label for (key, _), (label, _) in zip(point_axes, combo)}
             point = "_".join(([] if unnamed else [p["name"]]) + list(labels.values())) or p["name"]
             # a layout naming an axis places the combination itself; otherwise its label does
             in_layout = any("{" + key + "}" in layout for key in labels)
@@ -224,7 +251,8 @@ def load_spec(path, seeds=None):
                     overrides += v["points"].get(p["name"], [])
                 tasks.append({"index": len(tasks), "stage": stage[p["name"]], "point": point, "base": p["name"],
                               "seed": seed, "scenario": p["scenario"], "overrides": overrides,
-                              "dir": folder, "grid": {key: v["value"] for (key, _), (_, v) in zip(axes, combo)}})
+                              "dir": folder,
+                              "grid": {key: v["value"] for (key, _), (_, v) in zip(point_axes, combo)}})
 
     folders = {}
     for t in tasks:
@@ -244,13 +272,30 @@ def load_spec(path, seeds=None):
     for i, plot in enumerate(plots):
         _check_keys(path, f"plots[{i}]", plot, PLOT_KEYS)
 
-    # {point:NAME} is NAME's folder for the same seed and grid combination
+    # {point:NAME} is NAME's folder for the same seed and grid combination; @axis=label
+    # names a combination's axes, which is how a point outside a grid refers into it
     by_key = {(t["base"], t["seed"], json.dumps(t["grid"], sort_keys=True)): t for t in tasks}
+    point_of = {p["name"]: p for p in parsed}
     for t in tasks:
         def folder(m, t=t):
-            ref = by_key.get((m.group(1), t["seed"], json.dumps(t["grid"], sort_keys=True)))
+            name, at = m.group(1), m.group(2)
+            want = {}
+            for item in (at.split(",") if at else []):
+                key, sep, label = item.partition("=")
+                if not sep or key not in point_of[name]["grid"]:
+                    _fail(path, f"points.{t['base']}.set", f"refers to {m.group(0)}: '{item}' names no grid axis "
+                          f"of {name} (its axes: {', '.join(point_of[name]['grid']) or 'none'})")
+                want[key] = label
+            grid = {}
+            for key in point_of[name]["grid"]:
+                if key not in want and key not in t["grid"]:
+                    _fail(path, f"points.{t['base']}.set", f"refers to {m.group(0)}, which must name {name}'s "
+                          f"axis '{key}' (@{key}=LABEL)")
+                grid[key] = want.get(key, t["grid"].get(key))
+            ref = by_key.get((name, t["seed"], json.dumps(grid, sort_keys=True)))
             if ref is None:
-                _fail(path, f"points.{t['base']}.set", f"refers to {{point:{m.group(1)}}}, which has no seed {t['seed']}")
+                _fail(path, f"points.{t['base']}.set", f"refers to {m.group(0)}, which has no seed {t['seed']} "
+                      f"at {grid or 'its point'}")
             return "{out}/" + ref["dir"]
         t["overrides"] = [REF.sub(folder, o) for o in t["overrides"]]
     return {"path": os.path.abspath(path), "name": name, "tasks": tasks, "seed_keys": seed_keys,
@@ -471,10 +516,6 @@ def write_atomically(path, text):
         f.flush()
         os.fsync(f.fileno())
     os.replace(tmp, path)
-
-
-def number(x):
-    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
 
 
 def stats_of(values, absolute):

@@ -81,13 +81,19 @@ struct RenderOptions {
   mmc::app::RenderParams params;
 };
 
+// The render parameters with the cameras tracking the robot's torso.
+mmc::app::RenderParams Tracking(mmc::app::RenderParams p, const mmc::experiment::ClosedLoop& sim) {
+  p.body = sim.robot().index.body_id;
+  return p;
+}
+
 // Writes a frame every 1/fps s to the video and a PNG at each snapshot time
 // (out_dir/snapshot_<t>s.png), as an observer of the run.
 class RenderObserver final : public mmc::experiment::Observer {
  public:
   // `sim` must outlive the observer: its plant's data is what is drawn.
   RenderObserver(mmc::experiment::ClosedLoop& sim, const RenderOptions& o)
-      : o_(o), plant_(&sim.plant()), renderer_(sim.plant().model(), o.params), shots_(o.snapshots) {
+      : o_(o), plant_(&sim.plant()), renderer_(sim.plant().model(), Tracking(o.params, sim)), shots_(o.snapshots) {
     if (!o.video.empty()) {
       video_ = std::make_unique<mmc::app::FfmpegWriter>(o.video, renderer_.width(), renderer_.height(), o.fps);
     }
@@ -243,8 +249,8 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE");
   render->add_option("--video", render_opt.video, "MP4 file to write");
   render->add_option("--snapshot", snapshot_list, "Times in s for PNG snapshots, e.g. 1,2.5");
-  render->add_option("--camera", render_opt.params.camera, "Camera: side, track or free")
-      ->check(CLI::IsMember({"side", "track", "free"}));
+  render->add_option("--camera", render_opt.params.camera, "Camera: side, front, track or free")
+      ->check(CLI::IsMember({"side", "front", "track", "free"}));
   render->add_option("--fps", render_opt.fps, "Video frame rate")->check(CLI::Range(1.0, 240.0));
   render->add_option("--width", render_opt.params.width, "Frame width")->check(CLI::Range(16, 1280));
   render->add_option("--height", render_opt.params.height, "Frame height")->check(CLI::Range(16, 720));

@@ -22,16 +22,17 @@ void* OpenGlWindow(int width, int height, bool visible, const std::string& hint)
   return w;
 }
 
-void AimCamera(const mjModel* m, const std::string& kind, double distance_m, mjvCamera* cam) {
+void AimCamera(const mjModel* m, int body, const std::string& kind, double distance_m, mjvCamera* cam) {
   if (kind == "free") {
     mjv_defaultFreeCamera(m, cam);
     return;
   }
   cam->type = mjCAMERA_TRACKING;
-  cam->trackbodyid = mj_name2id(m, mjOBJ_BODY, "body");
+  cam->trackbodyid = body;
   cam->distance = distance_m;
-  cam->azimuth = kind == "side" ? 90.0 : 135.0;
-  cam->elevation = kind == "side" ? 0.0 : -20.0;
+  // the direction the camera looks, about z: +y from the right side, -x from ahead
+  cam->azimuth = kind == "side" ? 90.0 : kind == "front" ? 180.0 : 135.0;
+  cam->elevation = kind == "track" ? -20.0 : kind == "front" ? -5.0 : 0.0;
 }
 
 OffscreenRenderer::OffscreenRenderer(const mjModel* m, const RenderParams& params)
@@ -53,7 +54,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, const RenderParams& param
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN) throw RenderError("no offscreen framebuffer");
 
-  AimCamera(m, params_.camera, params_.distance_m, &camera_);
+  AimCamera(m, params_.body, params_.camera, params_.distance_m, &camera_);
 }
 
 OffscreenRenderer::~OffscreenRenderer() {

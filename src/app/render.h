@@ -21,15 +21,17 @@ class RenderError : public std::runtime_error {
 // Without a display or a context it throws a RenderError that ends with `hint`.
 void* OpenGlWindow(int width, int height, bool visible, const std::string& hint);
 
-// Aims cam at the robot: "track" (tracking, a 3/4 view from ahead), "side" (tracking, the
-// sagittal plane from the robot's right) or "free" (MuJoCo's default free camera).
-void AimCamera(const mjModel* m, const std::string& kind, double distance_m, mjvCamera* cam);
+// Aims cam at the robot's torso `body`: "track" (tracking, a 3/4 view from ahead), "side"
+// (tracking, the sagittal plane from the robot's right), "front" (tracking, from ahead:
+// the roll) or "free" (MuJoCo's default free camera).
+void AimCamera(const mjModel* m, int body, const std::string& kind, double distance_m, mjvCamera* cam);
 
 struct RenderParams {
   int width = 640;
   int height = 480;
-  std::string camera = "side";  // side (sagittal, tracking) | track (3/4 view) | free
+  std::string camera = "side";  // side | front | track | free
   double distance_m = 1.3;
+  int body = 1;                 // the torso the cameras track
 };
 
 class OffscreenRenderer {

@@ -38,7 +38,7 @@ constexpr KeyBinding kBindings[] = {
     {GLFW_KEY_SPACE, 0, ViewerAction::kPause, "Space      pause / run"},
     {GLFW_KEY_N, 0, ViewerAction::kStep, "N          one control period (2 ms) while paused"},
     {GLFW_KEY_BACKSPACE, 0, ViewerAction::kReset, "Backspace  reset the scenario"},
-    {GLFW_KEY_C, 0, ViewerAction::kCamera, "C          camera: track, side, free"},
+    {GLFW_KEY_C, 0, ViewerAction::kCamera, "C          camera: track, side, front, free"},
     {GLFW_KEY_F, 0, ViewerAction::kMpcForces, "F          MPC forces as arrows on / off"},
     {GLFW_KEY_ESCAPE, 0, ViewerAction::kQuit, "Esc        quit"},
 };
@@ -143,7 +143,7 @@ void Apply(ViewerState* v, ViewerAction a, GLFWwindow* w) {
       v->load_on = v->scenario.load.front_leg_mass_scale != 1.0;
       v->map_on = true;
       return;
-    case ViewerAction::kCamera: v->camera = (v->camera + 1) % 3; break;
+    case ViewerAction::kCamera: v->camera = (v->camera + 1) % 4; break;
     case ViewerAction::kMpcForces: v->mpc_arrows = !v->mpc_arrows; break;
     case ViewerAction::kQuit: glfwSetWindowShouldClose(w, 1); break;
     case ViewerAction::kNone: break;
@@ -239,7 +239,7 @@ int RunViewer(const experiment::Scenario& scenario) {
   fig.linepnt[0] = 0;
   fig.flg_extend = 1;
   const int history = 300;  // points, one every other frame: about 10 s at 60 frames a second
-  const char* kCameras[] = {"track", "side", "free"};
+  const char* kCameras[] = {"track", "side", "front", "free"};
   int aimed = -1;
 
   const double dt = scenario.plant.physics_dt_s;
@@ -260,7 +260,7 @@ int RunViewer(const experiment::Scenario& scenario) {
     const RobotState& s = sim.truth();
     m = sim.plant().model();
     if (v.camera != aimed) {
-      AimCamera(m, kCameras[v.camera], 1.5, &cam);
+      AimCamera(m, v.driver->sim().robot().index.body_id, kCameras[v.camera], 1.5, &cam);
       aimed = v.camera;
     }
     mjv_updateScene(m, v.driver->sim().plant().data_for_rendering(), &opt, nullptr, &cam, mjCAT_ALL, &scn);

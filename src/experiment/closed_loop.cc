@@ -113,6 +113,17 @@ void ClosedLoop::Step() {
   truth_ = next;
 }
 
+Vec3 ClosedLoop::GroundMoment_B() const { return truth_.R_WB.transpose() * plant_.ground_moment_W(); }
+
+Vec3 ClosedLoop::PlannedMoment_B() const {
+  if (!loco_) return Vec3::Zero();
+  const RobotState& s = estimate_;
+  const Vec3 p_com = s.p_WB + s.R_WB * loco_->mpc().com_offset_B();
+  Vec3 m_W = Vec3::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) m_W += (s.p_WF[leg] - p_com).cross(loco_->mpc().forces()[leg]);
+  return s.R_WB.transpose() * m_W;
+}
+
 const LegVectors& ClosedLoop::compensation_f_B() const {
   static const LegVectors kNone = ZeroLegVectors();
   const control::CompensatorStack* stack = controller_ ? controller_->compensators() : nullptr;

@@ -71,6 +71,11 @@ class ClosedLoop {
 
   // Torso height above the true terrain: for metrics and safety, never the controller.
   double HeightAboveGround() const { return truth_.p_WB.z() - terrain_.Height(truth_.p_WB.x()); }
+  const model::TerrainProfile& terrain() const { return terrain_; }
+  // The moment about the robot's COM of what the ground applied in the last step, and of
+  // the forces the MPC planned about the COM it believes in (zero without an MPC); in B, N m.
+  Vec3 GroundMoment_B() const;
+  Vec3 PlannedMoment_B() const;
 
  private:
   void Estimate();

@@ -14,6 +14,8 @@ namespace mmc::experiment {
 struct Metrics {
   AttitudeStats attitude;          // roll and pitch, deg, with strides of one gait cycle
   RunningStat abs_pitch_deg, height_m, vx_mps, vy_mps;
+  // the ground's and the MPC's moments about the COM, roll and pitch, in B, N m
+  RunningStat ground_mx_nm, ground_my_nm, planned_mx_nm, planned_my_nm;
   Vec3 p_start = Vec3::Zero();
   Vec3 p_end = Vec3::Zero();
   bool started = false;
@@ -31,9 +33,26 @@ struct Metrics {
     vx_mps.Add(s.v_WB.x());
     vy_mps.Add(s.v_WB.y());
   }
+  void AddMoments(const Vec3& ground_B, const Vec3& planned_B) {
+    ground_mx_nm.Add(ground_B.x());
+    ground_my_nm.Add(ground_B.y());
+    planned_mx_nm.Add(planned_B.x());
+    planned_my_nm.Add(planned_B.y());
+  }
   template <class A>
   void State(A& ar) {
-    ar(attitude)(abs_pitch_deg)(height_m)(vx_mps)(vy_mps)(p_start)(p_end)(started);
+    ar(attitude)(abs_pitch_deg)(height_m)(vx_mps)(vy_mps)(ground_mx_nm)(ground_my_nm)(planned_mx_nm)
+        (planned_my_nm)(p_start)(p_end)(started);
+  }
+};
+
+// The attitude over each pass of a slopes terrain (a climb and a descent): RMS pitch and
+// RMS attitude error, deg.
+struct TerrainPass {
+  RunningStat pitch_deg, attitude_sq_deg2;
+  template <class A>
+  void State(A& ar) {
+    ar(pitch_deg)(attitude_sq_deg2);
   }
 };
 

@@ -147,7 +147,16 @@ bool RunDriver::Step() {
   // metrics: the steady window's, and each compensator's own
   const LogParams& log = scenario_.log;
   const bool steady = state.time_s >= log.metrics_start_s;
-  if (steady) result_.steady.Add(state, height);
+  if (steady) {
+    result_.steady.Add(state, height);
+    result_.steady.AddMoments(sim_->GroundMoment_B(), sim_->PlannedMoment_B());
+  }
+  if (const int pass = sim_->terrain().Pass(state.p_WB.x()); pass >= 0) {
+    if (static_cast<int>(result_.terrain_passes.size()) <= pass) result_.terrain_passes.resize(pass + 1);
+    TerrainPass& p = result_.terrain_passes[pass];
+    p.pitch_deg.Add(state.rpy.y() * kDegPerRad);
+    p.attitude_sq_deg2.Add((state.rpy.x() * state.rpy.x() + state.rpy.y() * state.rpy.y()) * kDegPerRad * kDegPerRad);
+  }
   for (const auto& p : sim_->plugins()) p->Observe({state, steady});
   // the answer to the latest load event, until the next one
   const double roll_deg = state.rpy.x() * kDegPerRad, pitch_deg = state.rpy.y() * kDegPerRad;
@@ -286,7 +295,18 @@ nlohmann::json SummaryJson(const Scenario& s, const RunResult& r) {
   steady["mean_vx_mps"] = JsonNumber(m.vx_mps.mean());
   steady["mean_vy_mps"] = JsonNumber(m.vy_mps.mean());
   steady["drift_xy_m"] = JsonNumber((m.p_end - m.p_start).head<2>().norm());
+  steady["mean_ground_mx_B_nm"] = JsonNumber(m.ground_mx_nm.mean());
+  steady["mean_ground_my_B_nm"] = JsonNumber(m.ground_my_nm.mean());
+  steady["mean_planned_mx_B_nm"] = JsonNumber(m.planned_mx_nm.mean());
+  steady["mean_planned_my_B_nm"] = JsonNumber(m.planned_my_nm.mean());
   j["steady"] = steady;
+  for (std::size_t k = 0; k < r.terrain_passes.size(); ++k) {
+    const TerrainPass& p = r.terrain_passes[k];
+    j["terrain_passes"].push_back({{"pass", k},
+                                   {"samples", p.pitch_deg.count()},
+                                   {"rms_pitch_deg", JsonNumber(p.pitch_deg.rms())},
+                                   {"rms_attitude_deg", JsonNumber(std::sqrt(p.attitude_sq_deg2.mean()))}});
+  }
   // over the whole run
   j["lateral_drift_m"] = std::abs(r.final_state.p_WB.y() - r.initial_state.p_WB.y());
   j["distance_x_m"] = r.final_state.p_WB.x() - r.initial_state.p_WB.x();

@@ -40,6 +40,7 @@ struct RunResult {
   RobotState initial_state, final_state;
   int mpc_failures = 0, wbic_failures = 0;
   control::SafetyCounts safety;      // the compensators' safety stage
+  std::vector<TerrainPass> terrain_passes;  // on slopes, the whole run's passes
   std::vector<LoadResponse> load_responses;  // one per load event applied
   // what each compensator's plug-in reports (its sections of summary.json), at the end
   nlohmann::json compensators = nlohmann::json::object();
@@ -48,7 +49,7 @@ struct RunResult {
   template <class A>
   void State(A& ar) {
     ar(status)(fall_reason)(signal)(physics_steps)(steady)(initial_state)(mpc_failures)
-        (wbic_failures)(load_responses);
+        (wbic_failures)(terrain_passes)(load_responses);
   }
 };
 

@@ -52,18 +52,8 @@ std::vector<Signal> StandardSignals(const ClosedLoop& loop) {
   // the roll and pitch moments about the COM, in B: what the ground applied, and what the
   // MPC planned
   for (int k = 0; k < 2; ++k) {
-    add(std::string("ground_m") + kAxes[k] + "_B", "N m", [k](const ClosedLoop& sim) {
-      return (sim.truth().R_WB.transpose() * sim.plant().ground_moment_W())[k];
-    });
-    add(std::string("mpc_m") + kAxes[k] + "_B", "N m", [k](const ClosedLoop& sim) {
-      const auto* loco = sim.locomotion();
-      if (!loco) return 0.0;
-      const RobotState& s = sim.estimate();
-      const Vec3 p_com = s.p_WB + s.R_WB * loco->mpc().com_offset_B();
-      Vec3 m_W = Vec3::Zero();
-      for (int leg = 0; leg < kNumLegs; ++leg) m_W += (s.p_WF[leg] - p_com).cross(loco->mpc().forces()[leg]);
-      return (s.R_WB.transpose() * m_W)[k];
-    });
+    add(std::string("ground_m") + kAxes[k] + "_B", "N m", [k](const ClosedLoop& sim) { return sim.GroundMoment_B()[k]; });
+    add(std::string("mpc_m") + kAxes[k] + "_B", "N m", [k](const ClosedLoop& sim) { return sim.PlannedMoment_B()[k]; });
   }
   // each compensator's own columns
   for (const auto& p : loop.plugins()) {

@@ -67,6 +67,12 @@ std::string BuildSceneXml(const TerrainParams& t, const std::string& robot_file)
   return x.str();
 }
 
+int TerrainProfile::Pass(double x) const {
+  if (!slopes_ || x < t_.run_in_m) return -1;
+  const int pass = static_cast<int>(std::floor((x - t_.run_in_m) / (2.0 * t_.slope_length_m)));
+  return 2 * pass < t_.slope_count ? pass : -1;
+}
+
 TerrainProfile::TerrainProfile(const TerrainParams& t) : t_(t), slopes_(t.type == TerrainType::kSlopes) {}
 
 double TerrainProfile::Height(double x) const {

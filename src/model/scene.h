@@ -49,6 +49,9 @@ class TerrainProfile {
   explicit TerrainProfile(const TerrainParams& terrain);
   // Ground height in m at horizontal position x.
   double Height(double x) const;
+  // Which pass over the slopes x is in (a climb and a descent each, counted from the end
+  // of the run-in), or -1 before the first, after the last and on flat ground.
+  int Pass(double x) const;
 
  private:
   TerrainParams t_;

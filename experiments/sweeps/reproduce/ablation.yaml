@@ -21,6 +21,8 @@ grid:
     scale: [profile=paper, "motor_map.map.input_scale=[1,10]"]
     mpc_weights: [profile=paper, "locomotion.mpc.weights=[3,3,10,2,2,50,0,0,0.3,0.2,0.2,0.1]",
                   locomotion.mpc.alpha=1e-5]
+    projection: [profile=paper, motor_map.stance_projection=own_axis]
+    filter: [profile=paper, motor_map.output_filter_cycles=1]
     linear: [profile=paper, motor_map.map.schedule=linear]
     epochs_980: {set: [profile=paper], points: {learn: [duration_s=100, log.metrics_start_s=80]}}
     tuned: [profile=tuned]
@@ -29,6 +31,8 @@ grid:
     tuned_scale: [profile=tuned, "motor_map.map.input_scale=[1,1]"]
     tuned_mpc_weights: [profile=tuned, "locomotion.mpc.weights=[0.25,0.25,10,2,2,50,0,0,0.3,0.2,0.2,0.1]",
                         locomotion.mpc.alpha=4e-5]
+    tuned_no_projection: [profile=tuned, motor_map.stance_projection=none]
+    tuned_no_filter: [profile=tuned, motor_map.output_filter_cycles=0]
 points:
   - {name: learn, scenario: ../../paper/learn_in_place.yaml}
   - {name: inplace_mpc, scenario: ../../paper/test_in_place.yaml, seeds: [1],

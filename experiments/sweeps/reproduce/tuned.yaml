@@ -1,7 +1,9 @@
 # The tuned profile (this project's choices) in full, with every method of the comparison:
 # the maps learned in place, loaded and unloaded; in place, walking, slopes and the
 # payload step, each against every baseline. Runs without a map are deterministic and run
-# for seed 1 only. Part of scripts/reproduce.sh; the layout is what aggregate.py reads.
+# for seed 1 only. `raw` is the pitch map without the stance projection and the stride
+# filter: the paper's rule for applying the forces, in this profile. Part of
+# scripts/reproduce.sh; scripts/results.py reads its table.
 name: reproduce_tuned
 seeds: 10
 layout: "seed_{seed}/{point}"
@@ -11,6 +13,8 @@ defs:
   walk: &walk [log.metrics_start_s=4]
   always_on: &always_on [motor_map.enabled=true, "motor_map.toggle_times_s=[]"]
   map: &map ["motor_map.load_file={point:learn}/map.bin"]
+  raw: &raw [motor_map.stance_projection=none, motor_map.output_filter_cycles=0]
+  rawmap: &rawmap [*raw, "motor_map.load_file={point:learn_raw}/map.bin"]
   att: &att [motor_map.axes=roll_pitch]
   amap: &amap [motor_map.axes=roll_pitch, "motor_map.load_file={point:learn_att}/map.bin"]
   # the attitude map as the load grid's attitude_map_roll_torque: exploration scaled to the
@@ -33,6 +37,7 @@ points:
   # the attitude map (roll and pitch) the same two ways
   - {name: learn, scenario: ../../paper/learn_in_place.yaml}
   - {name: learn_nominal, scenario: ../../paper/learn_in_place.yaml, set: [*nominal]}
+  - {name: learn_raw, scenario: ../../paper/learn_in_place.yaml, set: [*raw]}
   - {name: learn_att, scenario: ../../paper/learn_in_place.yaml, set: [*att]}
   - {name: learn_att_nominal, scenario: ../../paper/learn_in_place.yaml, set: [*att, *nominal]}
   - {name: learn_rt, scenario: ../../paper/learn_in_place.yaml, set: [*rt]}
@@ -47,6 +52,7 @@ points:
   - {name: inplace_oracle, scenario: ../../paper/test_in_place.yaml, seeds: [1], set: [*inplace, *off, *oracle]}
   - {name: inplace_map, scenario: ../../paper/test_in_place.yaml, set: [*inplace, *map, *always_on]}
   - {name: inplace_onoff, scenario: ../../paper/test_in_place.yaml, set: [*map]}
+  - {name: inplace_raw, scenario: ../../paper/test_in_place.yaml, set: [*inplace, *rawmap, *always_on]}
   - {name: inplace_map_pi, scenario: ../../paper/test_in_place.yaml, set: [*inplace, *map, *always_on, *pi]}
   - {name: inplace_att, scenario: ../../paper/test_in_place.yaml, set: [*inplace, *amap, *always_on]}
   - {name: inplace_rt, scenario: ../../paper/test_in_place.yaml, set: [*inplace, *rtmap, *always_on]}
@@ -69,6 +75,7 @@ points:
   - {name: walk_oracle, scenario: ../../paper/walk_1mps.yaml, seeds: [1], set: [*walk, *off, *oracle]}
   - {name: walk_map, scenario: ../../paper/walk_1mps.yaml, set: [*walk, *map, *always_on]}
   - {name: walk_onoff, scenario: ../../paper/walk_1mps.yaml, set: [*map]}
+  - {name: walk_raw, scenario: ../../paper/walk_1mps.yaml, set: [*walk, *rawmap, *always_on]}
   - {name: walk_map_pi, scenario: ../../paper/walk_1mps.yaml, set: [*walk, *map, *always_on, *pi]}
   - {name: walk_att, scenario: ../../paper/walk_1mps.yaml, set: [*walk, *amap, *always_on]}
   - {name: walk_rt, scenario: ../../paper/walk_1mps.yaml, set: [*walk, *rtmap, *always_on]}
@@ -90,6 +97,7 @@ points:
   - {name: slopes_oracle, scenario: ../../paper/slopes.yaml, seeds: [1], set: [*off, *oracle]}
   - {name: slopes_map, scenario: ../../paper/slopes.yaml, set: [*map]}
   - {name: slopes_fresh, scenario: ../../paper/slopes.yaml, set: ['motor_map.load_file=""']}
+  - {name: slopes_raw, scenario: ../../paper/slopes.yaml, set: [*rawmap]}
   - {name: slopes_map_pi, scenario: ../../paper/slopes.yaml, set: [*map, *pi]}
   - {name: slopes_att, scenario: ../../paper/slopes.yaml, set: [*amap]}
   - {name: slopes_rt, scenario: ../../paper/slopes.yaml, set: [*rtmap]}

@@ -16,7 +16,7 @@ namespace mmc::compensators {
 struct AttitudePiParams {
   bool enabled = false;
   double period_s = 0.01;
-  // chosen by scripts/gain_sweep.py attitude_pi (docs/RESULTS.md): the fastest to settle after
+  // chosen by experiments/sweeps/gains/attitude_pi.yaml (docs/RESULTS.md): the fastest to settle after
   // the payload step of the gains that leave the paper's scenarios within 0.1 deg
   double kp = 0.5;
   double ki_per_s = 2.0;

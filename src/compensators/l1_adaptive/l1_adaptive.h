@@ -27,7 +27,7 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 struct L1AdaptiveParams {
   bool enabled = false;
   double period_s = 0.002;             // T: the control period
-  // chosen by scripts/gain_sweep.py l1_adaptive (docs/RESULTS.md): of the points within
+  // chosen by experiments/sweeps/gains/l1_adaptive.yaml (docs/RESULTS.md): of the points within
   // 0.05 deg of the best steady lean, the one with the smallest peaks in the payload step
   double predictor_pole_per_s = 5.0;   // a_s
   double cutoff_angular_hz = 3.0;      // w_c / 2 pi, for the rotational rows

@@ -90,9 +90,7 @@ AttitudeMotorMap::AttitudeMotorMap(const AttitudeMotorMapParams& params)
   joint_ = roll_ && params_.structure == MapStructure::kJoint;
   torque_ = params_.output != MapOutput::kLegForces;
   const bool pitch_torque = params_.output == MapOutput::kBodyTorque;
-  if (deploy_ && params_.output_filter_s > 0.0) {
-    filter_step_ = 1.0 - std::exp(-params_.deploy_period_s / params_.output_filter_s);
-  }
+
   const motormap::MotorMapParams torque_map = TorqueParams(params_.map, params_.torque_alpha_nm);
   using control::MomentAxes;
   auto add = [this](const motormap::MotorMapParams& p, const std::string& file, Projection projection,
@@ -175,6 +173,11 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
   }
   was_enabled_ = true;
   if (torque_) UpdateTorqueAllocation(s);
+  const bool filtered = deploy_ && params_.output_filter_cycles > 0.0 && context.gait_period_s > 0.0;
+  if (filtered && context.gait_period_s != filter_period_s_) {
+    filter_period_s_ = context.gait_period_s;
+    filter_step_ = 1.0 - std::exp(-params_.deploy_period_s / (params_.output_filter_cycles * filter_period_s_));
+  }
   for (Slot& m : maps_) {
     if (deploy_) {
       m.map.Lookup(m.input, m.output);
@@ -187,7 +190,7 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
     } else {
       m.filtered = m.output;
     }
-    LegVectors f = Project(deploy_ ? m.filtered : m.output, m.projection);
+    LegVectors f = Project(filtered ? m.filtered : m.output, m.projection);
     if (params_.stance_projection == StanceProjection::kOwnAxis) {
       control::ProjectStanceMoment(s, Com(context), context.stance, m.axes, &f);
     }

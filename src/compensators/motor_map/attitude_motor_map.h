@@ -40,7 +40,8 @@
 // map's forces, for the feet in stance, onto those whose moment about the COM has no
 // component about the axes the map is not rewarded on (control/compensation/
 // stance_projection.h: the pitch map's keep pitch, the roll map's roll, the joint map's
-// both; yaw never); `output_filter_s` = tau > 0 low-passes each deployed map's output,
+// both; yaw never); `output_filter_cycles` = n > 0 low-passes each deployed map's output
+// with a time constant of n gait cycles, tau = n T (T = context.gait_period_s):
 //   o_f <- o_f + (1 - e^(-dt / tau)) (o - o_f),   dt = deploy_period_s,
 // before the projection (a learning map acts with its outputs as drawn, so that each
 // action is credited as it was taken). Then each applied component is scaled by
@@ -93,8 +94,9 @@ struct AttitudeMotorMapParams {
   MapAxes axes = MapAxes::kPitch;
   MapStructure structure = MapStructure::kSplit;  // how roll_pitch is learned
   MapOutput output = MapOutput::kLegForces;       // see above
-  StanceProjection stance_projection = StanceProjection::kNone;
-  double output_filter_s = 0.0;      // tau of the deployed output's low-pass, s; 0 none
+  // this project's defaults (the tuned profile); the paper has none and 0
+  StanceProjection stance_projection = StanceProjection::kOwnAxis;
+  double output_filter_cycles = 1.0;  // tau of the deployed output's low-pass, gait cycles; 0 none
   std::array<double, 3> output_scale = {1.0, 1.0, 1.0};       // applied f_x, f_y, f_z
   std::array<double, kNumLegs> output_legs = {1.0, 1.0, 1.0, 1.0};  // applied per leg
   double torque_alpha_nm = 2.0;      // a torque map's exploration amplitude, N m
@@ -134,7 +136,7 @@ struct AttitudeMotorMapParams {
     v("structure", structure, kMapStructureNames);
     v("output", output, kMapOutputNames);
     v("stance_projection", stance_projection, kStanceProjectionNames);
-    v("output_filter_s", output_filter_s, Range{0.0, 100.0});
+    v("output_filter_cycles", output_filter_cycles, Range{0.0, 1000.0});
     v("output_scale", output_scale, Range{-100.0, 100.0}, Labels{"f_x", "f_y", "f_z"});
     v("output_legs", output_legs, Range{-100.0, 100.0}, Labels{"FR", "FL", "HR", "HL"});
     v("torque_alpha_nm", torque_alpha_nm, Range{0.0, 100.0});
@@ -229,7 +231,7 @@ class AttitudeMotorMap final : public control::WithState<AttitudeMotorMap, contr
     Projection projection;
     control::MomentAxes axes;  // the axes its reward sees
     Vector input, output;
-    Vector filtered;  // the output's low-pass, with output_filter_s
+    Vector filtered;  // the output's low-pass, with output_filter_cycles
     double reward = 0.0;
   };
   // The projected forces of one map's output, unclamped.
@@ -245,7 +247,8 @@ class AttitudeMotorMap final : public control::WithState<AttitudeMotorMap, contr
   bool roll_ = false;    // axes roll_pitch
   bool joint_ = false;   // one map over both axes
   bool torque_ = false;  // some map outputs a torque
-  double filter_step_ = 1.0;  // 1 - e^(-dt / tau): 1 without a filter
+  // 1 - e^(-dt / tau) for the gait period it was computed for; 1 without a filter
+  double filter_step_ = 1.0, filter_period_s_ = 0.0;
   std::vector<Slot> maps_;
   double reward_ = 0.0;
   LegVectors f_B_ = ZeroLegVectors();

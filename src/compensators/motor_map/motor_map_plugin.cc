@@ -1,5 +1,6 @@
 #include "compensators/motor_map/motor_map_plugin.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -96,6 +97,10 @@ void MotorMapPlugin::Observe(const StepView& v) {
   const RobotState& s = v.truth;
   if (v.steady) {
     reward_.Add(mm_->last_reward());
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      for (int k = 0; k < 3; ++k) force_n_[3 * leg + k].Add(mm_->last_forces()[leg][k]);
+    }
+    for (int k = 0; k < 3; ++k) moment_nm_[k].Add(mm_->last_moment_B()[k]);
     // each input the map acted on, once: between updates it holds the same one
     if (mm_->updates() != measured_updates_) {
       measured_updates_ = mm_->updates();
@@ -118,6 +123,20 @@ void MotorMapPlugin::Summarize(nlohmann::json* j) const {
        {"coverage", JsonNumber(coverage_.inputs ? coverage_.fraction() : NAN)},
        {"quantisation_error", JsonNumber(coverage_.inputs ? coverage_.mean_quantisation() : NAN)}};
   if (params_.axes == MapAxes::kRollPitch) m["structure"] = NameOf(params_.structure, kMapStructureNames);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    m["mean_f_B_n"][setup_.robot->params.leg_names[leg]] = {
+        JsonNumber(force_n_[3 * leg].mean()), JsonNumber(force_n_[3 * leg + 1].mean()), JsonNumber(force_n_[3 * leg + 2].mean())};
+  }
+  m["mean_moment_B_nm"] = {JsonNumber(moment_nm_[0].mean()), JsonNumber(moment_nm_[1].mean()), JsonNumber(moment_nm_[2].mean())};
+  // where map 0's input layer lies: the 2nd to 98th percentile of each input weight
+  const auto& w_in = mm_->map(0).input_weights();
+  for (int j = 0; j < w_in.cols(); ++j) {
+    std::vector<double> v(w_in.rows());
+    for (int i = 0; i < w_in.rows(); ++i) v[i] = w_in(i, j);
+    std::sort(v.begin(), v.end());
+    const auto at = [&](double q) { return v[static_cast<std::size_t>(q * (v.size() - 1))]; };
+    m["input_span"].push_back({at(0.02), at(0.98)});
+  }
   for (const Window& w : windows_) {
     nlohmann::json e = {{"from_s", w.from_s}, {"to_s", w.to_s}, {"map_on", w.map_on}};
     AddAttitudeJson(w.attitude, &e);

@@ -2,8 +2,10 @@
 //   windows   the spans between its toggles, each with the whole attitude (mean, sd, RMS,
 //             peak, stride mean, ripple of roll and pitch; the RMS attitude error) and the
 //             forward speed, over [from + log.window_settle_s, to)
-//   steady    its reward, and the Kohonen layer's coverage of map 0's inputs (each input
-//             it acted on, once) while it is on
+//   steady    its reward, its forces per leg and their moment about the COM (means), and
+//             the Kohonen layer's coverage of map 0's inputs (each input it acted on, once)
+//             while it is on; at the end, the span of map 0's input weights (2nd to 98th
+//             percentile per input)
 //   log       mm_on, mm_reward, mm_f{x,y,z}_LEG (its own forces, B, N, as it output them)
 //             and mm_m{x,y,z}_B (their reactions' moment about the COM for the stance feet)
 //   files     the saved map (save_file), map_weights.csv and map_applied.csv (each neuron's
@@ -11,6 +13,7 @@
 //   summary   "motor_map" and "windows"
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -62,7 +65,7 @@ class MotorMapPlugin final : public PluginWithState<MotorMapPlugin> {
 
   template <class A>
   void State(A& ar) {
-    ar(windows_)(reward_)(coverage_)(measured_updates_);
+    ar(windows_)(reward_)(force_n_)(moment_nm_)(coverage_)(measured_updates_);
   }
 
  private:
@@ -72,6 +75,8 @@ class MotorMapPlugin final : public PluginWithState<MotorMapPlugin> {
   AttitudeMotorMap* mm_;
   std::vector<Window> windows_;
   RunningStat reward_;               // over the steady window
+  std::array<RunningStat, 3 * kNumLegs> force_n_;  // its forces, (x, y, z) per leg
+  std::array<RunningStat, 3> moment_nm_;
   motormap::Coverage coverage_;      // of map 0's inputs, over the steady window while on
   std::int64_t measured_updates_ = 0;  // the updates whose input coverage has counted
 };
