@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+
 #include "model/mujoco_ptr.h"
 #include "support/robot.h"
 
@@ -63,6 +65,20 @@ Dynamics Evaluate(const support::LoadedRobot& mc, const RobotState& s) {
 }
 
 using WbicTrotTest = TrotFixture;
+
+TEST_F(WbicTrotTest, TheTreesMassMatrixInverseByBlocksIsTheDenseInverse) {
+  // legs bent unevenly, so that no block is special
+  RobotState bent = s;
+  for (int k = 0; k < kNumJoints; ++k) bent.q[k] += 0.1 * (k % 5) - 0.2;
+  const Dynamics dyn = Evaluate(mc, bent);
+  std::array<int, kNumLegs> legs;
+  for (int leg = 0; leg < kNumLegs; ++leg) legs[leg] = mc.robot.index.dof_adr[3 * leg];
+  MatN inv;
+  Wbic::InvertTreeMassMatrix(dyn.M, mc.robot.index.root_dof, legs, &inv);
+  const MatN dense = dyn.M.llt().solve(MatN::Identity());
+  EXPECT_LT((inv - dense).cwiseAbs().maxCoeff(), 1e-9 * dense.cwiseAbs().maxCoeff());
+  EXPECT_LT((inv * dyn.M - MatN::Identity()).cwiseAbs().maxCoeff(), 1e-9);
+}
 
 TEST_F(WbicTrotTest, ContactIsTheFirstPriorityAndOrientationTheSecond) {
   TrotFixture& f = *this;

@@ -67,8 +67,18 @@ M SymPinv(const M& A) {
 
 Wbic::Wbic(const mjModel* nominal, const model::RobotDescription& robot, const WbicParams& params,
            double mu)
-    : model_(nominal), index_(&robot.index), params_(params), mu_(mu), data_(nominal) {
+    : model_(nominal), index_(&robot.index), base_col_(robot.index.root_dof), params_(params), mu_(mu),
+      data_(nominal) {
   CheckParams(params_, "wbic");
+  // the tasks multiply blocks of columns: the base's six, and each leg's three, contiguous
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    leg_col_[leg] = robot.index.dof_adr[kJointsPerLeg * leg];
+    for (int j = 1; j < kJointsPerLeg; ++j) {
+      if (robot.index.dof_adr[kJointsPerLeg * leg + j] != leg_col_[leg] + j) {
+        throw ConfigError("wbic: the joints of leg " + std::to_string(leg) + " are not consecutive degrees of freedom");
+      }
+    }
+  }
   jacp_.resize(3, kNv);
   jacr_.resize(3, kNv);
 }
@@ -90,8 +100,7 @@ void Wbic::Evaluate(const RobotState& s) {
   mj_comVel(model_, d);
   mj_fullM(model_, M_.data(), d->qM);  // symmetric: row- or column-major alike
   mj_rne(model_, d, 0, h_.data());
-  // M^-1 once per tick; M is positive definite (armature on every joint)
-  InvertSpd(M_, 0.0, &Minv_);
+  InvertTreeMassMatrix(M_, base_col_, leg_col_, &Minv_);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     mj_jacSite(model_, d, jacp_.data(), nullptr, index_->foot_site[leg]);
     J_foot_[leg] = jacp_;
@@ -101,21 +110,77 @@ void Wbic::Evaluate(const RobotState& s) {
   J_body_ori_ = jacr_;
 }
 
-void Wbic::AddTask(const Jac3& J, const Vec3& e, const Vec3& xd_des, const Vec3& xdd_cmd) {
-  // kinematic pass: N <- N (I - Jk^+ Jk) = N - (N Jk^+) Jk
-  const Jac3 Jk = J.lazyProduct(N_kin_);
-  const Eigen::Matrix<double, kNv, 3> Jk_pinv = Jk.transpose().lazyProduct(SymPinv<Mat3>(Jk.lazyProduct(Jk.transpose())));
-  dq_ += Jk_pinv * (e - J * dq_);
-  qd_cmd_ += Jk_pinv * (xd_des - J * qd_cmd_);
-  const Eigen::Matrix<double, kNv, 3> NJk_pinv = N_kin_.lazyProduct(Jk_pinv);
-  N_kin_ -= NJk_pinv.lazyProduct(Jk);
-  // acceleration pass, dynamically consistent: J_bar = M^-1 Jd^T (Jd M^-1 Jd^T)^+
-  const Jac3 Jd = J.lazyProduct(N_dyn_);
-  const Eigen::Matrix<double, kNv, 3> MinvJt = Minv_.lazyProduct(Jd.transpose());
-  const Eigen::Matrix<double, kNv, 3> Jd_bar = MinvJt.lazyProduct(SymPinv<Mat3>(Jd.lazyProduct(MinvJt)));
-  qdd_ += Jd_bar * (xdd_cmd - J * qdd_);
-  const Eigen::Matrix<double, kNv, 3> NJd_bar = N_dyn_.lazyProduct(Jd_bar);
-  N_dyn_ -= NJd_bar.lazyProduct(Jd);
+void Wbic::InvertTreeMassMatrix(const MatN& M, int base_col, const std::array<int, kNumLegs>& leg_cols,
+                                MatN* inv) {
+  // M is positive definite (armature on every joint), and so are its blocks
+  using Mat6 = Eigen::Matrix<double, 6, 6>;
+  const int b = base_col;
+  std::array<Mat3, kNumLegs> D_inv;
+  std::array<Eigen::Matrix<double, 6, 3>, kNumLegs> BD_inv;  // B_l D_l^-1
+  Mat6 S = M.block<6, 6>(b, b);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const int l = leg_cols[leg];
+    InvertSpd(Mat3(M.block<3, 3>(l, l)), 0.0, &D_inv[leg]);
+    BD_inv[leg] = M.block<6, 3>(b, l).lazyProduct(D_inv[leg]);
+    S.noalias() -= BD_inv[leg].lazyProduct(M.block<6, 3>(b, l).transpose());
+  }
+  Mat6 S_inv;
+  InvertSpd(S, 0.0, &S_inv);
+  inv->block<6, 6>(b, b) = S_inv;
+  std::array<Eigen::Matrix<double, 6, 3>, kNumLegs> off;  // -S^-1 B_l D_l^-1
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    off[leg] = -S_inv.lazyProduct(BD_inv[leg]);
+    inv->block<6, 3>(b, leg_cols[leg]) = off[leg];
+    inv->block<3, 6>(leg_cols[leg], b) = off[leg].transpose();
+  }
+  for (int i = 0; i < kNumLegs; ++i) {
+    for (int j = 0; j < kNumLegs; ++j) {
+      // D^-1 B^T S^-1 B D^-1 = (B_i D_i^-1)^T S^-1 (B_j D_j^-1) = -(B_i D_i^-1)^T off_j
+      Mat3 block = -BD_inv[i].transpose().lazyProduct(off[j]);
+      if (i == j) block += D_inv[i];
+      inv->block<3, 3>(leg_cols[i], leg_cols[j]) = block;
+    }
+  }
+}
+
+Wbic::Task Wbic::BodyTask(const Jac3& J) const {
+  Task t;
+  t.J = &J;
+  return t;
+}
+
+Wbic::Task Wbic::FootTask(int leg) const {
+  Task t = BodyTask(J_foot_[leg]);
+  t.leg_col = leg_col_[leg];
+  return t;
+}
+
+template <class X>
+Eigen::Matrix<double, 3, X::ColsAtCompileTime> Wbic::Times(const Task& t, const X& x) const {
+  Eigen::Matrix<double, 3, X::ColsAtCompileTime> out =
+      t.J->template middleCols<6>(base_col_).lazyProduct(x.template middleRows<6>(base_col_));
+  if (t.leg_col >= 0) {
+    out.noalias() += t.J->template middleCols<kJointsPerLeg>(t.leg_col).lazyProduct(
+        x.template middleRows<kJointsPerLeg>(t.leg_col));
+  }
+  return out;
+}
+
+void Wbic::AddTask(const Task& t) {
+  using Cols3 = Eigen::Matrix<double, kNv, 3>;
+  // kinematic pass: N <- N (I - Jk^+ Jk) = N - Jk^+ Jk, since N Jk^+ = Jk^+
+  const Jac3 Jk = Times(t, N_kin_);
+  const Cols3 Jk_pinv = Jk.transpose().lazyProduct(SymPinv<Mat3>(Jk.lazyProduct(Jk.transpose())));
+  dq_ += Jk_pinv * (t.e - Times(t, dq_));
+  qd_cmd_ += Jk_pinv * (t.xd_des - Times(t, qd_cmd_));
+  N_kin_.noalias() -= Jk_pinv.lazyProduct(Jk);
+  // acceleration pass, dynamically consistent: J_bar = M^-1 Jd^T (Jd M^-1 Jd^T)^+, and
+  // N <- N - J_bar Jd, since N J_bar = J_bar
+  const Jac3 Jd = Times(t, N_dyn_);
+  const Cols3 MinvJt = Minv_.lazyProduct(Jd.transpose());
+  const Cols3 Jd_bar = MinvJt.lazyProduct(SymPinv<Mat3>(Jd.lazyProduct(MinvJt)));
+  qdd_ += Jd_bar * (t.xdd_cmd - Times(t, qdd_));
+  N_dyn_.noalias() -= Jd_bar.lazyProduct(Jd);
 }
 
 void Wbic::Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out) {
@@ -148,62 +213,80 @@ void Wbic::Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out) 
 
   // body orientation: the error as a rotation vector in W
   const Eigen::AngleAxisd err(RotationFromRpy(cmd.rpy_des) * s.R_WB.transpose());
-  const Vec3 e_ori = err.angle() * err.axis();
-  AddTask(J_body_ori_, e_ori, cmd.w_des_W,
-          params_.kp_ori * e_ori + params_.kd_ori * (cmd.w_des_W - s.w_WB));
+  Task ori = BodyTask(J_body_ori_);
+  ori.e = err.angle() * err.axis();
+  ori.xd_des = cmd.w_des_W;
+  ori.xdd_cmd = params_.kp_ori * ori.e + params_.kd_ori * (cmd.w_des_W - s.w_WB);
+  AddTask(ori);
   // body position
-  const Vec3 e_pos = cmd.p_des_W - s.p_WB;
-  AddTask(J_body_pos_, e_pos, cmd.v_des_W,
-          params_.kp_pos * e_pos + params_.kd_pos * (cmd.v_des_W - s.v_WB));
+  Task pos = BodyTask(J_body_pos_);
+  pos.e = cmd.p_des_W - s.p_WB;
+  pos.xd_des = cmd.v_des_W;
+  pos.xdd_cmd = params_.kp_pos * pos.e + params_.kd_pos * (cmd.v_des_W - s.v_WB);
+  AddTask(pos);
   // swing feet
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (cmd.stance[leg]) continue;
-    const FootTarget& t = cmd.swing[leg];
-    const Vec3 e = t.p - s.p_WF[leg];
-    const Vec3 v = J_foot_[leg] * qvel;
-    AddTask(J_foot_[leg], e, t.v, t.a + params_.kp_swing * e + params_.kd_swing * (t.v - v));
+    const FootTarget& target = cmd.swing[leg];
+    Task foot = FootTask(leg);
+    foot.e = target.p - s.p_WF[leg];
+    foot.xd_des = target.v;
+    const Vec3 v = Times(foot, qvel);
+    foot.xdd_cmd = target.a + params_.kp_swing * foot.e + params_.kd_swing * (target.v - v);
+    AddTask(foot);
   }
 
-  // QP: relax the base acceleration and the MPC forces to satisfy the base dynamics
-  const int n = 6 + 3 * nc;
-  qp_.Resize(n, 6 + 4 * nc);
-  VecC f_mpc(3 * nc);
+  // QP: relax the base acceleration and the MPC forces so that the base rows of the
+  // dynamics hold. Those rows, A d_fb - Jc_b^T d_f = rhs with A the base block of M, give
+  // d_fb = c + G d_f (c = A^-1 rhs, G = A^-1 Jc_b^T), so the QP is over d_f alone:
+  //   min w_b |c + G d_f|^2 + w_f |d_f|^2  s.t. the pyramid and bounds on f_mpc + d_f
+  using Mat6 = Eigen::Matrix<double, 6, 6>;
+  using Base6C = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxC>;
+  const int n = 3 * nc;
+  VecC f_mpc(n);
   for (int leg = 0, i = 0; leg < kNumLegs; ++leg) {
     if (cmd.stance[leg]) f_mpc.segment<3>(3 * i++) = cmd.f_mpc_W[leg];
   }
-  for (int i = 0; i < 6; ++i) qp_.H(i, i) = 2.0 * params_.w_base;
-  for (int i = 6; i < n; ++i) qp_.H(i, i) = 2.0 * params_.w_force;
-  qp_.A.topLeftCorner(6, 6) = M_.topLeftCorner<6, 6>();
-  Eigen::Matrix<double, 6, 1> rhs = -(M_.topRows<6>() * qdd_ + h_.head<6>());
+  Mat6 A_inv;
+  InvertSpd(Mat6(M_.block<6, 6>(base_col_, base_col_)), 0.0, &A_inv);
+  Eigen::Matrix<double, 6, 1> rhs = -(M_.middleRows<6>(base_col_).lazyProduct(qdd_) + h_.segment<6>(base_col_));
+  const Base6C Jc_bt = Jc_.middleCols<6>(base_col_).transpose();
+  if (nc > 0) rhs.noalias() += Jc_bt.lazyProduct(f_mpc);
+  const Eigen::Matrix<double, 6, 1> c = A_inv.lazyProduct(rhs);
+  const Base6C G = A_inv.lazyProduct(Jc_bt);
+  VecC d_f = VecC::Zero(n);
+  out->qp_ok = true;
   if (nc > 0) {
-    qp_.A.topRightCorner(6, 3 * nc) = -Jc_.leftCols<6>().transpose();
-    rhs.noalias() += Jc_.leftCols<6>().transpose() * f_mpc;
-  }
-  qp_.lb.head<6>() = rhs;
-  qp_.ub.head<6>() = rhs;
-  for (int i = 0; i < nc; ++i) {
-    const int row = 6 + 4 * i, col = 6 + 3 * i;
-    qp::SetFrictionPyramid(&qp_, row, col, mu_, params_.fz_max_n);
-    // the rows constrain f_mpc + d_f: move the MPC part to the bounds
-    for (int r = row; r < row + 4; ++r) {
-      const double a_f = qp_.A.row(r).segment<3>(col).dot(f_mpc.segment<3>(3 * i));
-      qp_.lb[r] -= a_f;
-      qp_.ub[r] -= a_f;
+    qp_.Resize(n, 4 * nc);
+    qp_.H.noalias() = (2.0 * params_.w_base) * G.transpose().lazyProduct(G);
+    qp_.H.diagonal().array() += 2.0 * params_.w_force;
+    qp_.g.noalias() = (2.0 * params_.w_base) * G.transpose().lazyProduct(c);
+    for (int i = 0; i < nc; ++i) {
+      const int row = 4 * i, col = 3 * i;
+      qp::SetFrictionPyramid(&qp_, row, col, mu_, params_.fz_max_n);
+      // the rows constrain f_mpc + d_f: move the MPC part to the bounds
+      for (int r = row; r < row + 4; ++r) {
+        const double a_f = qp_.A.row(r).segment<3>(col).dot(f_mpc.segment<3>(col));
+        qp_.lb[r] -= a_f;
+        qp_.ub[r] -= a_f;
+      }
+      qp_.xl[col + 2] -= f_mpc[col + 2];
+      qp_.xu[col + 2] -= f_mpc[col + 2];
     }
-    qp_.xl[col + 2] -= f_mpc[3 * i + 2];
-    qp_.xu[col + 2] -= f_mpc[3 * i + 2];
+    out->qp_ok = solver_.Solve(qp_, &qp_result_) == qp::QpStatus::kOptimal;
+    if (out->qp_ok) d_f = qp_result_.x;
   }
-  out->qp_ok = solver_.Solve(qp_, &qp_result_) == qp::QpStatus::kOptimal;
-  VecQ delta = VecQ::Zero(n);
-  if (out->qp_ok) delta = qp_result_.x;
+  // a failed QP relaxes nothing
+  const Eigen::Matrix<double, 6, 1> d_fb =
+      out->qp_ok ? Eigen::Matrix<double, 6, 1>(c + G.lazyProduct(d_f)) : Eigen::Matrix<double, 6, 1>::Zero();
 
   out->dq = dq_;
   out->qd_cmd = qd_cmd_;
   out->qdd_cmd = qdd_;
   VecN& qdd = out->qdd;
   qdd = qdd_;
-  qdd.head<6>() += delta.head<6>();
-  const VecC f = f_mpc + delta.tail(3 * nc);
+  qdd.segment<6>(base_col_) += d_fb;
+  const VecC f = f_mpc + d_f;
   VecN tau = M_ * qdd + h_;
   if (nc > 0) tau.noalias() -= Jc_.transpose() * f;
   for (int k = 0; k < kNumJoints; ++k) {

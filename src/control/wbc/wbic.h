@@ -10,10 +10,19 @@
 //   acceleration pass (dynamically consistent J_bar = M^-1 J^T (J M^-1 J^T)^+):
 //     qdd_i = qdd_(i-1) + J_bar_pre,i (xdd_cmd,i - J_i qdd_(i-1)),  xdd_cmd = a + Kp e + Kd (xd_des - xd)
 //   (the J_dot qd terms are zero for the body tasks and neglected for the feet).
+// Each task is data (its Jacobian, the columns where that Jacobian is not zero, and its
+// targets), so the passes multiply only those columns: the body's tasks touch the six
+// floating-base columns, a foot's the base's and its leg's. The projectors are idempotent
+// (the kinematic one orthogonally, the dynamic one in the M^-1 inner product), so
+// N_(i-1) J_pre,i^+ = J_pre,i^+ and N_(i-1) J_bar_pre,i = J_bar_pre,i, and each update is
+// N_i = N_(i-1) - J_pre,i^+ J_pre,i. M^-1 uses the tree: the legs' joints do not couple,
+// so with the base block A (6 x 6), the legs' D = blockdiag(D_l) (3 x 3 each) and B (6 x 12),
+//   S = A - B D^-1 B^T,   M^-1 = [S^-1, -S^-1 B D^-1; -D^-1 B^T S^-1, D^-1 + D^-1 B^T S^-1 B D^-1].
 // The QP relaxes the base acceleration and the reaction forces around the MPC's:
 //   min  w_fb |d_fb|^2 + w_f |d_f|^2
 //   s.t. rows 0..5 of  M (qdd + [d_fb; 0]) + h = J_c^T (f_mpc + d_f)
 //        friction pyramid and 0 <= f_z <= f_z_max on f = f_mpc + d_f
+// solved over d_f alone, the equality rows giving d_fb (wbic.cc).
 // and the joint torques are the joint rows of M qdd + h - J_c^T f. M, h = C + g and the
 // Jacobians come from MuJoCo, evaluated on the nominal model at the estimated state.
 #pragma once
@@ -98,6 +107,12 @@ class Wbic {
 
   const qp::QpProblem& qp_problem() const { return qp_; }
 
+  // M^-1 of a floating-base tree's mass matrix by the block structure above: the base's
+  // six columns from base_col, each leg's three from leg_cols[leg].
+  static void InvertTreeMassMatrix(const Eigen::Matrix<double, 6 + kNumJoints, 6 + kNumJoints>& M, int base_col,
+                                   const std::array<int, kNumLegs>& leg_cols,
+                                   Eigen::Matrix<double, 6 + kNumJoints, 6 + kNumJoints>* inv);
+
   static constexpr int kNv = 6 + kNumJoints;  // generalised velocities of the floating base
   using MatN = Eigen::Matrix<double, kNv, kNv>;
   using VecN = Eigen::Matrix<double, kNv, 1>;
@@ -105,17 +120,33 @@ class Wbic {
 
  private:
   static constexpr int kMaxC = 3 * kNumLegs;  // contact rows at most
+  // One task of the hierarchy: J (3 x nv, in W) is zero outside the six floating-base
+  // columns and, for a foot, its leg's three (from leg_col on; -1 for a body task).
+  struct Task {
+    const Jac3* J = nullptr;
+    int leg_col = -1;
+    Vec3 e = Vec3::Zero();        // position error (kinematic pass)
+    Vec3 xd_des = Vec3::Zero();   // desired velocity (kinematic pass)
+    Vec3 xdd_cmd = Vec3::Zero();  // commanded acceleration (acceleration pass)
+  };
   using JacC = Eigen::Matrix<double, Eigen::Dynamic, kNv, 0, kMaxC, kNv>;
   using VecC = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxC, 1>;
-  using VecQ = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6 + kMaxC, 1>;
 
   void Evaluate(const RobotState& s);
+  // The body tasks' columns (the floating base) and a foot's (the base and its leg).
+  Task BodyTask(const Jac3& J) const;
+  Task FootTask(int leg) const;
   // Adds one task to both passes and updates the null-space projectors.
-  void AddTask(const Jac3& J, const Vec3& e, const Vec3& xd_des, const Vec3& xdd_cmd);
+  void AddTask(const Task& t);
+  // J X over the task's columns.
+  template <class X>
+  Eigen::Matrix<double, 3, X::ColsAtCompileTime> Times(const Task& t, const X& x) const;
 
   // constant after construction
   const mjModel* model_;
   const model::RobotIndex* index_;
+  int base_col_;                         // the floating base's first column
+  std::array<int, kNumLegs> leg_col_{};  // each leg's first column
   WbicParams params_;
   double mu_;
   // workspace: the nominal model's data and the passes' matrices
