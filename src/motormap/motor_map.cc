@@ -454,6 +454,11 @@ void MotorMap::LoadInto(const std::string& path) {
   Configure(mine);
 }
 
+void MotorMap::Reseed(std::uint64_t seed) {
+  rng_.seed(seed);
+  normal_.reset();
+}
+
 void MotorMap::ExportCsv(const std::string& path) const {
   AtomicFile file(path);
   std::ofstream& f = file.stream();

@@ -223,6 +223,9 @@ class MotorMap {
   // floors, exploration and input scales apply to a loaded map). A file of other
   // dimensions is an error too. On any error this map is left untouched.
   void LoadInto(const std::string& path);
+  // Starts the exploration's random numbers over from `seed`: a map loaded from a file
+  // otherwise draws on from where the run that saved it stopped.
+  void Reseed(std::uint64_t seed);
 
   // One row per neuron: neuron,row,col,in_0..,out_0..,baseline,gain.
   void ExportCsv(const std::string& path) const;

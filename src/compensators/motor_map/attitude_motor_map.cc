@@ -14,6 +14,8 @@ motormap::MotorMap MakeMap(const motormap::MotorMapParams& params, const std::st
   try {
     motormap::MotorMap m(params);
     m.LoadInto(file);
+    // the run's seed draws its exploration, not the run that saved the map
+    m.Reseed(params.seed);
     return m;
   } catch (const std::runtime_error& e) {
     throw ConfigError(std::string("motor_map.load_file: ") + e.what());

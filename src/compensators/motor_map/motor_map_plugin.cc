@@ -119,6 +119,9 @@ void MotorMapPlugin::Summarize(nlohmann::json* j) const {
   nlohmann::json& m = (*j)["motor_map"];
   m = {{"mode", NameOf(params_.mode, kMapModeNames)},
        {"axes", NameOf(params_.axes, kMapAxesNames)},
+       // what drew the exploration: motor_map.map.seed (a split roll map's is one more),
+       // for a fresh map and for one loaded from a file alike
+       {"exploration_seed", params_.map.seed},
        {"mean_reward", JsonNumber(reward_.mean())},
        {"coverage", JsonNumber(coverage_.inputs ? coverage_.fraction() : NAN)},
        {"quantisation_error", JsonNumber(coverage_.inputs ? coverage_.mean_quantisation() : NAN)}};
