@@ -25,7 +25,8 @@ mmc_test(model_test SOURCES model/model_test.cc model/robot_description_test.cc 
 mmc_test(sim_test SOURCES sim/actuator_test.cc sim/plant_test.cc sim/csv_log_test.cc LIBS mmc_sim)
 mmc_test(experiment_test SOURCES experiment/stand_up_test.cc experiment/locomotion_test.cc
          experiment/motor_map_loop_test.cc experiment/closed_loop_test.cc
-         experiment/second_robot_test.cc experiment/profile_test.cc LIBS mmc_experiment)
+         experiment/second_robot_test.cc experiment/profile_test.cc experiment/checkpoint_test.cc
+         LIBS mmc_experiment)
 # the CLI as a user runs it; the render tests each start an X server through xvfb-run,
 # one at a time, and Mesa's driver leaks a little at exit, which LeakSanitizer would report
 mmc_test(app_test SOURCES app/cli_test.cc LIBS mmc_common nlohmann_json::nlohmann_json)

@@ -256,6 +256,20 @@ int main(int argc, char** argv) {
   render->add_option("--height", render_opt.params.height, "Frame height")->check(CLI::Range(16, 720));
   render->add_option("--out", render_opt.out_dir, "Folder for snapshots (default out/render)");
 
+  // a first word that is no option and no subcommand: say so, with the list
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      known = known || sub->get_name() == argv[1];
+    }
+    if (!known) {
+      std::cerr << "error: unknown subcommand '" << argv[1] << "'; the subcommands are " << names
+                << " (cheetah-mmc --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -280,6 +294,9 @@ int main(int argc, char** argv) {
       return ExitCode(r);
     }
     if (*run && scenario_path.empty()) throw mmc::ConfigError("run: give a scenario file, or --resume DIR");
+    if (run->count("--out") > 0 && out_dir.empty()) {
+      throw mmc::ConfigError("--out: the folder name is empty; give a folder, or leave --out out for out/<scenario name>");
+    }
     const Scenario s = mmc::experiment::LoadScenario(scenario_path, overrides);
     if (*view) return mmc::app::RunViewer(s);
     if (*render) {

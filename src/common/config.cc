@@ -50,16 +50,19 @@ bool YamlReader::Take(const char* key) {
 template <class T>
 T YamlReader::ReadScalar(const YAML::Node& n, const std::string& field,
                          const std::string& expected) const {
-  // a negative number must not wrap around into an unsigned field
+  // a negative number must not wrap around into an unsigned field, and a quoted scalar
+  // ("2") is a string, not a number
   const bool sign_ok = !(std::is_unsigned_v<T> && n.IsScalar() && n.Scalar().starts_with("-"));
-  if (n.IsScalar() && sign_ok) {
+  const bool quoted = n.IsScalar() && n.Tag() == "!";
+  if (n.IsScalar() && sign_ok && !quoted) {
     try {
       return n.as<T>();
     } catch (const YAML::Exception&) {
     }
   }
   throw ConfigError(source_ + ": field '" + field + "' must be " + expected +
-                    (n.IsScalar() ? ", got '" + n.Scalar() + "'" : ""));
+                    (quoted ? ", got the string \"" + n.Scalar() + "\""
+                            : n.IsScalar() ? ", got '" + n.Scalar() + "'" : ""));
 }
 
 void YamlReader::operator()(const char* key, double& x, Range r) {
@@ -206,9 +209,20 @@ void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& overrides)
   }
 }
 
+std::string FileProblem(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (path.empty()) return "an empty file name";
+  if (!std::filesystem::exists(status)) return "no such file";
+  if (std::filesystem::is_directory(status)) return "is a directory, not a file";
+  if (!std::filesystem::is_regular_file(status)) return "is not a regular file";
+  if (!std::ifstream(path)) return "cannot be read (permission denied)";
+  return "";
+}
+
 YAML::Node LoadYamlFile(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw ConfigError(path + ": no such file");
+  if (const std::string problem = FileProblem(path); !problem.empty()) {
+    throw ConfigError((path.empty() ? "''" : path) + ": " + problem);
   }
   std::ifstream f(path);
   const std::string text((std::istreambuf_iterator<char>(f)), {});
@@ -216,12 +230,16 @@ YAML::Node LoadYamlFile(const std::string& path) {
 }
 
 YAML::Node ParseYaml(const std::string& text, const std::string& source) {
+  // yaml-cpp reads text with a NUL byte as text ending there, and says little of why
+  // binary data fails: a file that is not text is named as such
+  if (text.find('\0') != std::string::npos) {
+    throw ConfigError(source + ": not YAML text (it holds a NUL byte: a binary file?)");
+  }
   try {
-    YAML::Node n = YAML::Load(text);
-    if (n.IsNull()) return YAML::Node(YAML::NodeType::Map);
-    return n;
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source + ": malformed YAML: " + e.what());
+    const std::string why = e.what();
+    throw ConfigError(source + ": malformed YAML" + (why.empty() ? std::string(" (not text?)") : ": " + why));
   }
 }
 

@@ -78,7 +78,10 @@ E ValueOf(const std::string& name, const Names<E, N>& names, const std::string& 
     if (name == n.name) return n.value;
   }
   std::string allowed;
-  for (const auto& n : names) allowed += (allowed.empty() ? "" : ", ") + std::string(n.name);
+  for (const auto& n : names) {
+    if (!allowed.empty()) allowed += ", ";
+    allowed += n.name;
+  }
   throw ConfigError(field + " is '" + name + "', allowed values: " + allowed);
 }
 
@@ -285,10 +288,15 @@ YAML::Node SaveParams(const P& p) {
 // strict reader, which names them.
 void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& overrides);
 
-// Reads a YAML file; a missing or malformed file is a ConfigError naming it.
+// Why the file at `path` cannot be read as a file ("no such file", "is a directory, not a
+// file", ...), or "" when it can.
+std::string FileProblem(const std::string& path);
+
+// Reads a YAML file; a missing, unreadable or malformed file is a ConfigError naming it.
+// An empty file (or one of comments only) is a null node.
 YAML::Node LoadYamlFile(const std::string& path);
-// Parses YAML text; malformed text is a ConfigError naming `source`. Empty text is an
-// empty map.
+// Parses YAML text; malformed text is a ConfigError naming `source`. Empty text is a null
+// node.
 YAML::Node ParseYaml(const std::string& text, const std::string& source);
 
 }  // namespace mmc

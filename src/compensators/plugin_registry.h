@@ -56,6 +56,9 @@ class PluginRegistry {
     (ResolveOne<P>(p.template get<typename P::Params>(), dir), ...);
   }
 
+  // Every plug-in's section key, in the list's order.
+  static std::vector<std::string> Sections() { return {P::kSection...}; }
+
   static std::vector<EnabledCompensator> Enabled(const Params& p) {
     std::vector<EnabledCompensator> out;
     (AddIfEnabled<P>(p.template get<typename P::Params>(), &out), ...);

@@ -64,12 +64,16 @@ YAML::Node WithProfile(const YAML::Node& root, const std::string& source) {
                       "); allowed: " + ProfileNames());
   }
   const YAML::Node overlay = LoadYamlFile(path);
-  if (overlay["profile"]) throw ConfigError(path + ": a profile cannot name a profile");
+  if (overlay.IsMap() && overlay["profile"]) throw ConfigError(path + ": a profile cannot name a profile");
   return Merged(overlay, root);
 }
 
 Scenario FromYaml(YAML::Node root, const std::string& source,
                   const std::vector<std::string>& overrides, const std::filesystem::path& dir) {
+  if (root.IsNull()) {
+    throw ConfigError(source + ": the scenario is empty; a scenario is a map of fields, e.g. "
+                      "'controller: locomotion' (cheetah-mmc info lists the defaults)");
+  }
   if (!root.IsMap()) throw ConfigError(source + ": the file must be a map of fields, e.g. 'duration_s: 5'");
   ApplyOverrides(root, overrides);
   root = WithProfile(root, source);
@@ -96,8 +100,8 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
   if (s.robot.empty()) s.robot = model::DefaultRobotPath();
   ResolveBeside(dir, &s.robot);
   compensators::Registry::ResolvePaths(s.compensators, dir);
-  if (!std::filesystem::is_regular_file(s.robot)) {
-    throw ConfigError(source + ": field 'robot': file '" + s.robot + "' not found");
+  if (const std::string problem = FileProblem(s.robot); !problem.empty()) {
+    throw ConfigError(source + ": field 'robot': '" + s.robot + "' " + problem);
   }
   return s;
 }

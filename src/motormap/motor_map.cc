@@ -133,9 +133,11 @@ void ValidateParams(const MotorMapParams& p, const std::string& source) {
       throw ConfigError(source + ": field 'input_init_lo' must not exceed 'input_init_hi'");
     }
   }
-  if (p.alpha.empty() || p.n_out % static_cast<int>(p.alpha.size()) != 0) {
-    throw ConfigError(source + ": field 'alpha' has " + std::to_string(p.alpha.size()) +
-                      " entries, which must divide n_out = " + std::to_string(p.n_out));
+  // one amplitude for every output, a force's (x, y, z) repeated over them, or one each
+  const std::size_t a = p.alpha.size(), n = static_cast<std::size_t>(p.n_out);
+  if (!(a == 1 || a == n || (a == 3 && n % 3 == 0))) {
+    throw ConfigError(source + ": field 'alpha' has " + std::to_string(a) + " entries; allowed: 1 (every output), " +
+                      "3 (a force's x, y, z, repeated; n_out a multiple of 3) or n_out = " + std::to_string(n));
   }
 }
 
@@ -169,8 +171,8 @@ MotorMap::MotorMap(const MotorMapParams& params) : params_(params), rng_(params.
   w_out_.resize(n, params_.n_out);
   baseline_ = Vector::Zero(n);
   gain_ = Vector::Ones(n);
-  pending_in_.resize(params_.n_in);
-  pending_out_.resize(params_.n_out);
+  pending_in_ = Vector::Zero(params_.n_in);
+  pending_out_ = Vector::Zero(params_.n_out);
 
   // initial weights: inputs uniform in their box, outputs uniform in +-output_init
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -370,6 +372,9 @@ void MotorMap::Save(const std::string& path) const {
 }
 
 MotorMap MotorMap::Load(const std::string& path) {
+  if (const std::string problem = FileProblem(path); !problem.empty()) {
+    throw std::runtime_error((path.empty() ? "''" : path) + ": " + problem + " (a motor map file was expected)");
+  }
   std::ifstream f(path, std::ios::binary);
   if (!f) throw std::runtime_error(path + ": cannot open motor map file");
   return Parse(std::string((std::istreambuf_iterator<char>(f)), {}), path);

@@ -131,8 +131,8 @@ struct MotorMapParams {
   }
 };
 
-// Validates ranges and vector sizes (a per-input vector has n_in entries or one; the
-// alpha pattern's length divides n_out). Throws ConfigError naming the field.
+// Validates ranges and vector sizes (a per-input vector has n_in entries or one; alpha
+// has 1, 3 (a force's x, y, z, repeated) or n_out). Throws ConfigError naming the field.
 void ValidateParams(const MotorMapParams& p, const std::string& source);
 
 // The paper's reward (eq. 2), with errors in degrees and degrees per second:

@@ -7,8 +7,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <csignal>
+#include <limits>
 #include <memory>
+#include <mutex>
+#include <type_traits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -37,10 +41,45 @@ py::object FromJson(const nlohmann::json& j) {
   return py::module_::import("json").attr("loads")(j.dump());
 }
 
-// A dict of keyword arguments as YAML (JSON is YAML), for the strict loader.
-YAML::Node ToYaml(const py::dict& fields, const std::string& source) {
-  const std::string text = py::module_::import("json").attr("dumps")(fields).cast<std::string>();
-  return ParseYaml(text, source);
+// A Python value as YAML for the strict loader: numbers (NumPy's scalars too), booleans,
+// strings (quoted: never read as numbers), lists, tuples, NumPy arrays and dicts. Anything
+// else is a TypeError naming the field.
+YAML::Node ToYaml(py::handle o, const std::string& source, const std::string& field) {
+  const py::module_ numpy = py::module_::import("numpy");
+  if (py::isinstance(o, numpy.attr("ndarray")) || py::isinstance(o, numpy.attr("generic"))) {
+    return ToYaml(o.attr("tolist")(), source, field);  // plain Python values
+  }
+  if (o.is_none()) return YAML::Node();
+  if (py::isinstance<py::bool_>(o)) return YAML::Node(o.cast<bool>());
+  if (py::isinstance<py::int_>(o)) {
+    try {
+      return YAML::Node(o.cast<long long>());
+    } catch (const py::cast_error&) {
+      throw py::value_error(source + ": field '" + field + "' is an integer out of range");
+    }
+  }
+  if (py::isinstance<py::float_>(o)) return YAML::Node(o.cast<double>());
+  if (py::isinstance<py::str>(o)) {
+    YAML::Node n(o.cast<std::string>());
+    n.SetTag("!");  // a string, as if quoted in a file
+    return n;
+  }
+  if (py::isinstance<py::list>(o) || py::isinstance<py::tuple>(o)) {
+    YAML::Node seq(YAML::NodeType::Sequence);
+    std::size_t i = 0;
+    for (py::handle e : o) seq.push_back(ToYaml(e, source, field + "[" + std::to_string(i++) + "]"));
+    return seq;
+  }
+  if (py::isinstance<py::dict>(o)) {
+    YAML::Node map(YAML::NodeType::Map);
+    for (auto kv : o.cast<py::dict>()) {
+      const std::string key = py::str(kv.first);
+      map[key] = ToYaml(kv.second, source, field.empty() ? key : field + "." + key);
+    }
+    return map;
+  }
+  throw py::type_error(source + ": field '" + field + "' is a " + std::string(py::str(o.get_type().attr("__name__"))) +
+                       "; allowed: numbers, booleans, strings, lists and dicts of them");
 }
 
 // A saved Params struct's YAML as Python values: maps, lists, numbers, booleans, strings.
@@ -64,7 +103,24 @@ py::object FromYaml(const YAML::Node& node) {
 
 template <class P>
 P ParamsFrom(const py::dict& fields, const std::string& source) {
-  return LoadParams<P>(ToYaml(fields, source), source);
+  return LoadParams<P>(ToYaml(fields, source, ""), source);
+}
+
+// A count of physics steps: an integer (Python's or NumPy's) in [0, 2^63).
+std::int64_t StepCount(const py::object& n) {
+  const py::module_ numbers = py::module_::import("numbers");
+  if (py::isinstance<py::bool_>(n) || !py::isinstance(n, numbers.attr("Integral"))) {
+    throw py::type_error("step: n must be an integer number of steps, got " +
+                         std::string(py::str(n.get_type().attr("__name__"))) + " " + std::string(py::repr(n)));
+  }
+  const py::int_ value(n);
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(value.ptr(), &overflow);
+  if (overflow != 0 || v < 0) {
+    throw py::value_error("step: n is " + std::string(py::repr(n)) + ", allowed range [0, " +
+                          std::to_string(std::numeric_limits<long long>::max()) + "]");
+  }
+  return v;
 }
 
 std::string ScenarioYaml(const Scenario& s) {
@@ -110,11 +166,82 @@ std::int64_t StepReleased(RunDriver& driver, std::int64_t n) {
   return taken;
 }
 
+// One simulation; its calls from several Python threads take turns. A call takes the
+// lock with the GIL released (the call holding the lock may be waiting for the GIL), then
+// runs with the GIL held, releasing it again while it steps.
 class Simulation {
  public:
-  Simulation(const Scenario& s, bool record_log) : scenario_(s), record_log_(record_log) { Reset(); }
+  Simulation(const Scenario& s, bool record_log) : scenario_(s), record_log_(record_log) { ResetLocked(); }
 
-  void Reset() {
+  void Reset() { Locked([&] { ResetLocked(); }); }
+
+  bool Step(const py::object& n) {
+    const std::int64_t steps = StepCount(n);
+    return Locked([&] {
+      StepReleased(*driver_, steps);
+      if (driver_->ended()) driver_->Finish();
+      return !driver_->ended();
+    });
+  }
+
+  py::dict Run() {
+    return Locked([&] {
+      StepReleased(*driver_, -1);
+      return SummaryLocked();
+    });
+  }
+
+  py::dict Summary() {
+    return Locked([&] { return SummaryLocked(); });
+  }
+
+  py::dict State() {
+    return Locked([&] { return StateLocked(); });
+  }
+
+  void SetLoad(const py::dict& fields) {
+    Locked([&] {
+      if (driver_->ended()) {
+        throw std::runtime_error("set_load: the run has ended (t = " + std::to_string(driver_->sim().time_s()) +
+                                 " s); reset() starts it over");
+      }
+      driver_->sim().plant().SetLoad(ParamsFrom<model::LoadParams>(fields, "set_load"));
+    });
+  }
+
+  py::object Load() {
+    return Locked([&] { return FromYaml(SaveParams(driver_->sim().plant().load())); });
+  }
+
+  py::dict Log() {
+    return Locked([&] {
+      if (!log_) throw std::runtime_error("log: this simulation records no log (record_log=False)");
+      std::vector<std::string> names;
+      for (const auto& s : log_->signals()) names.push_back(s.name);
+      return Columns(names, log_->values());
+    });
+  }
+
+  double time_s() {
+    return Locked([&] { return driver_->sim().time_s(); });
+  }
+  bool ended() {
+    return Locked([&] { return driver_->ended(); });
+  }
+  const Scenario& scenario() const { return scenario_; }
+
+ private:
+  template <class F>
+  std::invoke_result_t<F> Locked(F&& f) {
+    std::unique_lock<std::mutex> lock(mu_, std::defer_lock);
+    {
+      py::gil_scoped_release release;
+      lock.lock();
+    }
+    return f();
+  }
+
+  void ResetLocked() {
     driver_.reset();
     driver_ = std::make_unique<RunDriver>(scenario_);
     log_.reset();
@@ -125,24 +252,12 @@ class Simulation {
     }
   }
 
-  bool Step(std::int64_t n) {
-    if (n < 0) throw py::value_error("step: n must be >= 0");
-    StepReleased(*driver_, n);
-    if (driver_->ended()) driver_->Finish();
-    return !driver_->ended();
-  }
-
-  py::dict Run() {
-    StepReleased(*driver_, -1);
-    return Summary();
-  }
-
-  py::dict Summary() {
+  py::dict SummaryLocked() {
     if (!driver_->ended()) throw std::runtime_error("summary: the run has not ended; call run() or step() to its end");
     return FromJson(experiment::SummaryJson(scenario_, driver_->Finish()));
   }
 
-  py::dict State() const {
+  py::dict StateLocked() const {
     const experiment::ClosedLoop& sim = driver_->sim();
     const RobotState& x = sim.truth();
     py::dict d;
@@ -177,24 +292,7 @@ class Simulation {
     return d;
   }
 
-  void SetLoad(const py::dict& fields) {
-    driver_->sim().plant().SetLoad(ParamsFrom<model::LoadParams>(fields, "set_load"));
-  }
-
-  py::object Load() const { return FromYaml(SaveParams(driver_->sim().plant().load())); }
-
-  py::dict Log() const {
-    if (!log_) throw std::runtime_error("log: this simulation records no log (record_log=False)");
-    std::vector<std::string> names;
-    for (const auto& s : log_->signals()) names.push_back(s.name);
-    return Columns(names, log_->values());
-  }
-
-  double time_s() const { return driver_->sim().time_s(); }
-  bool ended() const { return driver_->ended(); }
-  const Scenario& scenario() const { return scenario_; }
-
- private:
+  std::mutex mu_;
   Scenario scenario_;
   bool record_log_;
   std::unique_ptr<RunDriver> driver_;
@@ -255,6 +353,7 @@ void CheckSize(const Eigen::VectorXd& v, int n, const char* what) {
     throw py::value_error(std::string(what) + ": expected " + std::to_string(n) + " values, got " +
                           std::to_string(v.size()));
   }
+  if (!v.allFinite()) throw py::value_error(std::string(what) + ": a value is NaN or infinite");
 }
 
 }  // namespace
@@ -307,7 +406,7 @@ PYBIND11_MODULE(cheetah_mmc, m) {
   py::class_<Simulation>(m, "Simulation")
       .def(py::init<const Scenario&, bool>(), py::arg("scenario"), py::arg("record_log") = true)
       .def("reset", &Simulation::Reset)
-      .def("step", &Simulation::Step, py::arg("n") = 1)
+      .def("step", &Simulation::Step, py::arg("n") = py::int_(1))
       .def("run", &Simulation::Run)
       .def("summary", &Simulation::Summary)
       .def("state", &Simulation::State)
@@ -338,6 +437,11 @@ PYBIND11_MODULE(cheetah_mmc, m) {
       .def("learn",
            [](MotorMap& map, const Eigen::VectorXd& input, double reward, double phase) {
              CheckSize(input, map.params().n_in, "learn: input");
+             if (!std::isfinite(reward)) throw py::value_error("learn: reward is NaN or infinite");
+             if (!(phase >= 0.0 && phase < 1.0)) {
+               throw py::value_error("learn: phase is " + std::string(py::repr(py::float_(phase))) +
+                                     ", allowed range [0, 1)");
+             }
              Eigen::VectorXd out(map.params().n_out);
              map.Learn(input, reward, out, phase);
              return out;

@@ -22,6 +22,7 @@ Plant::Plant(const mjModel* nominal, const model::RobotDescription& robot,
   model_->opt.timestep = params_.physics_dt_s;
   data_ = model::MakeData(model_.get());
   load_data_ = model::MakeData(model_.get());
+  qpos_step1_in_.resize(model_->nq);
   Reset(InitialPose{});
 }
 
@@ -43,10 +44,10 @@ void Plant::SetLoad(const model::LoadParams& load) {
 
 namespace {
 
-// MuJoCo's arrays of the state, in the checkpoint's order.
-template <class F>
-void ForEachStateArray(const mjModel* m, mjData* d, F f) {
-  f(d->qpos, m->nq);
+// MuJoCo's arrays of the state, in the checkpoint's order; qpos as step1 received it.
+template <class Data, class Num, class F>
+void ForEachStateArray(const mjModel* m, Data* d, Num* qpos_step1_in, F f) {
+  f(qpos_step1_in, m->nq);
   f(d->qvel, m->nv);
   f(d->act, m->na);
   f(d->ctrl, m->nu);
@@ -61,7 +62,8 @@ void Plant::SaveState(StateWriter& w) const {
   const model::LoadParams& l = load_;
   w(l.front_leg_mass_scale)(l.rear_leg_mass_scale)(l.leg_mass_scale)(l.payload_kg)(l.payload_pos_m);
   w(data_->time);
-  ForEachStateArray(model_.get(), data_.get(), [&](const mjtNum* a, int n) {
+  const mjData* d = data_.get();
+  ForEachStateArray(model_.get(), d, qpos_step1_in_.data(), [&](const mjtNum* a, int n) {
     w(Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(a, n)));
   });
   w(Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(data_->sensordata, model_->nsensordata)));
@@ -73,7 +75,7 @@ void Plant::RestoreState(StateReader& r) {
   r(l.front_leg_mass_scale)(l.rear_leg_mass_scale)(l.leg_mass_scale)(l.payload_kg)(l.payload_pos_m);
   SetLoad(l);
   r(data_->time);
-  ForEachStateArray(model_.get(), data_.get(), [&](mjtNum* a, int n) {
+  ForEachStateArray(model_.get(), data_.get(), qpos_step1_in_.data(), [&](mjtNum* a, int n) {
     Eigen::VectorXd v;
     r(v);
     if (v.size() != n) r.Fail("the checkpoint's MuJoCo state has other sizes than the model's");
@@ -83,9 +85,10 @@ void Plant::RestoreState(StateReader& r) {
   r(sensors);
   if (sensors.size() != model_->nsensordata) r.Fail("the checkpoint's sensors do not fit the model");
   r(steps_)(tau_cmd_)(tau_applied_)(ground_force_W_)(ground_moment_W_)(rng_)(normal_);
+  std::copy(qpos_step1_in_.data(), qpos_step1_in_.data() + model_->nq, data_->qpos);
   // positions, velocities and collisions as after the step that was saved; then the
   // sensors exactly as they were (step1 recomputes only their position and velocity stages)
-  mj_step1(model_.get(), data_.get());
+  Step1();
   Eigen::Map<Eigen::VectorXd>(data_->sensordata, model_->nsensordata) = sensors;
 }
 
@@ -114,7 +117,7 @@ void Plant::Reset(const InitialPose& pose) {
   ground_moment_W_.setZero();
   steps_ = 0;
   // step1 computes positions, velocities and collisions for the current state
-  mj_step1(model_.get(), data_.get());
+  Step1();
 }
 
 void Plant::Step() {
@@ -126,6 +129,11 @@ void Plant::Step() {
   mj_step2(model_.get(), data_.get());
   ++steps_;
   SumGroundWrench();
+  Step1();
+}
+
+void Plant::Step1() {
+  std::copy(data_->qpos, data_->qpos + model_->nq, qpos_step1_in_.data());
   mj_step1(model_.get(), data_.get());
 }
 

@@ -94,14 +94,18 @@ class Plant {
   const PlantParams& params() const { return params_; }
 
   // Its state for a checkpoint: the load; MuJoCo's state as mj_step2 needs it (time,
-  // qpos, qvel, act, ctrl, applied forces, the constraint solver's warm start) and the
-  // sensors, whose acceleration-stage values (touch, accelerometer) step1 does not
-  // recompute; the motor and noise state. Restore re-applies the load and reruns step1.
+  // qpos as step1 last received it, qvel, act, ctrl, applied forces, the constraint
+  // solver's warm start) and the sensors, whose acceleration-stage values (touch,
+  // accelerometer) step1 does not recompute; the motor and noise state. Restore
+  // re-applies the load and reruns step1, which then normalises the same quaternion
+  // the same way (normalising twice can move its last bit).
   void SaveState(StateWriter& w) const;
   void RestoreState(StateReader& r);
 
  private:
   void SumGroundWrench();
+  // step1 on the current state, keeping qpos as step1 received it for a checkpoint
+  void Step1();
 
   const model::RobotDescription* robot_;
   model::ModelPtr model_;
@@ -109,6 +113,7 @@ class Plant {
   model::LoadParams load_;
   model::DataPtr data_;
   model::DataPtr load_data_;  // mj_setConst's workspace for load changes
+  Eigen::VectorXd qpos_step1_in_;  // qpos before step1 normalised its quaternions, nq
   model::RobotIndex index_;
   ActuatorModel actuator_;
   PlantParams params_;

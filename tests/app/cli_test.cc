@@ -209,3 +209,48 @@ TEST(CliTest, EverySubcommandHasHelp) {
 }
 
 }  // namespace
+
+// Each case a new user tried: exit 2 and a message that names the input. `setup` makes
+// the files the command names, in the test's own folder ({dir}).
+TEST(CliTest, BadInputIsExitTwoWithTheInputNamed) {
+  const std::string dir = testing::TempDir() + "/cli_bad_input";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "/a_folder");
+  std::ofstream(dir + "/empty.yaml");
+  std::ofstream(dir + "/binary.yaml", std::ios::binary) << std::string("a: 1\0\x01\x02\xff", 8);
+  std::ofstream(dir + "/comments.yaml") << "# nothing but a comment\n";
+  const std::string trot = mmc::DataPath("experiments/trot_in_place.yaml");
+  const std::string test = mmc::DataPath("experiments/paper/test_in_place.yaml");
+  // a pitch-only map, learned for a moment
+  ASSERT_EQ(RunCli("run " + mmc::DataPath("experiments/paper/learn_in_place.yaml") +
+                   " --set duration_s=1 --set log.metrics_start_s=0 --set log.window_settle_s=0 "
+                   "--set motor_map.toggle_times_s=[0.5] --quiet --out " + dir + "/pitch")
+                .code, 0);
+  const struct {
+    std::string args;
+    std::string says;
+  } cases[] = {
+      {"run " + dir + "/empty.yaml", dir + "/empty.yaml: the scenario is empty"},
+      {"run " + dir + "/comments.yaml", dir + "/comments.yaml: the scenario is empty"},
+      {"run " + dir + "/a_folder", dir + "/a_folder: is a directory, not a file"},
+      {"run " + dir + "/binary.yaml", dir + "/binary.yaml: not YAML text"},
+      {"fly", "unknown subcommand 'fly'; the subcommands are info, run, view, render"},
+      {"run " + test + " --set motor_map.load_file=" + dir + "/a_folder",
+       "motor_map.load_file: " + dir + "/a_folder: is a directory"},
+      {"run " + test + " --set motor_map.axes=roll_pitch --set motor_map.load_file=" + dir + "/pitch/map.bin",
+       "motor_map.load_file: " + dir + "/pitch/map.bin has no roll map beside it"},
+      {"run " + trot + " --out ''", "--out: the folder name is empty"},
+      {"run " + trot + " --set 'load.payload_kg=\"2\"'", "field 'load.payload_kg' must be a number, got the string \"2\""},
+      {"run " + trot + " --set duration_s=6 --set log.metrics_start_s=5.9",
+       "field 'log.metrics_start_s' is 5.9, which leaves 0.1 s"},
+      {"run " + test + " --set log.window_settle_s=4.9 --set motor_map.load_file=" + dir + "/pitch/map.bin",
+       "field 'motor_map.toggle_times_s': the window [0, 5) s leaves 0.1 s"},
+  };
+  for (const auto& c : cases) {
+    const Output o = RunCli(c.args);
+    EXPECT_EQ(o.code, 2) << c.args << "\n" << o.text;
+    EXPECT_NE(o.text.find(c.says), std::string::npos) << c.args << "\n" << o.text;
+    EXPECT_EQ(o.text.find("basic_filebuf"), std::string::npos) << o.text;
+  }
+  EXPECT_FALSE(std::filesystem::exists("out/trot_in_place/summary.json.tmp"));
+}

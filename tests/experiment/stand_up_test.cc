@@ -63,7 +63,7 @@ TEST(ScenarioTest, ErrorsNameFileAndField) {
   EXPECT_NE(error({"load.front_leg_mass_scale=.nan"}).find("stand_up.yaml: field 'load.front_leg_mass_scale' is nan"),
             std::string::npos);
   EXPECT_NE(error({"plant.physics_dt_s=1"}).find("[1e-05, 0.005]"), std::string::npos);
-  EXPECT_NE(error({"robot=missing.yaml"}).find("not found"), std::string::npos);
+  EXPECT_NE(error({"robot=missing.yaml"}).find("no such file"), std::string::npos);
   EXPECT_NE(error({"controller=mpc"}).find("allowed values"), std::string::npos);
 }
 

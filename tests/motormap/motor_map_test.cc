@@ -610,7 +610,7 @@ TEST_F(MotorMapFileTest, BadFilesAreClearErrors) {
   WriteBytes(b);
   EXPECT_NE(LoadError().find("unsupported format version 9"), std::string::npos) << LoadError();
   std::remove(path_.c_str());
-  EXPECT_NE(LoadError().find("cannot open"), std::string::npos) << LoadError();
+  EXPECT_NE(LoadError().find("no such file"), std::string::npos) << LoadError();
 }
 
 TEST_F(MotorMapFileTest, WrongDimensionsLeaveTheMapUntouched) {

@@ -180,3 +180,124 @@ def test_read_log_names_the_file_and_the_line(tmp_path):
     bad.write_text("t,pitch\n0,1\n0.01,x\n")
     with pytest.raises(RuntimeError, match=r"log.csv: line 3: expected 2 numbers"):
         mmc.read_log(str(bad))
+
+
+SHORT = ["duration_s=1", "log.metrics_start_s=0", "plant.physics_dt_s=0.002"]
+
+
+def short_sim(record_log=False):
+    return mmc.Simulation(mmc.load_scenario(f"{mmc.data_dir()}/experiments/trot_in_place.yaml", SHORT), record_log)
+
+
+def test_one_simulation_shared_by_two_threads_takes_turns():
+    # 200 interleaved step and reset calls on one object: each call waits for the other
+    sim = short_sim()
+    errors, calls = [], []
+
+    def work(k):
+        try:
+            for i in range(100):
+                if (i + k) % 5 == 0:
+                    sim.reset()
+                else:
+                    sim.step(20)
+                calls.append(k)
+        except Exception as e:  # noqa: BLE001 - any error fails the test below
+            errors.append(repr(e))
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in (0, 1)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert errors == [] and len(calls) == 200
+    # the object is whole: it still steps as a fresh one does
+    sim.reset()
+    sim.step(100)
+    fresh = short_sim()
+    fresh.step(100)
+    np.testing.assert_array_equal(sim.state()["q"], fresh.state()["q"])
+
+
+@pytest.mark.parametrize("value", [np.float32(1.5), np.float64(1.5), 1.5])
+def test_set_load_takes_numpy_scalars_and_arrays(value):
+    sim = short_sim()
+    sim.set_load(payload_kg=value, payload_pos_m=np.array([0.1, 0.0, 0.05]), front_leg_mass_scale=np.int64(2))
+    load = sim.load()
+    assert load["payload_kg"] == 1.5 and load["payload_pos_m"] == [0.1, 0.0, 0.05]
+    assert load["front_leg_mass_scale"] == 2.0
+
+
+@pytest.mark.parametrize("call, error, says", [
+    (lambda s: s.set_load(front_leg_mass_scale="2"), mmc.ConfigError,
+     "field 'front_leg_mass_scale' must be a number, got the string \"2\""),
+    (lambda s: s.set_load(payload_pos_m={"x": 1}), mmc.ConfigError, "payload_pos_m"),
+    (lambda s: s.set_load(payload_kg=object()), TypeError, "field 'payload_kg' is a object"),
+    (lambda s: s.step(-1), ValueError, r"step: n is -1, allowed range \[0, "),
+    (lambda s: s.step(2 ** 63), ValueError, r"step: n is 9223372036854775808, allowed range"),
+    (lambda s: s.step(1.5), TypeError, "step: n must be an integer number of steps, got float 1.5"),
+])
+def test_bad_simulation_input_names_it(call, error, says):
+    with pytest.raises(error, match=says):
+        call(short_sim())
+
+
+def test_a_load_after_the_run_has_ended_is_refused():
+    sim = short_sim()
+    sim.run()
+    with pytest.raises(RuntimeError, match=r"set_load: the run has ended .*reset\(\) starts it over"):
+        sim.set_load(payload_kg=1.0)
+
+
+def test_scenario_files_that_are_not_scenarios_name_the_problem(tmp_path):
+    (tmp_path / "binary.yaml").write_bytes(b"a: 1\x00\x01\x02\xff")
+    cases = [(lambda: mmc.load_scenario(str(tmp_path / "binary.yaml")), "binary.yaml: not YAML text"),
+             (lambda: mmc.load_scenario(str(tmp_path)), f"{tmp_path}: is a directory, not a file"),
+             (lambda: mmc.parse_scenario(""), "<string>: the scenario is empty")]
+    for call, says in cases:
+        with pytest.raises(mmc.ConfigError) as raised:
+            call()
+        assert says in str(raised.value)
+
+
+@pytest.mark.parametrize("call, says", [
+    (lambda: mmc.MotorMap(alpha=[1, 2]), "field 'alpha' has 2 entries; allowed: 1"),
+    (lambda: mmc.MotorMap().lookup([float("nan"), 0.0]), "lookup: input: a value is NaN or infinite"),
+    (lambda: mmc.MotorMap().winner([float("inf"), 0.0]), "winner: input: a value is NaN or infinite"),
+    (lambda: mmc.MotorMap().learn([0.0, 0.0], 0.0, phase=5), r"learn: phase is 5.0, allowed range \[0, 1\)"),
+    (lambda: mmc.MotorMap().learn([0.0, 0.0], 0.0, phase=-1), r"learn: phase is -1.0"),
+    (lambda: mmc.MotorMap().learn([0.0, 0.0], 0.0, phase=float("nan")), r"learn: phase is nan"),
+    (lambda: mmc.MotorMap().learn([0.0, 0.0], float("inf")), "learn: reward is NaN or infinite"),
+])
+def test_map_library_input_is_checked(call, says):
+    with pytest.raises(ValueError, match=says):
+        call()
+
+
+def test_the_fuzzers_scenario_corpus_replays_through_the_module():
+    # every input that once broke the C++ loader: a scenario or a ConfigError, nothing else
+    corpus = os.path.join(os.path.dirname(__file__), "..", "fuzz", "corpus", "scenario")
+    files = sorted(os.listdir(corpus))
+    assert len(files) > 5
+    for name in files:
+        with open(os.path.join(corpus, name), "rb") as f:
+            text = f.read().decode("utf-8", "replace")
+        try:
+            mmc.parse_scenario(text)
+        except mmc.ConfigError:
+            pass
+
+
+def test_seeds_draw_a_loaded_maps_exploration(tmp_path):
+    # three seeds learning on from one map differ; a seed's resume is its own run again
+    scenario, overrides = LEARN
+    assert cli_run(tmp_path / "learned", scenario, overrides).returncode == 0
+    logs = []
+    for seed in (1, 2, 3):
+        sets = overrides + [f"seed={seed}", f"motor_map.map.seed={seed}", "motor_map.mode=never_ending",
+                            f"motor_map.load_file={tmp_path}/learned/map.bin"]
+        assert cli_run(tmp_path / f"s{seed}", scenario, sets).returncode == 0
+        logs.append((tmp_path / f"s{seed}" / "log.csv").read_bytes())
+        with open(tmp_path / f"s{seed}" / "summary.json") as f:
+            assert json.load(f)["motor_map"]["exploration_seed"] == seed
+    assert len(set(logs)) == 3

@@ -115,7 +115,13 @@ AttitudeMotorMap::AttitudeMotorMap(const AttitudeMotorMapParams& params)
   if (roll_) {
     motormap::MotorMapParams roll = torque_ ? torque_map : params_.map;
     ++roll.seed;
-    add(roll, params_.load_file.empty() ? "" : RollFile(params_.load_file),
+    // a split map is two files; the user named the first
+    const std::string roll_file = params_.load_file.empty() ? "" : RollFile(params_.load_file);
+    if (!roll_file.empty() && FileProblem(roll_file) == "no such file") {
+      throw ConfigError("motor_map.load_file: " + params_.load_file + " has no roll map beside it (" + roll_file +
+                        "), which axes roll_pitch with structure split needs; was it learned with axes pitch?");
+    }
+    add(roll, roll_file,
         torque_ ? Projection::kRollTorque : mirror ? Projection::kAntisymmetric : Projection::kNone,
         MomentAxes::kRoll);
   }
