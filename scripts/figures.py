@@ -182,8 +182,35 @@ def walking_lean(data, folder):
     plt.close(fig)
 
 
+def robot_views(folder):
+    """The loaded robot trotting in place, from the side and from the front (the renderer,
+    under xvfb-run)."""
+    import shutil
+    import subprocess
+    import tempfile
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    cli = os.environ.get("CHEETAH_MMC_CLI", os.path.join(root, "build", "bin", "cheetah-mmc"))
+    if not (os.path.isfile(cli) and shutil.which("xvfb-run")):
+        return print("figures: robot.png skipped (no built cheetah-mmc or no xvfb-run)")
+    plt = _plt()
+    fig, axes = plt.subplots(1, 2, figsize=(8, 3))
+    with tempfile.TemporaryDirectory() as tmp:
+        for ax, camera in zip(axes, ("side", "front")):
+            subprocess.run(["xvfb-run", "-a", cli, "render", os.path.join(root, "experiments", "trot_in_place.yaml"),
+                            "--set", "duration_s=3", "--set", "log.metrics_start_s=1", "--set",
+                            "load.front_leg_mass_scale=2", "--snapshot", "2.5", "--camera", camera, "--width", "400",
+                            "--height", "300", "--out", os.path.join(tmp, camera)], check=True,
+                           capture_output=True)
+            ax.imshow(plt.imread(os.path.join(tmp, camera, "snapshot_2.5s.png")))
+            ax.set_title(f"{camera}, t = 2.5 s", fontsize=9)
+            ax.axis("off")
+    fig.suptitle("trotting in place, front legs x2, MPC-WBIC alone (nose 3 deg down)", fontsize=10)
+    _save(fig, os.path.join(folder, "robot.png"))
+
+
 def draw_all(out_root, folder):
     data = os.path.join(os.path.dirname(folder), "data")
+    robot_views(folder)
     learning_seeds(out_root, folder)
     onoff_attitude(out_root, folder)
     rocking(out_root, folder)

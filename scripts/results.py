@@ -698,22 +698,25 @@ def render(d):
 
 
 def headline(d, f):
-    """The README's one table: the paper's figures beside ours, whole attitude."""
+    """The README's one table: the paper's figures beside ours, whole attitude, with the
+    spread over seeds and the points of the sweep that gave them."""
     if tuned(d, "inplace_mpc").empty:
         return
-    lines = header(["setting (front legs x2)", "paper", "MPC-WBIC alone", "attitude PI", "pitch map as the paper "
-                    "applies it", "pitch map, recommended"])
-    for key, label, paper in (("inplace", "in place: abs(mean pitch)", "4.5 -> -0.1 deg"),
-                              ("walk", "1 m/s: abs(mean pitch)", "5 -> 0.7 deg"),
-                              ("slopes", "+-14 deg slopes: abs(mean pitch)", "copes after one pass")):
-        lines.append(row([label, paper] + [fmt(mean_abs(tuned(d, f"{key}_{m}"), "steady.mean_pitch_deg"))
-                                           for m in ("mpc", "pi", "raw", "map")]))
-        lines.append(row([key.replace("inplace", "in place").replace("walk", "1 m/s") + ": RMS attitude error", "-"] +
-                         [fmt(mean_abs(tuned(d, f"{key}_{m}"), "steady.rms_attitude_deg")) for m in ("mpc", "pi", "raw",
-                                                                                                      "map")]))
-        lines.append(row([key.replace("inplace", "in place").replace("walk", "1 m/s") + ": roll ripple", "-"] +
-                         [fmt(mean_abs(tuned(d, f"{key}_{m}"), "steady.ripple_roll_deg")) for m in ("mpc", "pi", "raw",
-                                                                                                     "map")]))
+    methods = ("mpc", "pi", "raw", "map")
+    lines = header(["setting, front legs x2 (deg)", "paper", "MPC-WBIC alone", "attitude PI",
+                    "pitch map as the paper applies it", "pitch map, recommended", "points of `reproduce.sh`"])
+    for key, label, paper in (("inplace", "in place", "4.5 -> -0.1"), ("walk", "1 m/s", "5 -> 0.7 ± 0.5"),
+                              ("slopes", "+-14 deg slopes", "copes after one pass")):
+        for metric, name, absolute, quoted in (("mean_pitch_deg", "abs(mean pitch)", True, paper),
+                                               ("rms_attitude_deg", "RMS attitude error", False, "-"),
+                                               ("ripple_roll_deg", "roll ripple", False, "-"),
+                                               ("peak_abs_roll_deg", "peak abs(roll)", False, "-")):
+            cells = [fmt_stats(column(completed(tuned(d, f"{key}_{m}")), "steady." + metric), absolute=absolute)
+                     for m in methods]
+            lines.append(row([f"{label}: {name}", quoted] + cells + [f"`{key}_*`"]))
+        for m in ("map", "pi"):
+            f.quote(f"cut.{key}.{m}.pitch", f"{cut(tuned(d, f'{key}_mpc'), tuned(d, f'{key}_{m}')):.0f}%")
+            f.quote(f"cut.{key}.{m}.rms", f"{cut(tuned(d, f'{key}_mpc'), tuned(d, f'{key}_{m}'), 'steady.rms_attitude_deg'):.0f}%")
     f.table("headline", lines)
 
 

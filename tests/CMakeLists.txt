@@ -11,12 +11,32 @@ target_compile_definitions(mmc_test_support PUBLIC MMC_TEST_DATA_DIR="${CMAKE_CU
 add_library(mmc_alloc_counter STATIC support/alloc_counter.cc)
 target_include_directories(mmc_alloc_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-# One test binary per layer; each source file mirrors one in src/.
+# The test pyramid, as ctest labels (docs/TESTING.md):
+#   unit    one component, no closed loop: seconds in all
+#   loop    the closed loop, the CLI and the renderer, each run short
+#   python  the Python module and its examples
+#   script  the sweep engines, Slurm and the installed tree
+#   slow    long closed loops (tens of simulated seconds of learning): .ci/run only
+# The README's test command runs all but slow; the sanitized build runs unit, loop and
+# python.
+set(MMC_SLOW_TESTS "MotorMapLoopTest.OnTheNominalRobotTheMapDoesNotHurt"
+    "MotorMapLoopTest.TheAttitudeMapCancelsMostOfALateralPayloadsRoll"
+    "RenderTest.TwoSecondVideoHasSixtyFrames")
+list(JOIN MMC_SLOW_TESTS ":" MMC_SLOW_FILTER)
+
+# One test binary per layer; each source file mirrors one in src/. LABEL (default unit)
+# labels its tests, but those of MMC_SLOW_TESTS are slow.
 function(mmc_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS;PROPERTIES" ${ARGN})
+  if(NOT T_LABEL)
+    set(T_LABEL unit)
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} mmc_test_support GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${T_PROPERTIES})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${MMC_SLOW_FILTER}"
+                       PROPERTIES LABELS ${T_LABEL} ${T_PROPERTIES})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${MMC_SLOW_FILTER}"
+                       PROPERTIES LABELS slow ${T_PROPERTIES})
 endfunction()
 
 mmc_test(common_test SOURCES common/config_test.cc common/rotation_test.cc common/clock_test.cc
@@ -26,16 +46,16 @@ mmc_test(sim_test SOURCES sim/actuator_test.cc sim/plant_test.cc sim/csv_log_tes
 mmc_test(experiment_test SOURCES experiment/stand_up_test.cc experiment/locomotion_test.cc
          experiment/motor_map_loop_test.cc experiment/closed_loop_test.cc
          experiment/second_robot_test.cc experiment/profile_test.cc experiment/checkpoint_test.cc
-         LIBS mmc_experiment)
+         LIBS mmc_experiment LABEL loop)
 # the CLI as a user runs it; the render tests each start an X server through xvfb-run,
 # one at a time, and Mesa's driver leaks a little at exit, which LeakSanitizer would report
-mmc_test(app_test SOURCES app/cli_test.cc LIBS mmc_common nlohmann_json::nlohmann_json)
+mmc_test(app_test SOURCES app/cli_test.cc LIBS mmc_sim nlohmann_json::nlohmann_json LABEL loop)
 set(render_env)
 if(MMC_SANITIZE)
   set(render_env ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 endif()
 mmc_test(render_test SOURCES app/render_test.cc LIBS mmc_common nlohmann_json::nlohmann_json
-         PROPERTIES RESOURCE_LOCK xvfb ${render_env})
+         LABEL loop PROPERTIES RESOURCE_LOCK xvfb ${render_env})
 foreach(t app_test render_test)
   target_compile_definitions(${t} PRIVATE MMC_CLI="$<TARGET_FILE:cheetah-mmc>"
                              MMC_BUILD_DIR="${CMAKE_BINARY_DIR}")
@@ -81,9 +101,12 @@ endforeach()
 set_tests_properties(LayeringTest.upward_include PROPERTIES
                      PASS_REGULAR_EXPRESSION "experiment/runner.h(: No such file|' file not found)")
 
+set_tests_properties(LayeringTest.upward_include LayeringTest.own_include PROPERTIES LABELS unit)
+
 # An installed cheetah-mmc runs from anywhere.
 add_test(NAME InstallTest.RunsFromAnotherFolder
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/install_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(InstallTest.RunsFromAnotherFolder PROPERTIES LABELS script)
 
 # The fuzz targets (tests/fuzz): libFuzzer binaries with MMC_FUZZ; otherwise each runs its
 # corpus once, so that every build replays the inputs that once crashed.
@@ -99,19 +122,30 @@ foreach(target scenario map load)
   target_link_libraries(fuzz_${target} PRIVATE mmc_experiment)
   add_test(NAME fuzz_corpus_${target}
            COMMAND fuzz_${target} ${corpus_args} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
+  set_tests_properties(fuzz_corpus_${target} PROPERTIES LABELS unit)
 endforeach()
 
-# the Python module: its tests under pytest, and its examples as a user runs them
+# the Python module: its tests under pytest (the slow ones, marked so, apart), and its
+# examples as a user runs them. Sanitized, Python itself is not instrumented: the
+# sanitizers' runtime is preloaded, and LeakSanitizer is off (the interpreter keeps its
+# objects at exit).
 if(MMC_PYTHON)
-  set(python_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "CHEETAH_MMC_CLI=$<TARGET_FILE:cheetah-mmc>")
-  add_test(NAME python_test COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
-           ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  foreach(example learn_in_place toy_plant)
-    add_test(NAME python_example_${example}
-             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${example}.py)
-  endforeach()
-  set_tests_properties(python_test python_example_learn_in_place python_example_toy_plant
+  set(python_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "CHEETAH_MMC_CLI=$<TARGET_FILE:cheetah-mmc>"
+      "MMC_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples/python")
+  if(MMC_SANITIZE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
+                    OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_env "LD_PRELOAD=${asan_runtime}" "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+  set(pytest ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python_test COMMAND ${pytest} -m "not slow")
+  add_test(NAME python_slow_test COMMAND ${pytest} -m slow)
+  add_test(NAME python_example_toy_plant
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/toy_plant.py)
+  set_tests_properties(python_test python_slow_test python_example_toy_plant
                        PROPERTIES ENVIRONMENT "${python_env}")
+  set_tests_properties(python_test python_example_toy_plant PROPERTIES LABELS python)
+  set_tests_properties(python_slow_test PROPERTIES LABELS slow)
 endif()
 
 # the sweep engines: GNU parallel stopped midway and resumed, and a real single-node Slurm
@@ -119,7 +153,11 @@ endif()
 if(NOT MMC_SANITIZE)
   add_test(NAME sweep_local_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.sh)
   add_test(NAME sweep_slurm COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/slurm_ci.sh)
+  # the drift test: every generated table and quoted figure of the README and docs/ is
+  # what the snapshots in docs/data/ give
+  add_test(NAME results_check COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/results.py --check)
+  set_tests_properties(results_check PROPERTIES LABELS script)
   set_tests_properties(sweep_local_resume sweep_slurm PROPERTIES
                        ENVIRONMENT "CHEETAH_MMC_CLI=$<TARGET_FILE:cheetah-mmc>" SKIP_RETURN_CODE 77
-                       RESOURCE_LOCK cores)
+                       RESOURCE_LOCK cores LABELS script)
 endif()

@@ -11,9 +11,11 @@ out = tempfile.mkdtemp(prefix="learn_in_place_")
 learned = mmc.run(mmc.load_scenario(f"{paper}/learn_in_place.yaml", ["profile=tuned"]), out)
 print(f"learned for {learned['end_time_s']:.0f} s; map saved in {out}/map.bin")
 
+pitch = {}
 for on in (False, True):
     test = mmc.load_scenario(f"{paper}/test_in_place.yaml", [
         "profile=tuned", f"motor_map.load_file={out}/map.bin", f"motor_map.enabled={str(on).lower()}",
         "motor_map.toggle_times_s=[]", "duration_s=10", "log.metrics_start_s=5"])
-    summary = mmc.Simulation(test).run()
-    print(f"map {'on ' if on else 'off'}: mean pitch {summary['steady']['mean_pitch_deg']:+.2f} deg")
+    pitch[on] = mmc.Simulation(test).run()["steady"]["mean_pitch_deg"]
+    print(f"map {'on ' if on else 'off'}: mean pitch {pitch[on]:+.2f} deg")
+print(f"the map cuts the lean by {100 * (1 - abs(pitch[True]) / abs(pitch[False])):.0f} %")

@@ -66,7 +66,9 @@ nlohmann::json InfoJson(const Scenario& s) {
       {"com_stand_B_m", {robot.com_stand_B.x(), robot.com_stand_B.y(), robot.com_stand_B.z()}},
       {"inertia_stand_B_kg_m2", {{I(0, 0), I(0, 1), I(0, 2)}, {I(1, 0), I(1, 1), I(1, 2)}, {I(2, 0), I(2, 1), I(2, 2)}}},
       {"mpc_mass_kg", robot.mpc_mass_kg},
-      {"mpc_inertia_B_kg_m2", {robot.mpc_inertia_B.x(), robot.mpc_inertia_B.y(), robot.mpc_inertia_B.z()}}};
+      {"mpc_inertia_B_kg_m2", {robot.mpc_inertia_B.x(), robot.mpc_inertia_B.y(), robot.mpc_inertia_B.z()}},
+      {"compensation_max_force_n", robot.compensation_max_force_n},
+      {"compensation_max_force_rate_n_per_s", robot.compensation_max_force_rate_n_per_s}};
   j["load"] = {{"front_leg_mass_scale", s.load.front_leg_mass_scale},
                {"rear_leg_mass_scale", s.load.rear_leg_mass_scale},
                {"payload_kg", s.load.payload_kg}};

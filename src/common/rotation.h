@@ -6,7 +6,8 @@
 
 namespace mmc {
 
-// (roll, pitch, yaw) in rad from R_WB, pitch in [-pi/2, pi/2].
+// (roll, pitch, yaw) in rad from R_WB: roll and yaw in [-pi, pi], pitch in [-pi/2, pi/2].
+// At pitch +-pi/2 the yaw is R's heading as rounding leaves it, and the roll goes with it.
 Vec3 RpyFromRotation(const Mat3& R_WB);
 
 // R_WB from (roll, pitch, yaw) in rad.

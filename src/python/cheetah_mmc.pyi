@@ -118,7 +118,7 @@ class MotorMap:
     def __init__(self, **params: Any) -> None: ...
     @staticmethod
     def load(path: str) -> "MotorMap":
-        """A map saved by save() or by a run (map.bin)."""
+        """A map saved by save() or by a run (map.bin); a file that is no map raises ConfigError naming it."""
     def save(self, path: str) -> None:
         """Writes the versioned binary file atomically."""
     def lookup(self, input: FloatArray) -> FloatArray:

@@ -424,7 +424,16 @@ PYBIND11_MODULE(cheetah_mmc, m) {
         motormap::ValidateParams(p, "MotorMap");
         return MotorMap(p);
       }))
-      .def_static("load", &MotorMap::Load, py::arg("path"))
+      .def_static(
+          "load",
+          [](const std::string& path) {
+            try {
+              return MotorMap::Load(path);
+            } catch (const std::runtime_error& e) {  // a file that is no map is bad input
+              throw ConfigError(e.what());
+            }
+          },
+          py::arg("path"))
       .def("save", &MotorMap::Save, py::arg("path"))
       .def("lookup",
            [](const MotorMap& map, const Eigen::VectorXd& input) {

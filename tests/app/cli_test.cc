@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -10,6 +12,7 @@
 #include <utility>
 
 #include "common/resources.h"
+#include "sim/csv_log.h"
 #include "support/shell.h"
 
 namespace {
@@ -208,8 +211,6 @@ TEST(CliTest, EverySubcommandHasHelp) {
   }
 }
 
-}  // namespace
-
 // Each case a new user tried: exit 2 and a message that names the input. `setup` makes
 // the files the command names, in the test's own folder ({dir}).
 TEST(CliTest, BadInputIsExitTwoWithTheInputNamed) {
@@ -254,3 +255,51 @@ TEST(CliTest, BadInputIsExitTwoWithTheInputNamed) {
   }
   EXPECT_FALSE(std::filesystem::exists("out/trot_in_place/summary.json.tmp"));
 }
+
+// The largest |f| per leg of the applied compensation (comp_f*) in a run's log, N.
+double PeakAppliedForce(const std::string& log_path) {
+  const mmc::sim::CsvTable t = mmc::sim::ReadCsv(log_path);
+  const std::size_t n_col = t.columns.size();
+  double peak = 0.0;
+  for (const char* leg : {"FR", "FL", "HR", "HL"}) {
+    std::array<std::size_t, 3> col{};
+    for (int k = 0; k < 3; ++k) {
+      const std::string name = std::string("comp_f") + "xyz"[k] + "_" + leg;
+      col[k] = std::find(t.columns.begin(), t.columns.end(), name) - t.columns.begin();
+      EXPECT_LT(col[k], n_col) << name;
+    }
+    for (std::size_t row = 0; row * n_col < t.values.size(); ++row) {
+      double sq = 0.0;
+      for (std::size_t c : col) sq += t.values[row * n_col + c] * t.values[row * n_col + c];
+      peak = std::max(peak, std::sqrt(sq));
+    }
+  }
+  return peak;
+}
+
+TEST(CliTest, TenTimesTheMapsOutputIsClampedToTheRobotsLimit) {
+  const std::string dir = testing::TempDir() + "/cli_safety";
+  std::filesystem::remove_all(dir);
+  const std::string paper = mmc::DataPath("experiments/paper/");
+  Output o = RunCli("run " + paper + "learn_in_place.yaml --set profile=tuned --set duration_s=7 " +
+                    "--set log.metrics_start_s=4 --quiet --out " + dir + "/learn");
+  ASSERT_EQ(o.code, 0) << o.text;
+  // the learned map's forces times 10, its own 60 N clamp lifted to its range's end
+  o = RunCli("run " + paper + "test_in_place.yaml --set profile=tuned --set motor_map.load_file=" + dir +
+             "/learn/map.bin --set motor_map.enabled=true --set motor_map.toggle_times_s=[] " +
+             "--set 'motor_map.output_scale=[10, 10, 10]' --set motor_map.max_force_n=500 " +
+             "--set duration_s=3 --set log.metrics_start_s=1 --quiet --out " + dir + "/x10");
+  ASSERT_NE(o.code, 2) << o.text;
+  const Output info = RunCli("info");
+  ASSERT_EQ(info.code, 0) << info.text;
+  const double limit = nlohmann::json::parse(info.text)["description"]["compensation_max_force_n"];
+  std::ifstream summary(dir + "/x10/summary.json");
+  const auto j = nlohmann::json::parse(summary);
+  EXPECT_GT(j["safety"]["norm_clamped_steps"].get<int>(), 1000);  // measured 3127 of 6000
+  // measured: the map asked up to 310 N on one leg; the legs got the robot's weight
+  const double peak = PeakAppliedForce(dir + "/x10/log.csv");
+  EXPECT_LE(peak, limit * (1 + 1e-9));
+  EXPECT_GT(peak, 0.99 * limit);
+}
+
+}  // namespace

@@ -89,13 +89,34 @@ TEST(LocomotionTest, MpcOnlyModeTrotsInPlaceFor30s) {
   const RunResult r = RunScenario(Load("trot_in_place.yaml", {"locomotion.mode=mpc_only"}), "");
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_reason;
   EXPECT_EQ(r.mpc_failures, 0);
+  // Without the WBIC the joint PD tracks only the swing feet: the trot stands level within
+  // a degree (measured over 5-10 s: pitch 0.62 deg, roll ripple 0.075 deg, 0.6 mm of drift).
+  EXPECT_NEAR(r.steady.height_m.mean(), 0.289, 0.01);
+  EXPECT_LT(std::abs(r.steady.attitude.pitch().mean()), 1.5);
+  EXPECT_LT(r.steady.attitude.roll_strides().ripple(), 0.2);
+  EXPECT_LT((r.steady.p_end - r.steady.p_start).head<2>().norm(), 0.005);
 }
 
 TEST(LocomotionTest, PaceAndBoundInPlaceWithoutAFall) {
-  for (const char* gait : {"pace", "bound"}) {
-    const RunResult r =
-        RunScenario(Load("trot_in_place.yaml", {"duration_s=10", std::string("locomotion.gait=") + gait}), "");
-    EXPECT_EQ(r.status, RunStatus::kCompleted) << gait << ": " << r.fall_reason;
+  auto run = [](const char* gait) {
+    return RunScenario(Load("trot_in_place.yaml", {"duration_s=10", std::string("locomotion.gait=") + gait}), "");
+  };
+  // A pace's stance pairs are one side's legs: it rocks in roll (measured: sd 2.7 deg,
+  // peak 5.1 deg), not in pitch.
+  const RunResult pace = run("pace");
+  ASSERT_EQ(pace.status, RunStatus::kCompleted) << pace.fall_reason;
+  EXPECT_GT(pace.steady.attitude.roll_strides().ripple(), 0.5);
+  EXPECT_LT(pace.steady.attitude.roll().peak_abs(), 10.0);
+  EXPECT_LT(std::abs(pace.steady.attitude.pitch().mean()), 0.3);
+  // A bound's pairs are left-right mirrored: no roll at all, and a pitch ripple (measured
+  // 1.93 deg).
+  const RunResult bound = run("bound");
+  ASSERT_EQ(bound.status, RunStatus::kCompleted) << bound.fall_reason;
+  EXPECT_LT(bound.steady.attitude.roll().peak_abs(), 1e-6);
+  EXPECT_GT(bound.steady.attitude.pitch_strides().ripple(), 0.8);
+  EXPECT_LT(bound.steady.attitude.pitch_strides().ripple(), 4.0);
+  for (const RunResult* r : {&pace, &bound}) {
+    EXPECT_LT((r->steady.p_end - r->steady.p_start).head<2>().norm(), 0.05);
   }
 }
 

@@ -82,6 +82,7 @@ TEST(MotorMapLoopTest, OnTheNominalRobotTheMapDoesNotHurt) {
     ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_reason;
     const double off = Window(r, 0, "mean_pitch_deg"), on = Window(r, 1, "mean_pitch_deg");
     EXPECT_LT(std::abs(on), 0.5) << "seed " << seed << ": off " << off << " on " << on;
+    EXPECT_LT(std::abs(on) - std::abs(off), 0.2) << "seed " << seed << ": off " << off << " on " << on;
   }
 }
 
@@ -98,8 +99,6 @@ TEST(MotorMapLoopTest, ASavedMapReloadsToIdenticalBehaviour) {
   EXPECT_EQ(Window(r1, 1, "mean_pitch_deg"), Window(r2, 1, "mean_pitch_deg"));
 }
 
-// The mean roll over [30, 40) s of a run in place with 4.5 kg (half the robot's mass) at
-// (0.05, -0.05, 0.06) m, the map (if any) learning from a fresh one from 2 s on.
 // The mean roll over 30..40 s with 4.5 kg at (0.05, -0.05, 0.06) m, the map learning from
 // 2 s with `sets` (none: MPC-WBIC alone).
 double LateralPayloadRoll(std::vector<std::string> sets) {

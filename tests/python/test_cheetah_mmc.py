@@ -301,3 +301,22 @@ def test_seeds_draw_a_loaded_maps_exploration(tmp_path):
         with open(tmp_path / f"s{seed}" / "summary.json") as f:
             assert json.load(f)["motor_map"]["exploration_seed"] == seed
     assert len(set(logs)) == 3
+
+
+def test_ten_times_the_maps_output_is_clamped_to_the_robots_limit(tmp_path):
+    """The controller's safety stage acts in a stepped Simulation as in the CLI's run."""
+    mmc.run(mmc.load_scenario(f"{PAPER}/learn_in_place.yaml", ["profile=tuned", "duration_s=7",
+                                                               "log.metrics_start_s=4"]), str(tmp_path))
+    x10 = mmc.load_scenario(f"{PAPER}/test_in_place.yaml", [
+        "profile=tuned", f"motor_map.load_file={tmp_path}/map.bin", "motor_map.enabled=true",
+        "motor_map.toggle_times_s=[]", "motor_map.output_scale=[10, 10, 10]", "motor_map.max_force_n=500",
+        "duration_s=3", "log.metrics_start_s=1"])
+    sim = mmc.Simulation(x10)
+    while sim.step(100):
+        pass
+    limit = json.loads(subprocess.run([CLI, "info"], capture_output=True, text=True, check=True).stdout)[
+        "description"]["compensation_max_force_n"]
+    log = sim.log()
+    peak = max(np.sqrt(sum(log[f"comp_f{a}_{leg}"] ** 2 for a in "xyz")).max() for leg in ("FR", "FL", "HR", "HL"))
+    assert sim.summary()["safety"]["norm_clamped_steps"] > 1000  # measured 3127 of 6000
+    assert 0.99 * limit < peak <= limit * (1 + 1e-9)

@@ -99,15 +99,22 @@ class ConvexMpc {
   // Builds and solves the QP; returns false (and zero forces) if the QP failed.
   bool Update(const RobotState& s, const ContactPlan& contact, const MpcCommand& cmd);
 
-  // The reference state for step k + 1 (its position is the COM's).
   // Ground-reaction force on the robot at foot i, in W, N, for the current step.
   const LegVectors& forces() const { return f_W_; }
   double period_s() const { return params_.period_s; }
   const MpcParams& params() const { return params_; }
   const qp::QpProblem& problem() const { return qp_; }
   const qp::QpResult& result() const { return result_; }
+  // The reference state for step k + 1 (its position is the COM's).
   const Eigen::Matrix<double, 13, 1>& reference(int k) const { return x_ref_[k]; }
   const Vec3& com_offset_B() const { return body_.com_B; }
+  // The last Update's model: A_d (13 x 13), B_d(k) (13 x 12, foot i in columns 3i..3i+2)
+  // for step k; the condensed B_qp (13 N x n_var); the QP variable index of the force of
+  // foot i at step k (its 3 components from there), -1 for a foot in swing.
+  const Eigen::Matrix<double, 13, 13>& a_d() const { return Ad_; }
+  const Eigen::Matrix<double, 13, 12>& b_d(int k) const { return Bd_[k]; }
+  const Eigen::MatrixXd& b_qp() const { return Bqp_; }
+  int variable(int k, int leg) const { return column_[k * kNumLegs + leg]; }
   const BodyModel& body() const { return body_; }
   // The checkpoint's fields (common/state_io.h): the reference; the QP is rebuilt each call.
   template <class A>

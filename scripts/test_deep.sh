@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# What CI runs after the README's test command (scripts/test.sh): the slow tests of the
+# Release build; then the build again with clang under AddressSanitizer and
+# UndefinedBehaviorSanitizer, without the GPL ALGLIB reference (so that the permissive
+# configuration is the one checked), and its unit, loop and Python tests; then each fuzz
+# target for a fixed number of inputs from its corpus.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+echo "== slow tests =="
+(cd "$root/build" && ctest --output-on-failure -j"$(nproc)" -L slow)
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer, without ALGLIB =="
+bash "$root/scripts/build_sanitized.sh"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
+(cd "$root/build-san" && ctest --output-on-failure -j"$(nproc)" -L "unit|loop|python" -LE slow)
+echo "== fuzzing =="
+bash "$root/scripts/fuzz.sh" -runs=20000 -seed=1  # seeded: the same inputs every CI run

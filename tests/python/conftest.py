@@ -1,0 +1,19 @@
+import os
+
+# Under the sanitized build the sanitizers' runtime is preloaded into this interpreter
+# (tests/CMakeLists.txt). The CLI the tests start carries its own, statically linked, and
+# refuses a second: subprocesses run without the preload, except Python ones
+# (python_env()).
+PRELOAD = os.environ.pop("LD_PRELOAD", None)
+
+
+def python_env():
+    """The environment for a Python subprocess that imports the module."""
+    env = dict(os.environ)
+    if PRELOAD:
+        env["LD_PRELOAD"] = PRELOAD
+    return env
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "slow: tens of simulated seconds; ctest's slow label, .ci/run only")
