@@ -20,18 +20,24 @@ echo "demo: testing the map at 10 kHz, switched on at 5 s and 17 s, off at 12 s 
 /usr/bin/python3 - "$out/test/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
-print("%-12s %-7s %s" % ("window [s]", "map", "mean pitch [deg] (+ nose-down)"))
+print("%-12s %-4s %10s %10s %10s %10s" % ("window [s]", "map", "mean pitch", "roll sd", "roll peak", "RMS att."))
 for w in s["windows"]:
-    print("%5.1f-%5.1f  %-7s %6.2f" % (w["from_s"], w["to_s"], "on" if w["map_on"] else "off",
-                                      w["mean_pitch_deg"]))
-off = [w["mean_pitch_deg"] for w in s["windows"] if not w["map_on"]]
-on = [w["mean_pitch_deg"] for w in s["windows"] if w["map_on"]]
-print("the map cuts the mean pitch error from %.2f to %.2f deg" % (sum(off) / len(off), sum(on) / len(on)))
+    print("%5.1f-%5.1f  %-4s %10.2f %10.2f %10.2f %10.2f" % (w["from_s"], w["to_s"], "on" if w["map_on"] else "off",
+          w["mean_pitch_deg"], w["std_roll_deg"], w["peak_abs_roll_deg"], w["rms_attitude_deg"]))
+def mean(key, on):
+    v = [w[key] for w in s["windows"] if w["map_on"] == on]
+    return sum(v) / len(v)
+print("(deg; pitch + nose-down; RMS att. = sqrt(mean(roll^2 + pitch^2)))")
+print("the map takes the mean pitch from %.2f to %.2f deg and the RMS attitude error from %.2f to %.2f deg"
+      % (mean("mean_pitch_deg", False), mean("mean_pitch_deg", True), mean("rms_attitude_deg", False),
+         mean("rms_attitude_deg", True)))
 PY
 if command -v xvfb-run > /dev/null; then
-  echo "demo: rendering the test, side view: snapshots without (4.5 s) and with the map (11.5 s) ..."
-  xvfb-run -a -s "-screen 0 1280x1024x24" "$cli" render "$root/experiments/paper/test_in_place.yaml" \
-    --set motor_map.load_file="$out/learn/map.bin" --set duration_s=12 --camera side \
-    --snapshot 4.5,11.5 --video "$out/test/side.mp4" --out "$out/test" > "$out/render.stdout"
+  echo "demo: rendering the test from the side and the front: without the map (4.5 s) and with it (11.5 s) ..."
+  for camera in side front; do
+    xvfb-run -a -s "-screen 0 1280x1024x24" "$cli" render "$root/experiments/paper/test_in_place.yaml" \
+      --set motor_map.load_file="$out/learn/map.bin" --set duration_s=12 --camera "$camera" \
+      --snapshot 4.5,11.5 --video "$out/test/$camera.mp4" --out "$out/test/$camera" > "$out/render_$camera.stdout"
+  done
 fi
 echo "figures and runs: $out"

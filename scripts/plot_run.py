@@ -2,7 +2,7 @@
 """Figures of one run folder (log.csv, summary.json, map_weights.csv) as PNGs in it.
 
 usage: plot_run.py RUN_DIR [RUN_DIR ...]
-  pitch.png    pitch (and forward speed when walking) against time, map-on windows shaded
+  pitch.png    pitch and roll (and forward speed when walking) against time, map-on windows shaded
   learning.png the map's reward and the pitch while learning (learn runs)
   kohonen.png  input weights over the visited inputs (Fig. 5), when the map was saved
   outputs.png  the applied f_x and f_z of each leg over the input weights (Fig. 6)
@@ -45,24 +45,24 @@ def plot(run):
     name = summary.get("scenario", os.path.basename(run))
     t = log["t"]
     walking = max(abs(v) for v in log["vx"]) > 0.2
-    fig, axes = plt.subplots(2 if walking else 1, 1, figsize=(8, 5 if walking else 3.2), sharex=True,
-                             squeeze=False)
-    ax = axes[0][0]
-    shade_map_on(ax, t, log["mm_on"])
-    ax.plot(t, [p * DEG for p in log["pitch"]], lw=0.8, color="tab:blue")
-    ax.axhline(0, color="k", lw=0.5)
+    rows = 3 if walking else 2
+    fig, axes = plt.subplots(rows, 1, figsize=(8, 1.9 * rows + 1), sharex=True, squeeze=False)
     # the plant's load changes (the scenario's load events)
     applied = log.get("load_events", [])
     events = [t[i] for i in range(1, len(applied)) if applied[i] > applied[i - 1]]
-    for k, te in enumerate(events):
-        ax.axvline(te, color="tab:red", ls="--", lw=0.8, label="load event" if k == 0 else None)
+    for ax, key, label in ((axes[0][0], "pitch", "pitch [deg] (+ nose-down)"), (axes[1][0], "roll", "roll [deg]")):
+        shade_map_on(ax, t, log["mm_on"])
+        ax.plot(t, [v * DEG for v in log[key]], lw=0.8, color="tab:blue")
+        ax.axhline(0, color="k", lw=0.5)
+        for k, te in enumerate(events):
+            ax.axvline(te, color="tab:red", ls="--", lw=0.8, label="load event" if k == 0 else None)
+        ax.set_ylabel(label)
     if events:
-        ax.legend(loc="best", fontsize=8)
-    ax.set_ylabel("pitch [deg] (+ nose-down)")
-    ax.set_title(name)
+        axes[0][0].legend(loc="best", fontsize=8)
+    axes[0][0].set_title(name)
     if walking:
-        axes[1][0].plot(t, log["vx"], lw=0.8, color="tab:orange")
-        axes[1][0].set_ylabel("forward speed [m/s]")
+        axes[2][0].plot(t, log["vx"], lw=0.8, color="tab:orange")
+        axes[2][0].set_ylabel("forward speed [m/s]")
     axes[-1][0].set_xlabel("time [s]")
     fig.tight_layout()
     fig.savefig(os.path.join(run, "pitch.png"), dpi=120)

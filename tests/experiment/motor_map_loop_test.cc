@@ -55,6 +55,10 @@ TEST(MotorMapLoopTest, ShortLearningHalvesTheLoadedPitchError) {
   const double off = Window(r, 0, "mean_pitch_deg"), on = Window(r, 1, "mean_pitch_deg");
   EXPECT_GT(off, 2.0);  // the load's lean, map off
   EXPECT_LT(std::abs(on), 0.5 * std::abs(off)) << "off " << off << " on " << on;
+  // and the recommended map does not rock the robot in roll (measured: roll sd 0.28 deg
+  // off, 0.13 on; the map applied as the paper applies it rocks it several times more)
+  const double sd_off = Window(r, 0, "std_roll_deg"), sd_on = Window(r, 1, "std_roll_deg");
+  EXPECT_LT(sd_on, 1.5 * sd_off) << "roll sd: off " << sd_off << " on " << sd_on;
 }
 
 TEST(MotorMapLoopTest, DeployingAtTenKilohertzKeepsTheTrot) {
