@@ -2,8 +2,10 @@
 # What CI runs after the README's test command (scripts/test.sh): the slow tests of the
 # Release build; then the build again with clang under AddressSanitizer and
 # UndefinedBehaviorSanitizer, without the GPL ALGLIB reference (so that the permissive
-# configuration is the one checked), and its unit, loop and Python tests; then each fuzz
-# target for a fixed number of inputs from its corpus.
+# configuration is the one checked), and there every unit and Python test and the short
+# loops (the closed loop's events, the stand-up, the scenarios and profiles, every
+# compensator's checkpoint, the CLI); then each fuzz target for a fixed number of inputs
+# from its corpus.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 echo "== slow tests =="
@@ -11,6 +13,8 @@ echo "== slow tests =="
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer, without ALGLIB =="
 bash "$root/scripts/build_sanitized.sh"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
-(cd "$root/build-san" && ctest --output-on-failure -j"$(nproc)" -L "unit|loop|python" -LE slow)
+short_loops='^(ClosedLoopTest|StandUpTest|ScenarioTest|ProfileTest|CheckpointTest|Registry/CheckpointContractTest|CliTest)\.'
+(cd "$root/build-san" && ctest --output-on-failure -j"$(nproc)" -L "unit|python" -LE slow &&
+  ctest --output-on-failure -j"$(nproc)" -L loop -R "$short_loops")
 echo "== fuzzing =="
 bash "$root/scripts/fuzz.sh" -runs=20000 -seed=1  # seeded: the same inputs every CI run

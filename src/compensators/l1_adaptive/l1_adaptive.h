@@ -34,7 +34,7 @@ struct L1AdaptiveParams {
   double cutoff_linear_hz = 1.0;       // w_c / 2 pi, for the translational rows
   double limit_angular_radps2 = 20.0;  // the largest compensated |sf| per axis
   double limit_linear_mps2 = 5.0;
-  // compensate the translational rows too; the sweep found the lean 0.2-0.3 deg larger
+  // compensate the translational rows too; the sweep found the lean larger
   // with them (they carry the load's weight into the MPC's height task)
   bool adapt_linear = false;
 

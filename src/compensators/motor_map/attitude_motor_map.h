@@ -114,7 +114,7 @@ struct AttitudeMotorMapParams {
   motormap::MotorMapParams map = RobotMapDefaults();
 
   // The library's defaults (Table 1), with the robot's dimensions and two choices
-  // measured on this robot (README): the rate is scaled by 10 deg/s per degree in
+  // measured on this robot (docs/METHOD.md): the rate is scaled by 10 deg/s per degree in
   // the winner search, so that the trot's rate swings do not drown the error, and
   // the exploration amplitudes are (2, 0, 10) N rather than (1, 1, 5): no lateral force,
   // which cannot help the pitch.
