@@ -418,7 +418,8 @@ def ablation(d, f):
              "undone at a time", "",
              "Each row learns 1000 epochs in place (front legs x2) and is tested at 2 ms physics with the map at "
              "500 Hz: per-seed |mean pitch|, MPC-WBIC alone -> with the map (cut); the RMS attitude error and the "
-             "roll ripple with the map, deg; falls in the learning and test runs.", ""]
+             "roll ripple with the map, deg; falls in the learning and test runs. Seeds: "
+             f"{d.frames['reproduce_ablation']['seed'].nunique()}.", ""]
     lines += header(["row", "in place: pitch (cut)", "in place: RMS attitude, roll ripple", "1 m/s: pitch (cut)",
                      "1 m/s: RMS attitude, roll ripple", "falls"])
     for key, label in ABLATION:
@@ -473,7 +474,7 @@ def load_grid(d, f):
     lines = ["## Load grid", "",
              "`experiments/sweeps/load_grid.yaml`. Each point: 2 s of MPC-WBIC alone, then 100 s of never-ending "
              "learning from a fresh map; the last 20 s measured. Per-seed |mean pitch| / |mean roll| and the RMS "
-             "attitude error, deg, mean over seeds.", ""]
+             f"attitude error, deg, mean over seeds. Seeds: {df['seed'].nunique()}.", ""]
     for setting in settings:
         lines += [f"### {setting}", ""] + header(["case", "MPC-WBIC: pitch / roll, RMS att."] +
                                                  [f"{m}: pitch / roll, RMS att., falls" for m in methods])
