@@ -117,7 +117,7 @@ AttitudeMotorMap::AttitudeMotorMap(const AttitudeMotorMapParams& params)
     ++roll.seed;
     // a split map is two files; the user named the first
     const std::string roll_file = params_.load_file.empty() ? "" : RollFile(params_.load_file);
-    if (!roll_file.empty() && FileProblem(roll_file) == "no such file") {
+    if (!roll_file.empty() && !std::filesystem::exists(roll_file)) {
       throw ConfigError("motor_map.load_file: " + params_.load_file + " has no roll map beside it (" + roll_file +
                         "), which axes roll_pitch with structure split needs; was it learned with axes pitch?");
     }
