@@ -11,3 +11,6 @@ if(MMC_WITH_ALGLIB)
   mmc_bench(bench_qp SOURCES bench_qp.cc LIBS mmc_qp mmc_qp_alglib)
 endif()
 mmc_bench(bench_control SOURCES bench_control.cc LIBS mmc_experiment)
+if(MMC_HAVE_CHEETAH_SOFTWARE)  # and MIT's stack beside ours
+  target_compile_definitions(bench_control PRIVATE MMC_HAVE_CHEETAH_SOFTWARE)
+endif()

@@ -138,6 +138,26 @@ BENCHMARK(BM_ControllerPeriod)
     ->DenseRange(0, static_cast<int>(Methods().size()) - 1)
     ->Unit(benchmark::kMicrosecond);
 
+#ifdef MMC_HAVE_CHEETAH_SOFTWARE
+// BM_ControlPeriod with MIT's Cheetah-Software stack (the mit backend, no map) on the same
+// plant, loaded, walking at 1 m/s from 7 s, warm at 10 s. The backend runs once per process
+// and Google Benchmark calls a benchmark several times, so the robot is built once and
+// walks on between calls. Its controller's tick is this less BM_ControlPeriod, plus our
+// controller's own (BM_ControllerPeriod/0): the physics of the two is the same.
+void BM_MitControlPeriod(benchmark::State& st) {
+  static const std::unique_ptr<ClosedLoop> sim = [] {
+    auto s = std::make_unique<ClosedLoop>(LoadScenario(
+        DataPath("experiments/mit/walk_1mps.yaml"), {"load.front_leg_mass_scale=2", "motor_map.mode=off"}));
+    while (s->time_s() < 10.0) s->Step();
+    return s;
+  }();
+  for (auto _ : st) {
+    for (int i = 0; i < 4; ++i) sim->Step();
+  }
+}
+BENCHMARK(BM_MitControlPeriod)->Unit(benchmark::kMicrosecond);
+#endif
+
 // simulated seconds per wall second, closed loop at 0.5 ms physics, one core
 void BM_RealTimeFactor(benchmark::State& st) {
   auto sim = TrottingRobot();

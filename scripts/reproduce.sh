@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Reproduces the paper's experiments with every baseline over 10 seeds, both profiles, the
-# ablation, the rocking study, the walking study and the baselines' gain sweeps; with
+# ablation, the rocking study, the walking study, the baselines' gain sweeps and, where
+# Cheetah-Software's source is, MIT's stack beside ours (docs/MIT_BACKEND.md); with
 # --all also the load grid (about an hour more). Then snapshots the tables into docs/data,
 # draws the figures and writes docs/RESULTS.md and the README's and docs' tables
 # (scripts/results.py). The runs are the sweep specs of experiments/sweeps, run by the
@@ -33,6 +34,16 @@ sweep walking.yaml sweeps/walking
 sweep gains/attitude_pi.yaml sweeps/gains_attitude_pi
 sweep gains/l1_adaptive.yaml sweeps/gains_l1_adaptive
 if $all; then sweep load_grid.yaml sweeps/load_grid --seeds "$seeds"; fi
+# MIT's Cheetah-Software beside ours (docs/MIT_BACKEND.md), where its source is
+if [[ -d "${MMC_SHARED_DIR:-$root/../shared}/third_party/cheetah-software" ]]; then
+  bash "$root/scripts/build_mit.sh" cheetah-mmc bench_control
+  CHEETAH_MMC_CLI="$root/build-mit/bin/cheetah-mmc" sweep mit.yaml sweeps/mit --seeds "$seeds"
+  "$root/build-mit/bin/bench_control" --benchmark_filter='BM_ControlPeriod|BM_ControllerPeriod/0$|BM_MitControlPeriod' \
+    --benchmark_repetitions=10 --benchmark_report_aggregates_only=true --benchmark_format=json \
+    > "$out/sweeps/mit/bench_mit.json"
+else
+  echo "reproduce: no Cheetah-Software source (MMC_SHARED_DIR): the mit tables keep their snapshots"
+fi
 if command -v xvfb-run > /dev/null; then
   # Fig. 10(c): walking with the map (3.5 s) and without it (7.5 s), from the side and the front
   for camera in side front; do

@@ -6,6 +6,8 @@ usage:
   results.py                 render from the snapshots in docs/data/
   results.py --collect [OUT] snapshot each sweep's results.csv found under OUT (default
                              out/) into docs/data/, draw the figures from its runs, render
+  results.py --collect OUT --only NAME...
+                             the same for the named sweeps alone (no figures)
   results.py --check         render in memory; exit 1, naming each difference, if a file
                              is not what the snapshots give (the drift test)
 
@@ -39,6 +41,7 @@ SWEEPS = {
     "gains_l1_adaptive": "sweeps/gains_l1_adaptive",
     "walking": "sweeps/walking",
     "rocking": "sweeps/rocking",
+    "mit": "sweeps/mit",
 }
 # the columns a snapshot keeps
 KEEP = re.compile(r"^(point|name|seed|status|grid\..*|steady\..*|windows\.\d+\..*|motor_map\..*|"
@@ -678,6 +681,104 @@ def rocking(d, f):
     return lines
 
 
+MIT_STACKS = [("ours", "ours"), ("mit", "MIT's")]
+MIT_MAPS = [("mpc", "alone"), ("map", "+ pitch map"), ("att", "+ attitude map")]
+
+
+def mit_side_by_side(d, f):
+    """MIT's Cheetah-Software beside our stack on the same plant (docs/MIT_BACKEND.md)."""
+    if not d.has("mit"):
+        return []
+    rows = lambda name: d.rows("mit", name)  # noqa: E731
+    cols = [(s, m) for s, _ in MIT_STACKS for m, _ in MIT_MAPS]
+    head = ["front legs x2 (deg)", "paper (MIT's stack)"] + [f"{sl} {ml}" for s, sl in MIT_STACKS for m, ml in MIT_MAPS]
+    lines = ["Front legs' mass x2, 10 seeds for a map (mean ± sd over seeds), one run without; in place the "
+             "last 25 s, at 1 m/s the last 8 s (ours) and 16 s (MIT's):", ""] + header(head)
+    for key, label, paper in (("inplace", "in place", "4.5 -> -0.1"), ("walk", "1 m/s", "5 -> 0.7 ± 0.5")):
+        for metric, name, absolute, quoted in (("mean_pitch_deg", "abs(mean pitch)", True, paper),
+                                               ("rms_attitude_deg", "RMS attitude error", False, "-"),
+                                               ("ripple_roll_deg", "roll ripple", False, "-"),
+                                               ("peak_abs_roll_deg", "peak abs(roll)", False, "-"),
+                                               ("mean_vx_mps", "mean vx [m/s]", False, "-")):
+            cells = [fmt_stats(column(completed(rows(f"{s}_{key}_{m}")), "steady." + metric), absolute=absolute)
+                     for s, m in cols]
+            lines.append(row([f"{label}: {name}", quoted] + cells))
+        lines.append(row([f"{label}: falls", "-"] + [falls(rows(f"{s}_{key}_{m}")) for s, m in cols]))
+        for s, m in cols:
+            f.quote(f"mit.{s}.{key}.{m}.falls", str(falls(rows(f"{s}_{key}_{m}"))))
+        for s, _ in MIT_STACKS:
+            for m in ("map", "att"):
+                f.quote(f"mit.{s}.{key}.{m}.cut", f"{cut(rows(f'{s}_{key}_mpc'), rows(f'{s}_{key}_{m}')):.0f}%")
+                f.quote(f"mit.{s}.{key}.{m}.rms_cut",
+                        f"{cut(rows(f'{s}_{key}_mpc'), rows(f'{s}_{key}_{m}'), 'steady.rms_attitude_deg'):.0f}%")
+                f.quote(f"mit.{s}.{key}.{m}.pitch", fmt_stats(
+                    column(completed(rows(f"{s}_{key}_{m}")), "steady.mean_pitch_deg"), absolute=True))
+            f.quote(f"mit.{s}.{key}.mpc.pitch", fmt(mean_abs(rows(f"{s}_{key}_mpc"), "steady.mean_pitch_deg")))
+    lines += ["", "The maps beside MIT's controller switched on at 9 s, 2.5 s into its trot, rather than with its "
+              "first step (the table above); measured from 10 s (in place) and 12 s (1 m/s):", ""] + \
+        header(["MIT's stack, front legs x2", "abs(mean pitch)", "RMS attitude error", "roll ripple", "peak abs(roll)",
+                "falls"])
+    for key, label in (("inplace", "in place"), ("walk", "1 m/s")):
+        for m, ml in (("map", "pitch map"), ("att", "attitude map")):
+            r = rows(f"mit_{key}_{m}_late")
+            ok = completed(r)
+            lines.append(row([f"{label}, {ml}", fmt_stats(column(ok, "steady.mean_pitch_deg"), absolute=True),
+                              fmt_stats(column(ok, "steady.rms_attitude_deg")),
+                              fmt_stats(column(ok, "steady.ripple_roll_deg")),
+                              fmt_stats(column(ok, "steady.peak_abs_roll_deg")), falls(r)]))
+            f.quote(f"mit.late.{key}.{m}.falls", str(falls(r)))
+    short = header(["front legs x2 (deg)", "paper", "ours alone", "ours + pitch map", "MIT's alone",
+                    "MIT's + pitch map"])
+    for key, label, paper in (("inplace", "in place", "4.5 -> -0.1"), ("walk", "1 m/s", "5 -> 0.7 ± 0.5")):
+        for metric, name, absolute, quoted in (("mean_pitch_deg", "abs(mean pitch)", True, paper),
+                                               ("rms_attitude_deg", "RMS attitude error", False, "-")):
+            short.append(row([f"{label}: {name}", quoted] + [
+                fmt_stats(column(completed(rows(f"{s}_{key}_{m}")), "steady." + metric), absolute=absolute)
+                for s, m in (("ours", "mpc"), ("ours", "map"), ("mit", "mpc"), ("mit", "map"))]))
+    f.table("mit.readme", short)
+    speeds = ["0", "0.5", "1", "1.5"]
+    lines += ["", "Unloaded, each stack alone: mean pitch [deg] (mean vx [m/s]), the last 8 s (ours) and 16 s "
+              "(MIT's) of the run:", ""] + header(["stack"] + [f"{v} m/s" for v in speeds])
+    for s, sl in MIT_STACKS:
+        cells = []
+        for v in speeds:
+            r = completed(rows(f"{s}_speed_{v}"))
+            cells.append("fell" if falls(rows(f"{s}_speed_{v}")) else "-" if r.empty else
+                         f"{r['steady.mean_pitch_deg'].iloc[0]:.2f} ({r['steady.mean_vx_mps'].iloc[0]:.2f})")
+            if not r.empty:
+                f.quote(f"mit.{s}.speed_{v}.pitch", fmt(r["steady.mean_pitch_deg"].iloc[0]))
+        lines.append(row([sl] + cells))
+    lines += ["", "While each map learns in place (the last 20 s of its 100 s), mean ± sd over 10 seeds:", ""] + \
+        header(["stack, map", "abs(mean pitch)", "roll sd", "peak abs(roll)", "RMS attitude error", "falls"])
+    for s, sl in MIT_STACKS:
+        for m, ml, point in (("map", "pitch map", "learn"), ("att", "attitude map", "learn_att")):
+            r = completed(rows(f"{s}_{point}"))
+            lines.append(row([f"{sl}, {ml}", fmt_stats(column(r, "steady.mean_pitch_deg"), absolute=True),
+                              fmt_stats(column(r, "steady.std_roll_deg")),
+                              fmt_stats(column(r, "steady.peak_abs_roll_deg")),
+                              fmt_stats(column(r, "steady.rms_attitude_deg")), falls(rows(f"{s}_{point}"))]))
+            f.quote(f"mit.{s}.{point}.std_roll_deg", fmt(stats(column(r, "steady.std_roll_deg"))[0]))
+            f.quote(f"mit.{s}.{point}.falls", str(falls(rows(f"{s}_{point}"))))
+    bench = os.path.join(DATA, "bench_mit.json")
+    if os.path.exists(bench):
+        with open(bench) as fp:
+            med = {b["run_name"]: b for b in json.load(fp)["benchmarks"]}
+        ours_tick = med["BM_ControllerPeriod/0"]["per_control_period"] * 1e6
+        ours_loop, mit_loop = med["BM_ControlPeriod"]["real_time"], med["BM_MitControlPeriod"]["real_time"]
+        lines += ["", "The controller's time per 2 ms tick [us], loaded, at 1 m/s, from one run of `bench_control` "
+                  "in build-mit (medians of 10 repetitions). Ours is timed directly (a copy of the running "
+                  "controller); MIT's cannot be copied, so its tick is ours plus the difference of the two closed "
+                  "loops' periods (4 physics steps and one tick each, on the same plant):", ""] + \
+            header(["stack", "closed-loop period", "controller tick"])
+        lines.append(row(["ours", fmt(ours_loop, 1), fmt(ours_tick, 1)]))
+        lines.append(row(["MIT's", fmt(mit_loop, 1), fmt(ours_tick + mit_loop - ours_loop, 1)]))
+        f.quote("mit.bench.ours", fmt(ours_tick, 0))
+        f.quote("mit.bench.mit", fmt(ours_tick + mit_loop - ours_loop, 0))
+    f.quote("mit.falls", str(falls(d.frames["mit"])))
+    f.quote("mit.runs", str(len(d.frames["mit"])))
+    return lines
+
+
 # --- rendering ---------------------------------------------------------------------------------
 
 def render(d):
@@ -694,6 +795,7 @@ def render(d):
                "sqrt(mean(roll^2 + pitch^2)). Unless a section says otherwise, the profile is `tuned`.", ""] + body
     f.table("walking", walking(d, f))
     f.table("rocking", rocking(d, f))
+    f.table("mit", mit_side_by_side(d, f))
     headline(d, f)
     return f, "\n".join(results).rstrip("\n") + "\n"
 
@@ -721,12 +823,13 @@ def headline(d, f):
     f.table("headline", lines)
 
 
-BLOCK = re.compile(r"(<!--t:([\w.-]+)-->\n)(.*?)(\n<!--/t:\2-->)", re.S)
+# a table's markers on lines of their own, with the table (or nothing yet) between them
+BLOCK = re.compile(r"(<!--t:([\w.-]+)-->\n)(?:(.*?)\n)?(<!--/t:\2-->)", re.S)
 QUOTE = re.compile(r"(<!--f:([\w.%-]+)-->)(.*?)(<!--/f-->)", re.S)
 
 
 def fill(text, f, missing):
-    text = BLOCK.sub(lambda m: m.group(1) + f.tables.get(m.group(2), m.group(3)) + m.group(4)
+    text = BLOCK.sub(lambda m: m.group(1) + f.tables[m.group(2)] + "\n" + m.group(4)
                      if m.group(2) in f.tables or missing.append(("table", m.group(2))) else m.group(0), text)
     return QUOTE.sub(lambda m: m.group(1) + f.quotes.get(m.group(2), m.group(3)) + m.group(4)
                      if m.group(2) in f.quotes or missing.append(("figure", m.group(2))) else m.group(0), text)
@@ -736,9 +839,11 @@ def documents():
     return [os.path.join(ROOT, "README.md")] + sorted(glob.glob(os.path.join(ROOT, "docs", "*.md")))
 
 
-def collect(out_root):
+def collect(out_root, only=None):
     os.makedirs(DATA, exist_ok=True)
     for name, folder in SWEEPS.items():
+        if only and name not in only:
+            continue
         path = os.path.join(out_root, folder, "_sweep", name, "results.csv")
         if not os.path.isfile(path):
             continue
@@ -747,13 +852,24 @@ def collect(out_root):
         df.to_csv(os.path.join(DATA, name + ".csv"), index=False, float_format="%.6g")
         print(f"results: {name}: {len(df)} runs from {path}")
     bench = os.path.join(out_root, "reproduce", "bench_control.json")
-    if os.path.isfile(bench):
+    if os.path.isfile(bench) and not only:
         with open(bench) as fp:
             j = json.load(fp)
         keep = [{k: b[k] for k in ("name", "label", "aggregate_name", "per_control_period") if k in b}
                 for b in j["benchmarks"] if b.get("aggregate_name") == "median"]
         with open(os.path.join(DATA, "bench_control.json"), "w") as fp:
             json.dump({"benchmarks": keep}, fp, indent=1)
+    bench = os.path.join(out_root, "sweeps", "mit", "bench_mit.json")
+    if os.path.isfile(bench) and (not only or "mit" in only):
+        with open(bench) as fp:
+            j = json.load(fp)
+        keep = [{k: b[k] for k in ("name", "run_name", "label", "aggregate_name", "real_time", "time_unit",
+                                   "per_control_period") if k in b}
+                for b in j["benchmarks"] if b.get("aggregate_name") == "median"]
+        with open(os.path.join(DATA, "bench_mit.json"), "w") as fp:
+            json.dump({"benchmarks": keep}, fp, indent=1)
+    if only:
+        return
     import figures  # noqa: E402  (this folder's scripts; needs the runs' logs)
     figures.draw_all(out_root, FIGURES)
 
@@ -761,10 +877,13 @@ def collect(out_root):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--collect", nargs="?", const=os.path.join(ROOT, "out"), metavar="OUT")
+    ap.add_argument("--only", nargs="+", choices=sorted(SWEEPS), metavar="NAME")
     ap.add_argument("--check", action="store_true")
     a = ap.parse_args()
+    if a.only and not a.collect:
+        ap.error("--only goes with --collect")
     if a.collect:
-        collect(a.collect)
+        collect(a.collect, a.only)
     f, results = render(Data(DATA))
     outputs = {os.path.join(ROOT, "docs", "RESULTS.md"): results}
     missing = []

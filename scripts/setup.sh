@@ -11,6 +11,7 @@ packages=(
   parallel slurm-wlm munge
   libglfw3-dev libgl-dev xvfb xauth libgl1-mesa-dri ffmpeg
   clang libclang-rt-14-dev llvm
+  liblcm-dev liblcm-bin patch
 )
 
 missing=()

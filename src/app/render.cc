@@ -66,6 +66,11 @@ OffscreenRenderer::~OffscreenRenderer() {
 
 void OffscreenRenderer::Render(mjData* d, std::vector<unsigned char>* rgb) {
   const mjrRect viewport = {0, 0, params_.width, params_.height};
+  // MuJoCo's tracking camera eases towards the body at each scene update; frames far
+  // apart would leave a walking robot behind, so each frame starts on the body
+  if (camera_.type == mjCAMERA_TRACKING) {
+    for (int i = 0; i < 3; ++i) camera_.lookat[i] = d->subtree_com[3 * camera_.trackbodyid + i];
+  }
   mjv_updateScene(model_, d, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   mjr_render(viewport, &scene_, &context_);
   const std::size_t row = 3 * static_cast<std::size_t>(params_.width);

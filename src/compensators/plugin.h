@@ -26,6 +26,7 @@ struct RunSetup {
   double stride_s = 0.26;         // one gait cycle: the strides of the attitude statistics
   double metrics_start_s = 0.0;   // the steady window's start
   double window_settle_s = 0.0;   // skipped at the start of a plug-in's own windows
+  double walking_from_s = 0.0;    // the controller walks from here (its windows start here)
 };
 
 // One physics step, after it: the simulator's true state.

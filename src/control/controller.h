@@ -104,6 +104,9 @@ class Controller {
     all.fill(true);
     return all;
   }
+  // A controller with its own state estimator (fed the sensors, not `estimate`): its
+  // estimate at the last Update; null for the others.
+  virtual const RobotState* OwnEstimate() const { return nullptr; }
   // The compensators it runs and their safety stage, or null for none.
   virtual const CompensatorStack* compensators() const { return nullptr; }
   // The first stage whose last output holds a NaN or infinity, or empty.

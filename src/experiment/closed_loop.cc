@@ -29,7 +29,8 @@ ClosedLoop::ClosedLoop(const Scenario& s)
   plant_.Reset(s.initial);
   plant_.ReadState(&truth_);
   estimate_ = truth_;
-  if (s.estimator.type == EstimatorType::kKalman) {
+  // the mit backend runs MIT's estimator instead
+  if (s.estimator.type == EstimatorType::kKalman && s.locomotion.backend != control::LocomotionBackend::kMit) {
     kalman_ = std::make_unique<control::KalmanEstimator>(s.estimator.kalman, robot_);
     kalman_->Reset(truth_);
   }
@@ -45,28 +46,64 @@ ClosedLoop::ClosedLoop(const Scenario& s)
     setup.stride_s = s.locomotion.gait_period_s;
     setup.metrics_start_s = s.log.metrics_start_s;
     setup.window_settle_s = s.log.window_settle_s;
+    if (s.locomotion.backend == control::LocomotionBackend::kMit) setup.walking_from_s = s.mit.walk_at_s;
     plugins_ = compensators::Registry::Make(s.compensators, setup);
     std::vector<std::unique_ptr<control::Compensator>> compensators;
     for (const auto& p : plugins_) compensators.push_back(p->TakeCompensator());
-    control::BodyModel body = control::BodyModelFor(robot_, s.locomotion.friction_mu);
-    if (s.controller_knows_load) {
-      // the oracle: the controller's model carries the load; the MPC its mass, its COM and
-      // the inertia it adds about the COM in the stand pose (the diagonal the MPC keeps)
-      model::ApplyLoad(s.load, robot_, controller_model_.get());
-      body.mass_kg += model::TotalMass(controller_model_.get()) - model::TotalMass(nominal_.model.get());
-      Mat3 loaded, unloaded;
-      Vec3 com_unloaded;
-      model::WholeBodyInertia(controller_model_.get(), robot_.index, robot_.StandPose(), &body.com_B, &loaded);
-      model::WholeBodyInertia(nominal_.model.get(), robot_.index, robot_.StandPose(), &com_unloaded, &unloaded);
-      body.inertia_B += (loaded - unloaded).diagonal();
-    }
-    auto loco = std::make_unique<control::LocomotionController>(
-        controller_model_.get(), robot_, s.locomotion, body,
-        control::CompensatorStack(std::move(compensators), control::CompensationLimitsFor(robot_), dt), dt);
-    loco_ = loco.get();
-    controller_ = std::move(loco);
+    controller_ = s.locomotion.backend == control::LocomotionBackend::kMit
+                      ? MakeMit(std::move(compensators))
+                      : MakeOurs(std::move(compensators));
   }
   if (controller_) controller_->Reset(estimate_);
+}
+
+std::unique_ptr<control::Controller> ClosedLoop::MakeOurs(
+    std::vector<std::unique_ptr<control::Compensator>> compensators) {
+  const Scenario& s = scenario_;
+  const double dt = s.plant.physics_dt_s;
+  control::BodyModel body = control::BodyModelFor(robot_, s.locomotion.friction_mu);
+  if (s.controller_knows_load) {
+    // the oracle: the controller's model carries the load; the MPC its mass, its COM and
+    // the inertia it adds about the COM in the stand pose (the diagonal the MPC keeps)
+    model::ApplyLoad(s.load, robot_, controller_model_.get());
+    body.mass_kg += model::TotalMass(controller_model_.get()) - model::TotalMass(nominal_.model.get());
+    Mat3 loaded, unloaded;
+    Vec3 com_unloaded;
+    model::WholeBodyInertia(controller_model_.get(), robot_.index, robot_.StandPose(), &body.com_B, &loaded);
+    model::WholeBodyInertia(nominal_.model.get(), robot_.index, robot_.StandPose(), &com_unloaded, &unloaded);
+    body.inertia_B += (loaded - unloaded).diagonal();
+  }
+  auto loco = std::make_unique<control::LocomotionController>(
+      controller_model_.get(), robot_, s.locomotion, body,
+      control::CompensatorStack(std::move(compensators), control::CompensationLimitsFor(robot_), dt), dt);
+  loco_ = loco.get();
+  return loco;
+}
+
+std::unique_ptr<control::Controller> ClosedLoop::MakeMit(
+    std::vector<std::unique_ptr<control::Compensator>> compensators) {
+  const Scenario& s = scenario_;
+  // MMC_Controller's hook gives per-leg forces and the nominal body; nothing of MIT's
+  // reference, planner or commanded forces
+  for (const compensators::EnabledCompensator& c : compensators::Registry::Enabled(s.compensators)) {
+    if (c.uses & ~std::uint32_t{control::kReadsBodyModel}) {
+      throw ConfigError(s.source + ": field '" + c.switch_field + "' switches on " + c.section +
+                        ", which needs our controller's reference, planner or forces; with "
+                        "locomotion.backend: mit a compensator gives per-leg forces only");
+    }
+  }
+  // the compensators run at MIT's tick, inside MMC_Controller
+  std::optional<control::CompensatorStack> stack;
+  try {
+    stack.emplace(std::move(compensators), control::CompensationLimitsFor(robot_), mit::kMitTickS);
+  } catch (const ConfigError& e) {
+    throw ConfigError(s.source + ": with locomotion.backend: mit the compensators run every " +
+                      FormatNumber(mit::kMitTickS) + " s, MIT's controller tick: " + e.what() +
+                      " (set the compensator's period field, e.g. motor_map.deploy_period_s)");
+  }
+  return mit::MakeMitLocomotion(robot_, s.mit, s.locomotion,
+                                s.estimator.type == EstimatorType::kGroundTruth, &sensors_, &truth_,
+                                std::move(*stack), s.plant.physics_dt_s, s.source);
 }
 
 namespace {
@@ -145,6 +182,12 @@ void ClosedLoop::RestoreState(StateReader& r) {
 }
 
 void ClosedLoop::Estimate() {
+  if (const RobotState* own = controller_ ? controller_->OwnEstimate() : nullptr) {
+    // a controller with its own estimator reads the sensors every step
+    plant_.ReadSensors(&sensors_);
+    estimate_ = *own;
+    return;
+  }
   if (!kalman_) {
     estimate_ = truth_;
     return;

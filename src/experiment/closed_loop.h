@@ -79,6 +79,9 @@ class ClosedLoop {
 
  private:
   void Estimate();
+  // The locomotion controller of each backend, with the compensators.
+  std::unique_ptr<control::Controller> MakeOurs(std::vector<std::unique_ptr<control::Compensator>> compensators);
+  std::unique_ptr<control::Controller> MakeMit(std::vector<std::unique_ptr<control::Compensator>> compensators);
 
   Scenario scenario_;
   model::LoadedRobot nominal_;        // the MJCF as written: the plant is built from it

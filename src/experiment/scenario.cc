@@ -1,6 +1,7 @@
 #include "experiment/scenario.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
@@ -68,6 +69,47 @@ YAML::Node WithProfile(const YAML::Node& root, const std::string& source) {
   return Merged(overlay, root);
 }
 
+// What MIT's controller can and cannot do here: its trot only (its gait period and duty),
+// its own WBC, no oracle and no checkpoints; it measures only once it walks.
+void CheckMitBackend(Scenario& s, const std::filesystem::path& dir) {
+  const std::string& src = s.source;
+  const auto refuse = [&](const std::string& field, const std::string& why) {
+    throw ConfigError(src + ": field '" + field + "' " + why + " with locomotion.backend: mit");
+  };
+  const control::LocomotionParams& l = s.locomotion;
+  const double period_s = mit::MitTrotPeriod(mit::kMitTickS);
+  if (l.gait != control::GaitType::kTrot) refuse("locomotion.gait", "must be trot (MIT's cmpc_gait 9)");
+  if (std::abs(l.gait_period_s - period_s) > 1e-9) {
+    refuse("locomotion.gait_period_s", "must be " + FormatNumber(period_s) + " (MIT's trot)");
+  }
+  if (l.gait_duty != 0.5) refuse("locomotion.gait_duty", "must be 0.5 (MIT's trot)");
+  if (l.mode != control::LocomotionMode::kWbic) {
+    refuse("locomotion.mode", "must be wbic (MIT's use_wbc sits in its user parameters)");
+  }
+  if (s.controller_knows_load) refuse("controller_knows_load", "must be false (MIT's model is its own)");
+  if (s.checkpoint_period_s > 0.0) refuse("checkpoint_period_s", "must be 0 (MIT's state cannot be saved)");
+  if (s.mit.walk_at_s <= s.mit.stand_at_s) {
+    refuse("mit.walk_at_s", "must be later than mit.stand_at_s (" + FormatNumber(s.mit.stand_at_s) + ")");
+  }
+  if (s.safety.arm_after_s < s.mit.walk_at_s) {
+    refuse("safety.arm_after_s", "must be at least mit.walk_at_s (" + FormatNumber(s.mit.walk_at_s) +
+                                     "): MIT's start-up lays the robot down before it stands");
+  }
+  if (s.log.metrics_start_s < s.mit.walk_at_s) {
+    refuse("log.metrics_start_s", "must be at least mit.walk_at_s (" + FormatNumber(s.mit.walk_at_s) +
+                                      "): before it MIT's controller is still standing up");
+  }
+  for (auto [file, field] : {std::pair{&s.mit.robot_parameters, "mit.robot_parameters"},
+                             std::pair{&s.mit.user_parameters, "mit.user_parameters"},
+                             std::pair{&s.mit.mmc_parameters, "mit.mmc_parameters"}}) {
+    if (file->empty()) continue;
+    ResolveBeside(dir, file);
+    if (const std::string problem = FileProblem(*file); !problem.empty()) {
+      throw ConfigError(src + ": field '" + field + "': '" + *file + "' " + problem);
+    }
+  }
+}
+
 Scenario FromYaml(YAML::Node root, const std::string& source,
                   const std::vector<std::string>& overrides, const std::filesystem::path& dir) {
   if (root.IsNull()) {
@@ -96,6 +138,10 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
                       " s of the run (duration_s " + FormatNumber(s.duration_s) +
                       ") to measure, shorter than one gait cycle (" + FormatNumber(stride_s) +
                       " s); allowed range " + FormatRange({0.0, s.duration_s - stride_s}));
+  }
+  if (s.controller == ControllerType::kLocomotion &&
+      s.locomotion.backend == control::LocomotionBackend::kMit) {
+    CheckMitBackend(s, dir);
   }
   if (s.robot.empty()) s.robot = model::DefaultRobotPath();
   ResolveBeside(dir, &s.robot);

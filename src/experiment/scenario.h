@@ -11,6 +11,7 @@
 #include "control/estimator/kalman.h"
 #include "control/locomotion/locomotion.h"
 #include "control/stand_up/stand_up.h"
+#include "mit/mit_locomotion.h"
 #include "model/load.h"
 #include "model/robot_description.h"
 #include "model/scene.h"
@@ -97,6 +98,7 @@ struct Scenario {
   sim::InitialPose initial;
   control::StandUpParams stand_up;
   control::LocomotionParams locomotion;
+  mit::MitParams mit;  // with locomotion.backend: mit
   compensators::CompensatorParams compensators;  // their sections sit at the top level
   EstimatorParams estimator;
   SafetyParams safety;
@@ -125,6 +127,7 @@ struct Scenario {
     v.Section("initial", initial);
     v.Section("stand_up", stand_up);
     v.Section("locomotion", locomotion);
+    v.Section("mit", mit);
     compensators.Visit(v);
     v.Section("estimator", estimator);
     v.Section("safety", safety);

@@ -74,7 +74,9 @@ class Simulation:
     def __init__(self, scenario: Scenario, record_log: bool = True) -> None:
         """``record_log`` keeps the log's rows (every log.period_s) in memory for log()."""
     def reset(self) -> None:
-        """Back to the scenario's start: a fresh plant, controller, map and log."""
+        """Back to the scenario's start: a fresh plant, controller, map and log. If the
+        scenario cannot start again (the mit backend runs once per process), it raises
+        ConfigError, and the simulation then raises RuntimeError on every use."""
     def step(self, n: int = 1) -> bool:
         """Up to n physics steps; False once the run has ended (its duration, a fall, a
         divergence). Releases the GIL."""

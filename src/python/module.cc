@@ -178,15 +178,15 @@ class Simulation {
   bool Step(const py::object& n) {
     const std::int64_t steps = StepCount(n);
     return Locked([&] {
-      StepReleased(*driver_, steps);
-      if (driver_->ended()) driver_->Finish();
-      return !driver_->ended();
+      StepReleased(D(), steps);
+      if (D().ended()) D().Finish();
+      return !D().ended();
     });
   }
 
   py::dict Run() {
     return Locked([&] {
-      StepReleased(*driver_, -1);
+      StepReleased(D(), -1);
       return SummaryLocked();
     });
   }
@@ -201,16 +201,16 @@ class Simulation {
 
   void SetLoad(const py::dict& fields) {
     Locked([&] {
-      if (driver_->ended()) {
-        throw std::runtime_error("set_load: the run has ended (t = " + std::to_string(driver_->sim().time_s()) +
+      if (D().ended()) {
+        throw std::runtime_error("set_load: the run has ended (t = " + std::to_string(D().sim().time_s()) +
                                  " s); reset() starts it over");
       }
-      driver_->sim().plant().SetLoad(ParamsFrom<model::LoadParams>(fields, "set_load"));
+      D().sim().plant().SetLoad(ParamsFrom<model::LoadParams>(fields, "set_load"));
     });
   }
 
   py::object Load() {
-    return Locked([&] { return FromYaml(SaveParams(driver_->sim().plant().load())); });
+    return Locked([&] { return FromYaml(SaveParams(D().sim().plant().load())); });
   }
 
   py::dict Log() {
@@ -223,10 +223,10 @@ class Simulation {
   }
 
   double time_s() {
-    return Locked([&] { return driver_->sim().time_s(); });
+    return Locked([&] { return D().sim().time_s(); });
   }
   bool ended() {
-    return Locked([&] { return driver_->ended(); });
+    return Locked([&] { return D().ended(); });
   }
   const Scenario& scenario() const { return scenario_; }
 
@@ -242,23 +242,30 @@ class Simulation {
   }
 
   void ResetLocked() {
+    log_.reset();
     driver_.reset();
     driver_ = std::make_unique<RunDriver>(scenario_);
-    log_.reset();
     if (record_log_) {
       log_ = std::make_unique<experiment::MemoryLog>(experiment::StandardSignals(driver_->sim()),
                                                      scenario_.log.period_s, scenario_.plant.physics_dt_s);
       driver_->AddObserver(log_.get());
     }
   }
+  // The run; a RuntimeError once a reset() has failed (the scenario could not start again).
+  RunDriver& D() {
+    if (!driver_) throw std::runtime_error("the simulation has no run: its last reset() failed");
+    return *driver_;
+  }
+  const RunDriver& D() const { return const_cast<Simulation*>(this)->D(); }
+
 
   py::dict SummaryLocked() {
-    if (!driver_->ended()) throw std::runtime_error("summary: the run has not ended; call run() or step() to its end");
-    return FromJson(experiment::SummaryJson(scenario_, driver_->Finish()));
+    if (!D().ended()) throw std::runtime_error("summary: the run has not ended; call run() or step() to its end");
+    return FromJson(experiment::SummaryJson(scenario_, D().Finish()));
   }
 
   py::dict StateLocked() const {
-    const experiment::ClosedLoop& sim = driver_->sim();
+    const experiment::ClosedLoop& sim = D().sim();
     const RobotState& x = sim.truth();
     py::dict d;
     d["time_s"] = x.time_s;

@@ -213,6 +213,20 @@ TEST(CliTest, EverySubcommandHasHelp) {
 
 // Each case a new user tried: exit 2 and a message that names the input. `setup` makes
 // the files the command names, in the test's own folder ({dir}).
+TEST(CliTest, TheMitBackendInABuildWithoutItSaysHowToBuildIt) {
+#ifdef MMC_HAVE_CHEETAH_SOFTWARE
+  GTEST_SKIP() << "this build has the mit backend: tests/mit/mit_backend_test.cc runs it";
+#endif
+  const Output o = RunCli("run " + mmc::DataPath("experiments/mit/trot_in_place.yaml") + " --quiet --out " +
+                          testing::TempDir() + "/cli_mit");
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_NE(o.text.find("field 'locomotion.backend': 'mit' needs a build with MIT's Cheetah-Software "
+                        "(cmake -DMMC_CHEETAH_SOFTWARE=ON"),
+            std::string::npos)
+      << o.text;
+  EXPECT_FALSE(std::filesystem::exists(testing::TempDir() + "/cli_mit/summary.json"));
+}
+
 TEST(CliTest, BadInputIsExitTwoWithTheInputNamed) {
   const std::string dir = testing::TempDir() + "/cli_bad_input";
   std::filesystem::remove_all(dir);
@@ -222,6 +236,7 @@ TEST(CliTest, BadInputIsExitTwoWithTheInputNamed) {
   std::ofstream(dir + "/comments.yaml") << "# nothing but a comment\n";
   const std::string trot = mmc::DataPath("experiments/trot_in_place.yaml");
   const std::string test = mmc::DataPath("experiments/paper/test_in_place.yaml");
+  const std::string mit = mmc::DataPath("experiments/mit/trot_in_place.yaml");
   // a pitch-only map, learned for a moment
   ASSERT_EQ(RunCli("run " + mmc::DataPath("experiments/paper/learn_in_place.yaml") +
                    " --set duration_s=1 --set log.metrics_start_s=0 --set log.window_settle_s=0 "
@@ -246,6 +261,12 @@ TEST(CliTest, BadInputIsExitTwoWithTheInputNamed) {
        "field 'log.metrics_start_s' is 5.9, which leaves 0.1 s"},
       {"run " + test + " --set log.window_settle_s=4.9 --set motor_map.load_file=" + dir + "/pitch/map.bin",
        "field 'motor_map.toggle_times_s': the window [0, 5) s leaves 0.1 s"},
+      // what MIT's controller cannot do, refused at load whether or not it is built
+      {"run " + mit + " --set locomotion.gait=pace", "field 'locomotion.gait' must be trot"},
+      {"run " + mit + " --set locomotion.gait_period_s=0.3", "field 'locomotion.gait_period_s' must be 0.26"},
+      {"run " + mit + " --set safety.arm_after_s=1", "field 'safety.arm_after_s' must be at least mit.walk_at_s"},
+      {"run " + mit + " --set log.metrics_start_s=5", "field 'log.metrics_start_s' must be at least mit.walk_at_s"},
+      {"run " + mit + " --set mit.user_parameters=" + dir + "/none.yaml", "field 'mit.user_parameters'"},
   };
   for (const auto& c : cases) {
     const Output o = RunCli(c.args);

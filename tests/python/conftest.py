@@ -19,6 +19,7 @@ def python_env():
 
 def pytest_configure(config):
     config.addinivalue_line("markers", "slow: tens of simulated seconds; ctest's slow label, .ci/run only")
+    config.addinivalue_line("markers", "mit: needs a build with MIT's Cheetah-Software; ctest's mit label")
 
 
 @pytest.fixture(autouse=True)

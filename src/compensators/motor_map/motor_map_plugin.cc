@@ -13,9 +13,9 @@ namespace {
 
 // The windows between the map's toggles.
 std::vector<MotorMapPlugin::Window> MakeWindows(const AttitudeMotorMapParams& mm, const RunSetup& setup) {
-  std::vector<double> edges = {0.0};
+  std::vector<double> edges = {setup.walking_from_s};
   for (double t : mm.toggle_times_s) {
-    if (t < setup.duration_s) edges.push_back(t);
+    if (t > setup.walking_from_s && t < setup.duration_s) edges.push_back(t);
   }
   edges.push_back(setup.duration_s);
   std::vector<MotorMapPlugin::Window> w;

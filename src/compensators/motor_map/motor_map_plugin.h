@@ -1,7 +1,8 @@
 // The motor map as a plug-in of a run:
-//   windows   the spans between its toggles, each with the whole attitude (mean, sd, RMS,
-//             peak, stride mean, ripple of roll and pitch; the RMS attitude error) and the
-//             forward speed, over [from + log.window_settle_s, to)
+//   windows   the spans between its toggles, from when the controller walks, each with
+//             the whole attitude (mean, sd, RMS, peak, stride mean, ripple of roll and
+//             pitch; the RMS attitude error) and the forward speed, over
+//             [from + log.window_settle_s, to)
 //   steady    its reward, its forces per leg and their moment about the COM (means), and
 //             the Kohonen layer's coverage of map 0's inputs (each input it acted on, once)
 //             while it is on; at the end, the span of map 0's input weights (2nd to 98th

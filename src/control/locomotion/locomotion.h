@@ -87,7 +87,13 @@ enum class LocomotionMode { kWbic, kMpcOnly };
 inline constexpr Names<LocomotionMode, 2> kLocomotionModeNames = {
     {{LocomotionMode::kWbic, "wbic"}, {LocomotionMode::kMpcOnly, "mpc_only"}}};
 
+// Whose locomotion stack runs: this project's, or MIT's Cheetah-Software (mit/).
+enum class LocomotionBackend { kOurs, kMit };
+inline constexpr Names<LocomotionBackend, 2> kLocomotionBackendNames = {
+    {{LocomotionBackend::kOurs, "ours"}, {LocomotionBackend::kMit, "mit"}}};
+
 struct LocomotionParams {
+  LocomotionBackend backend = LocomotionBackend::kOurs;
   LocomotionMode mode = LocomotionMode::kWbic;
   GaitType gait = GaitType::kTrot;
   double gait_period_s = 0.26;
@@ -102,6 +108,7 @@ struct LocomotionParams {
 
   template <class V>
   void Visit(V& v) {
+    v("backend", backend, kLocomotionBackendNames);
     v("mode", mode, kLocomotionModeNames);
     v("gait", gait, kGaitTypeNames);
     v("gait_period_s", gait_period_s, Range{0.05, 5.0});

@@ -1,0 +1,35 @@
+// MMC_Controller's own parameters, in Cheetah-Software's parameter format (the collection
+// "mmc-parameters", config/mmc-ctrl-parameters.yaml). MIT's user parameters stay in
+// MIT's file, untouched.
+#pragma once
+
+#include "ControlParameters/ControlParameters.h"
+
+class MMC_Parameters : public ControlParameters {
+ public:
+  MMC_Parameters()
+      : ControlParameters("mmc-parameters"),
+        INIT_PARAMETER(mmc_enable),
+        INIT_PARAMETER(mmc_mode),
+        INIT_PARAMETER(mmc_recommended),
+        INIT_PARAMETER(mmc_seed),
+        INIT_PARAMETER(mmc_load_map),
+        INIT_PARAMETER(mmc_save_period_s),
+        INIT_PARAMETER(mmc_max_force_n),
+        INIT_PARAMETER(mmc_max_force_rate_n_per_s) {}
+
+  // 1: the map may act; 0: it never does. The gamepad's B turns it off at once, A back on.
+  DECLARE_PARAMETER(double, mmc_enable);
+  // 1 learn, 2 deploy (a static lookup), 3 never-ending learning
+  DECLARE_PARAMETER(double, mmc_mode);
+  // 1: the stance projection and the one-cycle output filter; 0: the paper's rule
+  DECLARE_PARAMETER(double, mmc_recommended);
+  DECLARE_PARAMETER(double, mmc_seed);
+  // 1: start from config/mmc-map.bin; 0: a fresh map
+  DECLARE_PARAMETER(double, mmc_load_map);
+  // while learning, how often the map is saved to config/mmc-map.bin, s (0: never)
+  DECLARE_PARAMETER(double, mmc_save_period_s);
+  // the safety stage on the applied force of each leg: its norm, N, and its rate, N/s
+  DECLARE_PARAMETER(double, mmc_max_force_n);
+  DECLARE_PARAMETER(double, mmc_max_force_rate_n_per_s);
+};

@@ -1,0 +1,16 @@
+__collection-name__: mmc-parameters
+
+# 1: the map may act (the gamepad's B switches it off at once, A back on); 0: never
+mmc_enable                 : 1
+# 1 learn, 2 deploy (a static lookup), 3 never-ending learning
+mmc_mode                   : 1
+# 1: the stance projection and the one-cycle output filter; 0: the paper's rule
+mmc_recommended            : 1
+mmc_seed                   : 1
+# 1: start from config/mmc-map.bin
+mmc_load_map               : 0
+# while learning, save the map to config/mmc-map.bin this often, s (0: never)
+mmc_save_period_s          : 30
+# the safety stage, per leg: |f| <= 60 N, |df/dt| <= 20000 N/s
+mmc_max_force_n            : 60
+mmc_max_force_rate_n_per_s : 20000

@@ -1,0 +1,16 @@
+# The `mit` backend's side in cheetah-mmc: the hook that puts a compensator stack behind
+# MMC_Controller, and the Controller that steps MIT's stack through its bridge.
+set(mmc_mit_sources stack_hook.cc mit_backend.cc)
+if(MMC_HAVE_CHEETAH_SOFTWARE)
+  list(APPEND mmc_mit_sources mit_locomotion.cc)
+else()
+  list(APPEND mmc_mit_sources mit_unavailable.cc)
+endif()
+add_library(mmc_mit ${mmc_mit_sources})
+mmc_layer(mmc_mit mit)
+target_include_directories(mmc_mit PUBLIC ${PROJECT_SOURCE_DIR}/cheetah-software/MMC_Controller)
+target_link_libraries(mmc_mit PUBLIC mmc_control mmc_model mmc_common)
+if(MMC_HAVE_CHEETAH_SOFTWARE)
+  target_link_libraries(mmc_mit PRIVATE mmc_cheetah_bridge)
+  target_compile_definitions(mmc_mit PRIVATE MMC_CHEETAH_CONFIG_DIR="${MMC_CHEETAH_TREE}/config")
+endif()

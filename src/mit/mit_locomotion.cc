@@ -1,0 +1,209 @@
+#include "mit/mit_locomotion.h"
+
+#include <atomic>
+#include <cmath>
+
+#include "mit/stack_hook.h"
+#include "sim_bridge.h"
+
+namespace mmc::mit {
+namespace {
+
+constexpr const char* kNoCheckpoint =
+    "locomotion.backend: mit cannot be copied or checkpointed (MIT's controller keeps its "
+    "state in globals); use backend ours for checkpoints";
+
+// MIT's convex MPC keeps its working data (its last solution among them) in globals,
+// which a second instance would inherit: one instance per process, ever.
+class OncePerProcess {
+ public:
+  explicit OncePerProcess(const std::string& source) {
+    if (used_.exchange(true)) {
+      throw ConfigError(source + ": field 'locomotion.backend': the mit backend runs once per process (MIT's "
+                        "controller keeps its state in globals, which a second run would inherit); start "
+                        "each run in a process of its own (the CLI, a sweep)");
+    }
+  }
+  OncePerProcess(const OncePerProcess&) = delete;
+  OncePerProcess& operator=(const OncePerProcess&) = delete;
+
+ private:
+  static inline std::atomic<bool> used_{false};
+};
+
+std::string OrDefault(const std::string& file, const char* name) {
+  return file.empty() ? std::string(MMC_CHEETAH_CONFIG_DIR "/") + name : file;
+}
+
+class MitLocomotion final : public control::Controller {
+ public:
+  MitLocomotion(const model::RobotDescription& robot, const MitParams& p, const control::LocomotionParams& loco,
+                bool cheater_mode, const SensorData* sensors, const RobotState* truth,
+                control::CompensatorStack stack, double physics_dt_s, const std::string& source)
+      : once_(source),
+        robot_(robot),
+        params_(p),
+        command_(loco.command),
+        sensors_(sensors),
+        truth_(truth),
+        stack_(std::move(stack)),
+        body_(control::BodyModelFor(robot, loco.friction_mu)),
+        hook_(&stack_, &body_, MatchLegs(robot)),
+        tick_rate_("mit controller_dt", kMitTickS, physics_dt_s) {
+    const LegPermutation ours = MatchLegs(robot);
+    for (int k = 0; k < kNumLegs; ++k) mit_leg_[ours[k]] = k;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      Vec3 p_BF;
+      Mat3 J;
+      robot.legs[leg].FootPositionAndJacobian(Vec3::Zero(), &p_BF, &J);
+      sign_[3 * leg] = J(1, 0) >= 0.0 ? 1.0 : -1.0;
+      sign_[3 * leg + 1] = J(0, 1) >= 0.0 ? 1.0 : -1.0;
+      sign_[3 * leg + 2] = J(0, 2) >= 0.0 ? 1.0 : -1.0;
+    }
+    mmc_cs::BridgeConfig c;
+    c.robot_parameters = OrDefault(p.robot_parameters, "mini-cheetah-defaults.yaml");
+    c.user_parameters = OrDefault(p.user_parameters, "mc-mit-ctrl-user-parameters.yaml");
+    c.mmc_parameters = OrDefault(p.mmc_parameters, "mmc-ctrl-parameters.yaml");
+    c.cheater_mode = cheater_mode;
+    c.quiet = p.quiet;
+    try {
+      bridge_ = mmc_cs::MakeBridge(c, &hook_);
+    } catch (const std::runtime_error& e) {
+      throw ConfigError(source + ": field 'mit': " + e.what());
+    }
+    // the trot's period (the scenario's gait_period_s) and the compensators' tick assume it
+    if (std::abs(bridge_->dt_s() - kMitTickS) > 1e-9) {
+      throw ConfigError(source + ": field 'mit.robot_parameters': controller_dt is " +
+                        FormatNumber(bridge_->dt_s()) + "; allowed: " + FormatNumber(kMitTickS) +
+                        " (the Mini Cheetah's)");
+    }
+  }
+
+  void Reset(const RobotState& s) override {
+    estimate_ = s;
+    for (auto& f : flags_) f = 0;
+  }
+
+  Vec12 Update(const Tick& now, const RobotState&) override {
+    if (now.Due(tick_rate_)) ControllerTick(now.time_s);
+    Vec12 tau = Vec12::Zero();
+    for (int i = 0; i < 12; ++i) {
+      const int leg = i / 3, m = 3 * mit_leg_[leg] + i % 3;
+      if (!flags_[mit_leg_[leg]]) continue;
+      const double q = sign_[i] * sensors_->q[i], qd = sign_[i] * sensors_->qd[i];
+      const double tau_mit = kp_[m] * (q_des_[m] - q) + kd_[m] * (qd_des_[m] - qd) + tau_ff_[m];
+      tau[i] = sign_[i] * tau_mit;
+    }
+    return tau;
+  }
+
+  const RobotState* OwnEstimate() const override { return &estimate_; }
+  const control::CompensatorStack* compensators() const override { return &stack_; }
+  std::unique_ptr<control::Controller> Clone() const override { throw ConfigError(kNoCheckpoint); }
+  void SaveState(StateWriter&) const override { throw ConfigError(kNoCheckpoint); }
+  void RestoreState(StateReader&) override { throw ConfigError(kNoCheckpoint); }
+
+ private:
+  // MIT's leg k is our leg MatchLegs(robot)[k]: FR, FL, HR, HL by the hips' signs.
+  static LegPermutation MatchLegs(const model::RobotDescription& robot) {
+    LegPermutation ours{};
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const int k = (robot.front[leg] > 0 ? 0 : 2) + (robot.side[leg] > 0 ? 1 : 0);
+      ours[k] = leg;
+    }
+    return ours;
+  }
+
+  int ControlMode(double t_s) const {
+    return t_s < params_.stand_at_s ? 0 : t_s < params_.walk_at_s ? 6 : 4;
+  }
+
+  void ControllerTick(double t_s) {
+    const SensorData& s = *sensors_;
+    mmc_cs::BridgeInput in;
+    for (int i = 0; i < 12; ++i) {
+      const int m = 3 * mit_leg_[i / 3] + i % 3;
+      in.q[m] = static_cast<float>(sign_[i] * s.q[i]);
+      in.qd[m] = static_cast<float>(sign_[i] * s.qd[i]);
+    }
+    in.quat_xyzw[0] = static_cast<float>(s.q_WB.x());
+    in.quat_xyzw[1] = static_cast<float>(s.q_WB.y());
+    in.quat_xyzw[2] = static_cast<float>(s.q_WB.z());
+    in.quat_xyzw[3] = static_cast<float>(s.q_WB.w());
+    const RobotState& truth = *truth_;
+    for (int i = 0; i < 3; ++i) {
+      in.gyro_B[i] = static_cast<float>(s.gyro_B[i]);
+      in.accel_B[i] = static_cast<float>(s.accel_B[i]);
+      in.p_W[i] = static_cast<float>(truth.p_WB[i]);
+      in.v_B[i] = static_cast<float>(truth.v_B[i]);
+      in.w_B[i] = static_cast<float>(truth.w_B[i]);
+    }
+    const Vec3 v = command_.At(t_s);
+    for (int i = 0; i < 3; ++i) in.v_cmd[i] = static_cast<float>(v[i]);
+    in.control_mode = ControlMode(t_s);
+    mmc_cs::BridgeCommand out;
+    bridge_->Step(in, &out);
+    for (int m = 0; m < 12; ++m) {
+      q_des_[m] = out.q_des[m];
+      qd_des_[m] = out.qd_des[m];
+      kp_[m] = out.kp[m];
+      kd_[m] = out.kd[m];
+      tau_ff_[m] = out.tau_ff[m];
+    }
+    for (int k = 0; k < kNumLegs; ++k) flags_[k] = out.flags[k];
+    Publish(t_s);
+  }
+
+  void Publish(double t_s) {
+    const mmc_cs::BridgeEstimate& e = bridge_->estimate();
+    RobotState& s = estimate_;
+    if (!e.running) {  // MIT's start-up: no estimate yet
+      s = *truth_;
+      s.time_s = t_s;
+      return;
+    }
+    s.time_s = t_s;
+    using Vec3f = Eigen::Map<const Eigen::Vector3f>;
+    SetBodyState(Vec3f(e.p_W).cast<double>(), Vec3f(e.v_W).cast<double>(),
+                 Eigen::Map<const Eigen::Matrix<float, 3, 3, Eigen::RowMajor>>(&e.R_WB[0][0]).cast<double>(),
+                 Vec3f(e.w_B).cast<double>(), &s);
+    s.q = sensors_->q;
+    s.qd = sensors_->qd;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      s.p_WF[leg] = s.p_WB + s.R_WB * robot_.legs[leg].FootPosition(s.q.segment<3>(3 * leg));
+      s.contact[leg] = e.contact[mit_leg_[leg]] > 0.f;
+    }
+  }
+
+  OncePerProcess once_;
+  const model::RobotDescription& robot_;
+  MitParams params_;
+  control::VelocityCommand command_;
+  const SensorData* sensors_;
+  const RobotState* truth_;
+  control::CompensatorStack stack_;
+  control::BodyModel body_;
+  StackHook hook_;
+  std::unique_ptr<mmc_cs::Bridge> bridge_;
+  Rate tick_rate_;
+  std::array<int, kNumLegs> mit_leg_{};  // our leg i is MIT's leg mit_leg_[i]
+  std::array<double, 12> sign_{};        // q_mit = sign q, per joint in our order
+  std::array<float, 12> q_des_{}, qd_des_{}, kp_{}, kd_{}, tau_ff_{};  // MIT's order
+  std::array<int, kNumLegs> flags_{};
+  RobotState estimate_;
+};
+
+}  // namespace
+
+std::unique_ptr<control::Controller> MakeMitLocomotion(const model::RobotDescription& robot,
+                                                       const MitParams& p,
+                                                       const control::LocomotionParams& loco,
+                                                       bool cheater_mode, const SensorData* sensors,
+                                                       const RobotState* truth,
+                                                       control::CompensatorStack stack,
+                                                       double physics_dt_s, const std::string& source) {
+  return std::make_unique<MitLocomotion>(robot, p, loco, cheater_mode, sensors, truth, std::move(stack),
+                                         physics_dt_s, source);
+}
+
+}  // namespace mmc::mit

@@ -1,0 +1,74 @@
+// The `mit` locomotion backend: MIT's Cheetah-Software controller (its state estimator,
+// gait, convex MPC and WBC, with MMC_Controller's hook beside them) on our plant.
+//
+// Every physics step dt:
+//   every controller_dt (2 ms): the robot's sensors, in Cheetah-Software's joint
+//     convention, go to the bridge, which runs MIT's RobotRunner and MMC_Controller once;
+//     the compensator stack runs inside that tick, through the hook (StackHook)
+//   every step: the motor boards' law on the last command, for leg i joint j
+//     tau_mit = flag_i (kp (q_des - q) + kd (qd_des - qd) + tau_ff),
+//   then tau = s_j,i tau_mit in our convention (the plant's actuators clamp it).
+// Joint signs s (q_mit = s q) are read from the description: at q = 0, Cheetah-Software's
+// abad turns about +x and its hip and knee about -y, so s = sign(J_y,abad), sign(J_x,hip),
+// sign(J_x,knee) of the leg's Jacobian J = d p_BF / d q there (both zero legs point down).
+// Legs are matched by the signs of the hips' x and y in B: MIT's order is FR, FL, HR, HL.
+//
+// The control mode follows the scenario's clock: 0 (passive; MIT's start-up fold) before
+// stand_at_s, 6 (recovery stand) before walk_at_s, 4 (locomotion) after. The velocity
+// command (locomotion.command) drives the gamepad's sticks.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "common/config.h"
+#include "common/sensors.h"
+#include "control/compensation/compensator_stack.h"
+#include "control/controller.h"
+#include "control/locomotion/locomotion.h"
+#include "model/robot_description.h"
+
+namespace mmc::mit {
+
+struct MitParams {
+  // Cheetah-Software's parameter files; "" is the built tree's config/ file
+  std::string robot_parameters;  // mini-cheetah-defaults.yaml
+  std::string user_parameters;   // mc-mit-ctrl-user-parameters.yaml (MIT's, unchanged)
+  std::string mmc_parameters;    // mmc-ctrl-parameters.yaml (MMC_Controller's)
+  double stand_at_s = 3.5;       // recovery stand from here
+  double walk_at_s = 6.5;        // locomotion from here
+  bool quiet = true;             // discard what Cheetah-Software prints to stdout
+
+  template <class V>
+  void Visit(V& v) {
+    v("robot_parameters", robot_parameters);
+    v("user_parameters", user_parameters);
+    v("mmc_parameters", mmc_parameters);
+    v("stand_at_s", stand_at_s, Range{0.0, 1e4});
+    v("walk_at_s", walk_at_s, Range{0.0, 1e4});
+    v("quiet", quiet);
+  }
+};
+
+// MIT's controller_dt on the Mini Cheetah, the one the backend runs at, s.
+inline constexpr double kMitTickS = 0.002;
+
+// MIT's trot, the one gait it runs here: its period from its controller_dt (10 MPC
+// segments of floor(0.027 s / dt) ticks, half of them in stance), s.
+double MitTrotPeriod(double controller_dt_s);
+
+// The backend as a Controller whose OwnEstimate() is MIT's estimate, in our conventions
+// (its joints from the encoders, its feet from the description's legs at them); during
+// MIT's start-up, before its controller first runs, it is the true state.
+// `sensors` and `truth` are read at every Update and must outlive it. Throws ConfigError
+// naming `source` and the field when the backend is not built or a parameter file is bad.
+std::unique_ptr<control::Controller> MakeMitLocomotion(const model::RobotDescription& robot,
+                                                       const MitParams& p,
+                                                       const control::LocomotionParams& loco,
+                                                       bool cheater_mode, const SensorData* sensors,
+                                                       const RobotState* truth,
+                                                       control::CompensatorStack stack,
+                                                       double physics_dt_s, const std::string& source);
+
+}  // namespace mmc::mit
