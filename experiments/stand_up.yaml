@@ -4,8 +4,7 @@ seed: 1
 duration_s: 5.0
 controller: stand_up
 initial:
-  p_WB_m: [0.0, 0.0, 0.11]
-  leg_q_rad: [0.0, -1.4, 2.7]
+  posture: folded
 stand_up:
   kp: 80.0
   kd: 1.0

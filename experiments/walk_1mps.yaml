@@ -3,9 +3,6 @@ name: walk_1mps
 seed: 1
 duration_s: 12.0
 controller: locomotion
-initial:
-  p_WB_m: [0.0, 0.0, 0.29]
-  leg_q_rad: [0.0, -0.8, 1.6]
 locomotion:
   gait: trot
   command:

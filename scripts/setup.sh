@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libmujoco-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libmujoco-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtinyxml2-dev
   googletest libgtest-dev libbenchmark-dev libalglib-dev
   python3-matplotlib python3-numpy python3-pandas python3-yaml python3-dev pybind11-dev python3-pytest
   parallel slurm-wlm munge

@@ -6,7 +6,8 @@
 # loops (the closed loop's events, the stand-up, the scenarios and profiles, every
 # compensator's checkpoint, the CLI); then each fuzz target for a fixed number of inputs
 # from its corpus; then the mit backend, built from MIT's Cheetah-Software source
-# (MMC_SHARED_DIR), and its tests (ctest's mit label).
+# (MMC_SHARED_DIR) into the same build/ (our libraries are compiled once; only what links
+# the backend is rebuilt), and its tests (ctest's mit label).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 echo "== slow tests =="
@@ -22,8 +23,9 @@ bash "$root/scripts/fuzz.sh" -runs=20000 -seed=1  # seeded: the same inputs ever
 echo "== the mit backend (MIT's Cheetah-Software) =="
 cheetah_source="${MMC_SHARED_DIR:-$root/../shared}/third_party/cheetah-software"
 if [[ -d "$cheetah_source" || "${CI:-}" == true ]]; then
-  bash "$root/scripts/build_mit.sh" cheetah-mmc cheetah_mmc mit_test mit_backend_test mit_bridge_test
-  (cd "$root/build-mit" && ctest --output-on-failure --no-tests=error -L mit)
+  MMC_MIT_BUILD_DIR="$root/build" bash "$root/scripts/build_mit.sh" cheetah-mmc cheetah_mmc mit_test \
+    mit_backend_test mit_bridge_test
+  (cd "$root/build" && ctest --output-on-failure --no-tests=error -L mit)
 else
   echo "SKIPPED: no Cheetah-Software source at $cheetah_source (set MMC_SHARED_DIR)"
 fi

@@ -41,12 +41,15 @@ endfunction()
 
 mmc_test(common_test SOURCES common/config_test.cc common/rotation_test.cc common/clock_test.cc
          LIBS mmc_common)
-mmc_test(model_test SOURCES model/model_test.cc model/robot_description_test.cc LIBS mmc_model)
+mmc_test(model_test SOURCES model/model_test.cc model/robot_description_test.cc model/mjcf_document_test.cc
+         LIBS mmc_model)
 mmc_test(sim_test SOURCES sim/actuator_test.cc sim/plant_test.cc sim/csv_log_test.cc LIBS mmc_sim)
 mmc_test(experiment_test SOURCES experiment/stand_up_test.cc experiment/locomotion_test.cc
          experiment/motor_map_loop_test.cc experiment/closed_loop_test.cc
-         experiment/second_robot_test.cc experiment/profile_test.cc experiment/checkpoint_test.cc
-         LIBS mmc_experiment LABEL loop)
+         experiment/second_robot_test.cc experiment/published_robots_test.cc experiment/profile_test.cc
+         experiment/checkpoint_test.cc LIBS mmc_experiment LABEL loop)
+# the published third-party models are test data, read where MMC_SHARED_DIR says
+target_compile_definitions(experiment_test PRIVATE MMC_SHARED_DIR_DEFAULT="${MMC_SHARED_DIR}")
 # the CLI as a user runs it; the render tests each start an X server through xvfb-run,
 # one at a time, and Mesa's driver leaks a little at exit, which LeakSanitizer would report
 mmc_test(app_test SOURCES app/cli_test.cc LIBS mmc_sim nlohmann_json::nlohmann_json LABEL loop)

@@ -6,9 +6,6 @@ name: learn_grid
 seed: 1
 duration_s: 102.0
 controller: locomotion
-initial:
-  p_WB_m: [0.0, 0.0, 0.29]
-  leg_q_rad: [0.0, -0.8, 1.6]
 locomotion:
   command:
     start_s: 0.5

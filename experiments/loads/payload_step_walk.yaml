@@ -5,9 +5,6 @@ name: payload_step_walk
 seed: 1
 duration_s: 35.0
 controller: locomotion
-initial:
-  p_WB_m: [0.0, 0.0, 0.29]
-  leg_q_rad: [0.0, -0.8, 1.6]
 locomotion:
   command:
     vx_mps: 0.8

@@ -5,9 +5,6 @@ name: mit_test_in_place
 seed: 1
 duration_s: 35.0
 controller: locomotion
-initial:
-  p_WB_m: [0.0, 0.0, 0.29]
-  leg_q_rad: [0.0, -0.8, 1.6]
 locomotion:
   backend: mit
 estimator:

@@ -7,9 +7,6 @@ duration_s: 102.0
 controller: locomotion
 load:
   front_leg_mass_scale: 2.0
-initial:
-  p_WB_m: [0.0, 0.0, 0.29]
-  leg_q_rad: [0.0, -0.8, 1.6]
 motor_map:
   mode: learn
   enabled: false

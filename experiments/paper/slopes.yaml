@@ -12,9 +12,6 @@ terrain:
   slope_length_m: 1.5
   slope_count: 14
   run_in_m: 1.0
-initial:
-  p_WB_m: [0.0, 0.0, 0.29]
-  leg_q_rad: [0.0, -0.8, 1.6]
 locomotion:
   command:
     vx_mps: 0.5

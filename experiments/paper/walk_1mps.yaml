@@ -8,9 +8,6 @@ plant:
   physics_dt_s: 0.0001
 load:
   front_leg_mass_scale: 2.0
-initial:
-  p_WB_m: [0.0, 0.0, 0.29]
-  leg_q_rad: [0.0, -0.8, 1.6]
 locomotion:
   command:
     vx_mps: 1.0

@@ -32,6 +32,8 @@ namespace {
 
 using mmc::experiment::Scenario;
 
+nlohmann::json Array(const mmc::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
 nlohmann::json InfoJson(const Scenario& s) {
   const mmc::model::LoadedRobot loaded = mmc::model::LoadRobot(s.robot, s.terrain);
   const mjModel* nominal = loaded.model.get();
@@ -68,7 +70,62 @@ nlohmann::json InfoJson(const Scenario& s) {
       {"mpc_mass_kg", robot.mpc_mass_kg},
       {"mpc_inertia_B_kg_m2", {robot.mpc_inertia_B.x(), robot.mpc_inertia_B.y(), robot.mpc_inertia_B.z()}},
       {"compensation_max_force_n", robot.compensation_max_force_n},
-      {"compensation_max_force_rate_n_per_s", robot.compensation_max_force_rate_n_per_s}};
+      {"compensation_max_force_rate_n_per_s", robot.compensation_max_force_rate_n_per_s},
+      {"body_height_m", robot.body_height_m},
+      {"leg_reach_m", robot.leg_reach_m},
+      {"foot_radius_m", robot.foot_radius_m},
+      {"joint_inertia_stand_kg_m2", Array(robot.joint_inertia_stand)},
+      {"motor", mmc::NameOf(robot_params.motor.model, mmc::model::kMotorModelTypeNames)}};
+  // per leg, in the controller's order: what the description derived, and whether the
+  // motors can hold the stand pose
+  const mmc::Vec12 tau = mmc::model::StaticStandTorques(nominal, robot);
+  double worst = 0.0;
+  std::string worst_joint;
+  for (int leg = 0; leg < mmc::kNumLegs; ++leg) {
+    nlohmann::json l;
+    const int k = mmc::kJointsPerLeg * leg;
+    const mmc::Vec3 q = robot.stand_q.segment<3>(k);
+    l["stand_q_rad"] = Array(q);
+    l["foot_stand_B_m"] = Array(robot.legs[leg].FootPosition(q));
+    l["hip_B_m"] = Array(robot.legs[leg].root_B());
+    for (int j = 0; j < mmc::kJointsPerLeg; ++j) {
+      const std::string joint = mj_id2name(nominal, mjOBJ_JOINT, index.joint_id[k + j]);
+      const char* actuator = mj_id2name(nominal, mjOBJ_ACTUATOR, index.actuator_id[k + j]);
+      const double use = std::abs(tau[k + j]) / robot.torque_limit_nm[k + j];
+      l["joints"][robot_params.joint_names[j]] = {
+          {"joint", joint},
+          {"actuator", actuator ? actuator : ""},
+          {"axis_B", Array(robot.joint_axis_B[leg][j])},
+          {"range_rad", {robot.q_min[k + j], robot.q_max[k + j]}},
+          {"torque_limit_nm", robot.torque_limit_nm[k + j]},
+          {"torque_per_control", robot.torque_per_control[k + j]},
+          {"stand_torque_nm", tau[k + j]},
+          {"stand_torque_of_limit", use}};
+      if (use > worst) worst = use, worst_joint = joint;
+    }
+    j["legs"][robot_params.leg_names[leg]] = l;
+  }
+  j["stand_torque_of_limit_max"] = worst;
+  // the controller's numbers as this scenario runs them (scaled to the robot where its
+  // YAML names the robot they were tuned on)
+  const auto& loco = s.locomotion;
+  const auto& map = s.compensators.get<mmc::compensators::MotorMapPlugin::Params>();
+  j["controller"] = {
+      {"scaled_from", robot_params.scale_from},
+      {"gait_period_s", loco.gait_period_s},
+      {"mpc_period_s", loco.mpc.period_s},
+      {"mpc_f_max_n", loco.mpc.f_max_n},
+      {"swing_height_m", loco.swing.height_m},
+      {"swing_max_offset_m", loco.swing.max_offset_m},
+      {"wbic_kp_ori", loco.wbic.kp_ori},
+      {"wbic_kp_pos", loco.wbic.kp_pos},
+      {"kp_joint", loco.leg.kp_joint},
+      {"kd_joint", loco.leg.kd_joint},
+      {"kd_stance_cartesian", loco.leg.kd_stance_cartesian},
+      {"stand_up_kp", s.stand_up.kp},
+      {"map_alpha_n", map.map.alpha},
+      {"map_max_force_n", map.max_force_n}};
+  j["stand_torque_worst_joint"] = worst_joint;
   j["load"] = {{"front_leg_mass_scale", s.load.front_leg_mass_scale},
                {"rear_leg_mass_scale", s.load.rear_leg_mass_scale},
                {"payload_kg", s.load.payload_kg}};
@@ -220,7 +277,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::vector<std::string> overrides;
+  std::string info_scenario;
   auto* info = app.add_subcommand("info", "Print the robot's description and masses as JSON (nominal and plant)");
+  info->add_option("scenario", info_scenario, "A scenario file (default: the defaults)");
   info->add_option("--set", overrides, "Override a scenario field, e.g. load.front_leg_mass_scale=2")
       ->type_name("KEY=VALUE");
 
@@ -280,7 +339,19 @@ int main(int argc, char** argv) {
 
   try {
     if (*info) {
-      std::cout << InfoJson(mmc::experiment::DefaultScenario(overrides)).dump(2) << "\n";
+      const Scenario s = info_scenario.empty() ? mmc::experiment::DefaultScenario(overrides)
+                                               : mmc::experiment::LoadScenario(info_scenario, overrides);
+      const nlohmann::json j = InfoJson(s);
+      std::cout << j.dump(2) << "\n";
+      const double worst = j["stand_torque_of_limit_max"];
+      if (worst > 1.0) {
+        std::cerr << "error: " << s.robot << ": the robot cannot stand: holding its stand pose needs "
+                  << mmc::FormatNumber(100.0 * worst) << " % of the torque limit of joint '"
+                  << j["stand_torque_worst_joint"].get<std::string>()
+                  << "' (allowed range [0, 100] %); give a stand pose or body height it can hold, or "
+                     "stronger motors\n";
+        return 2;
+      }
       return 0;
     }
     if (*run && !resume_dir.empty()) {

@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.h"
 #include "common/resources.h"
+#include "experiment/robot_scaling.h"
 #include "model/robot_description.h"
 
 namespace mmc::experiment {
@@ -148,6 +149,20 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
   compensators::Registry::ResolvePaths(s.compensators, dir);
   if (const std::string problem = FileProblem(s.robot); !problem.empty()) {
     throw ConfigError(source + ": field 'robot': '" + s.robot + "' " + problem);
+  }
+  const bool mit = s.controller == ControllerType::kLocomotion && s.locomotion.backend == control::LocomotionBackend::kMit;
+  if (mit && std::filesystem::weakly_canonical(s.robot) != std::filesystem::weakly_canonical(model::DefaultRobotPath())) {
+    throw ConfigError(source + ": field 'robot' must be the shipped Mini Cheetah with locomotion.backend: mit "
+                      "(MIT's controller carries the Mini Cheetah's own model)");
+  }
+  if (s.scale_to_robot) {
+    const model::RobotParams robot = model::LoadRobotParams(s.robot);
+    if (!robot.scale_from.empty()) {
+      const model::LoadedRobot reference = model::LoadRobot(robot.scale_from, s.terrain);
+      const model::LoadedRobot target = model::LoadRobot(s.robot, s.terrain);
+      ScaleScenario(SimilarityBetween(reference.robot, target.robot), &s);
+      s.scale_to_robot = false;
+    }
   }
   return s;
 }

@@ -84,6 +84,10 @@ struct Scenario {
   std::uint64_t seed = 1;
   double duration_s = 5.0;
   std::string robot;               // robot YAML; relative to the scenario file; empty: shipped
+  // The numbers below are the robot's own, or, when its YAML names the robot they were
+  // tuned on (scale_from), scaled from that robot's to this one's (robot_scaling.h) as
+  // the scenario is loaded; the resolved scenario holds the scaled numbers and false.
+  bool scale_to_robot = true;
   ControllerType controller = ControllerType::kStandUp;
   // The oracle baseline: the controller's model carries the load too (and the MPC's mass
   // grows by the load's mass). Off, as it must be for every other run.
@@ -117,6 +121,7 @@ struct Scenario {
     v("seed", seed);
     v("duration_s", duration_s, Range{0.0, 1e5});
     v("robot", robot);
+    v("scale_to_robot", scale_to_robot);
     v("controller", controller, kControllerTypeNames);
     v("controller_knows_load", controller_knows_load);
     v.Section("plant", plant);

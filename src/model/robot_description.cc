@@ -1,7 +1,9 @@
 #include "model/robot_description.h"
 
 #include <Eigen/Geometry>
+#include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include "common/resources.h"
@@ -14,12 +16,48 @@ Mat3 RotationOf(const mjtNum* quat) { return Quat(quat[0], quat[1], quat[2], qua
 
 }  // namespace
 
+namespace {
+
+// `value` with every "${VAR}" replaced by the environment variable VAR; an unset one is
+// a ConfigError naming the field.
+std::string ExpandEnv(const std::string& value, const std::string& source, const std::string& field) {
+  std::string out = value;
+  for (std::size_t at; (at = out.find("${")) != std::string::npos;) {
+    const std::size_t end = out.find('}', at);
+    if (end == std::string::npos) throw ConfigError(source + ": field '" + field + "': unclosed '${' in '" + value + "'");
+    const std::string var = out.substr(at + 2, end - at - 2);
+    const char* v = std::getenv(var.c_str());
+    if (!v || !*v) {
+      throw ConfigError(source + ": field '" + field + "' names the environment variable " + var +
+                        ", which is not set; set it to the folder it stands for");
+    }
+    out.replace(at, end - at + 1, v);
+  }
+  return out;
+}
+
+std::string Resolve(const std::string& path, const std::string& yaml) {
+  std::filesystem::path p(path);
+  if (p.is_relative()) p = std::filesystem::path(yaml).parent_path() / p;
+  return std::filesystem::absolute(p).lexically_normal().string();
+}
+
+}  // namespace
+
 RobotParams LoadRobotParams(const std::string& path) {
   RobotParams p = LoadParams<RobotParams>(LoadYamlFile(path), path);
   if (p.mjcf.empty()) throw ConfigError(path + ": field 'mjcf' must name the robot's MJCF file");
-  const std::filesystem::path mjcf(p.mjcf);
-  if (mjcf.is_relative()) p.mjcf = (std::filesystem::path(path).parent_path() / mjcf).string();
-  p.mjcf = std::filesystem::absolute(p.mjcf).lexically_normal().string();
+  p.mjcf = Resolve(ExpandEnv(p.mjcf, path, "mjcf"), path);
+  if (!p.scale_from.empty()) p.scale_from = Resolve(ExpandEnv(p.scale_from, path, "scale_from"), path);
+  for (auto [field, q] : {std::pair{"stand_q_rad", &p.stand_q_rad}, std::pair{"folded_q_rad", &p.folded_q_rad}}) {
+    if (q->size() != 0 && q->size() != kJointsPerLeg && q->size() != kNumJoints) {
+      throw ConfigError(path + ": field '" + field + "' must list 3 angles (every leg), 12 (legs in the "
+                        "controller's order), or none");
+    }
+  }
+  if (p.folded_q_rad.empty() != (p.folded_height_m == 0.0)) {
+    throw ConfigError(path + ": fields 'folded_q_rad' and 'folded_height_m' go together: give both or neither");
+  }
   return p;
 }
 
@@ -66,26 +104,36 @@ LegChain::LegChain(const mjModel* m, int torso_body, int foot_site, const std::a
   root_B_ = links_[0].p_parent + links_[0].R_parent * links_[0].anchor;
 }
 
-void LegChain::FootPositionAndJacobian(const Vec3& q, Vec3* p_BF, Mat3* J) const {
-  // forward pass: each link's frame in B, and its joint's anchor and axis in B
+void LegChain::Forward(const Vec3& q, Vec3* p_BF, std::array<Vec3, 3>* anchor_B,
+                       std::array<Vec3, 3>* axis_B) const {
+  // each link's frame in B, and its joint's anchor and axis in B
   Mat3 R = Mat3::Identity();
   Vec3 p = Vec3::Zero();
-  std::array<Vec3, 3> anchor_B, axis_B;
   for (int k = 0; k < 3; ++k) {
     const Link& l = links_[k];
     p += R * l.p_parent;
     R = R * l.R_parent;
-    anchor_B[k] = p + R * l.anchor;
-    axis_B[k] = R * l.axis;
+    (*anchor_B)[k] = p + R * l.anchor;
+    (*axis_B)[k] = R * l.axis;
     // rotating about the anchor moves the frame's origin too
     const Mat3 Rq = Eigen::AngleAxisd(q[k], l.axis).toRotationMatrix();
     p += R * (l.anchor - Rq * l.anchor);
     R = R * Rq;
   }
   *p_BF = p + R * p_foot_;
+}
+
+void LegChain::FootPositionAndJacobian(const Vec3& q, Vec3* p_BF, Mat3* J) const {
+  std::array<Vec3, 3> anchor_B, axis_B;
+  Forward(q, p_BF, &anchor_B, &axis_B);
   if (J) {
     for (int k = 0; k < 3; ++k) J->col(k) = axis_B[k].cross(*p_BF - anchor_B[k]);
   }
+}
+
+void LegChain::Joints(const Vec3& q, std::array<Vec3, 3>* anchor_B, std::array<Vec3, 3>* axis_B) const {
+  Vec3 p;
+  Forward(q, &p, anchor_B, axis_B);
 }
 
 Vec3 LegChain::FootPosition(const Vec3& q) const {
@@ -94,17 +142,82 @@ Vec3 LegChain::FootPosition(const Vec3& q) const {
   return p;
 }
 
+namespace {
+
+// Joint angles within [lo, hi] that put the foot at p_target (in B), by damped least
+// squares from several starts; of the solutions, the one with the smallest first joint
+// angle, then with the knee behind the hip. False if none reaches it.
+bool SolveFoot(const LegChain& c, const Vec3& p_target, const Vec3& lo, const Vec3& hi, Vec3* q_out) {
+  bool found = false;
+  double best = 0.0;
+  for (double hip : {-1.5, -0.75, 0.0, 0.75, 1.5}) {
+    for (double knee : {-2.0, -1.0, 1.0, 2.0}) {
+      Vec3 q = Vec3(0.0, hip, knee).cwiseMax(lo).cwiseMin(hi);
+      Vec3 p;
+      Mat3 J;
+      for (int it = 0; it < 200; ++it) {
+        c.FootPositionAndJacobian(q, &p, &J);
+        const Vec3 e = p_target - p;
+        if (e.norm() < 1e-9) break;
+        const Mat3 A = J * J.transpose() + 1e-4 * Mat3::Identity();
+        q = (q + J.transpose() * A.ldlt().solve(e)).cwiseMax(lo).cwiseMin(hi);
+      }
+      c.FootPositionAndJacobian(q, &p, nullptr);
+      if ((p_target - p).norm() > 1e-6) continue;
+      std::array<Vec3, 3> anchor, axis;
+      c.Joints(q, &anchor, &axis);
+      // smaller is better: the first joint's angle, then a knee in front of the hip
+      const double score = std::abs(q[0]) + (anchor[2].x() > anchor[1].x() ? 1.0 : 0.0);
+      if (!found || score < best - 1e-9) {
+        found = true;
+        best = score;
+        *q_out = q;
+      }
+    }
+  }
+  return found;
+}
+
+// Distance of b from a, across `axis` (the part of b - a normal to it).
+double Across(const Vec3& a, const Vec3& b, const Vec3& axis) {
+  const Vec3 d = b - a;
+  return (d - d.dot(axis) * axis).norm();
+}
+
+}  // namespace
+
 LoadedRobot LoadRobot(const std::string& robot_yaml, const TerrainParams& terrain) {
+  CheckParams(terrain, "terrain");
   const RobotParams params = LoadRobotParams(robot_yaml);
-  LoadedRobot r{LoadScene(params.mjcf, terrain), {}};
-  r.robot = RobotDescription::Build(r.model.get(), params, robot_yaml);
+  Problems problems;
+  std::unique_ptr<MjcfDocument> doc = MjcfDocument::Load(params.mjcf, params.position_actuators, &problems);
+  problems.ThrowIfAny(robot_yaml);
+  LoadedRobot r{doc->Compile(terrain), {}};
+  Additions add;
+  RobotIndex index = ResolveRobot(r.model.get(), params, *doc, robot_yaml, &problems, &add);
+  problems.ThrowIfAny(robot_yaml);
+  if (!add.empty()) {
+    // what the controller needs and the MJCF lacks, added in memory; then compiled again
+    for (const Additions::Site& s : add.sites) {
+      const bool ok = s.geom.empty() ? doc->AddSiteToBody(s.body, s.name, s.pos, s.size)
+                                     : doc->AddSiteBesideGeom(s.geom, s.name, s.pos, s.size);
+      if (!ok) problems.Add(doc->path() + ": cannot add site '" + s.name + "': its body or geom has no element");
+    }
+    for (const Additions::Sensor& s : add.sensors) doc->AddSensor(s.type, s.name, s.site);
+    problems.ThrowIfAny(robot_yaml);
+    r.model = doc->Compile(terrain);
+    index = ResolveRobot(r.model.get(), params, *doc, robot_yaml, &problems, nullptr);
+    problems.ThrowIfAny(robot_yaml);
+  }
+  r.robot = RobotDescription::Build(r.model.get(), params, index, robot_yaml, &problems);
+  problems.ThrowIfAny(robot_yaml);
   return r;
 }
 
-void WholeBodyInertia(const mjModel* m, const RobotIndex& index, const Vec3& leg_q, Vec3* com_B,
+void WholeBodyInertia(const mjModel* m, const RobotIndex& index, const Vec12& q, Vec3* com_B,
                       Mat3* inertia_B) {
   DataPtr d = MakeData(m);
-  for (int k = 0; k < kNumJoints; ++k) d->qpos[index.qpos_adr[k]] = leg_q[k % kJointsPerLeg];
+  for (int k = 0; k < kNumJoints; ++k) d->qpos[index.qpos_adr[k]] = q[k];
   mj_kinematics(m, d.get());
   mj_comPos(m, d.get());
   const int torso = index.body_id;
@@ -127,59 +240,151 @@ void WholeBodyInertia(const mjModel* m, const RobotIndex& index, const Vec3& leg
   *inertia_B = R_WB.transpose() * I_W * R_WB;
 }
 
-RobotDescription RobotDescription::Build(const mjModel* m, const RobotParams& params,
-                                         const std::string& source) {
-  CheckParams(params, source);
-  if (params.leg_names.size() != kNumLegs) {
-    throw ConfigError(source + ": field 'leg_names' must list " + std::to_string(kNumLegs) + " legs");
-  }
-  if (params.joint_names.size() != kJointsPerLeg) {
-    throw ConfigError(source + ": field 'joint_names' must list " + std::to_string(kJointsPerLeg) +
-                      " joints per leg");
-  }
+RobotDescription RobotDescription::Build(const mjModel* m, const RobotParams& params, const RobotIndex& yaml_index,
+                                         const std::string& source, Problems* problems) {
   RobotDescription r;
   r.params = params;
-  if (m->nv != 6 + kNumJoints) {
-    throw ConfigError(source + " (" + params.mjcf + "): the model has " + std::to_string(m->nv) +
-                      " degrees of freedom; a robot has a free torso and " +
-                      std::to_string(kNumJoints) + " joints, " + std::to_string(6 + kNumJoints));
-  }
-  try {
-    r.index = RobotIndex::Build(m, params.torso_body, params.root_joint, params.leg_names,
-                                params.joint_names);
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      std::array<int, 3> joints;
-      for (int j = 0; j < kJointsPerLeg; ++j) joints[j] = r.index.joint_id[kJointsPerLeg * leg + j];
-      r.legs[leg] = LegChain(m, r.index.body_id, r.index.foot_site[leg], joints);
-    }
-  } catch (const std::runtime_error& e) {
-    throw ConfigError(source + " (" + params.mjcf + "): " + e.what());
-  }
-  // the leg order the gaits assume: FR, FL, HR, HL
+  // the chains in the YAML's leg order, then the controller's order from the hips
+  std::array<LegChain, kNumLegs> chains;
   for (int leg = 0; leg < kNumLegs; ++leg) {
+    std::array<int, 3> joints;
+    for (int j = 0; j < kJointsPerLeg; ++j) joints[j] = yaml_index.joint_id[kJointsPerLeg * leg + j];
+    try {
+      chains[leg] = LegChain(m, yaml_index.body_id, yaml_index.foot_site[leg], joints);
+    } catch (const std::runtime_error& e) {
+      problems->Add(source + " (" + params.mjcf + "): leg '" + params.leg_names[leg] + "': " + e.what());
+    }
+  }
+  if (!problems->empty()) return r;
+  std::array<int, kNumLegs> order;
+  order.fill(-1);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3& h = chains[leg].root_B();
+    const int at = (h.x() >= 0.0 ? 0 : 2) + (h.y() >= 0.0 ? 1 : 0);  // FR, FL, HR, HL
+    if (order[at] >= 0) {
+      problems->Add(source + ": field 'leg_names': legs '" + params.leg_names[order[at]] + "' and '" +
+                    params.leg_names[leg] + "' have their hips on the same side and end of the torso");
+      return r;
+    }
+    order[at] = leg;
+  }
+  r.index = yaml_index.Reordered(order);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    r.legs[leg] = chains[order[leg]];
+    r.params.leg_names[leg] = params.leg_names[order[leg]];
     const Vec3& h = r.legs[leg].root_B();
     r.side[leg] = h.y() >= 0.0 ? 1.0 : -1.0;
     r.front[leg] = h.x() >= 0.0 ? 1.0 : -1.0;
-    const double want_side = (leg == kFL || leg == kHL) ? 1.0 : -1.0;
-    const double want_front = leg <= kFL ? 1.0 : -1.0;
-    if (r.side[leg] != want_side || r.front[leg] != want_front) {
-      throw ConfigError(source + ": field 'leg_names' must list the legs right front, left front, "
-                        "right hind, left hind; leg '" + params.leg_names[leg] +
-                        "' is not where that order puts it");
-    }
   }
   r.foot_radius_m = m->geom_size[3 * r.index.foot_geom[0]];
+  for (int k = 0; k < kNumJoints; ++k) {
+    const int j = r.index.joint_id[k], a = r.index.actuator_id[k];
+    const bool limited = m->jnt_limited[j];
+    r.q_min[k] = limited ? m->jnt_range[2 * j] : -std::numeric_limits<double>::infinity();
+    r.q_max[k] = limited ? m->jnt_range[2 * j + 1] : std::numeric_limits<double>::infinity();
+    r.torque_limit_nm[k] = ActuatorTorqueLimit(m, a);
+    r.torque_per_control[k] = ActuatorTorquePerControl(m, a);
+  }
+
+  // the legs' reach: hip pitch axis to knee, knee to foot, across the joint axes
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    std::array<Vec3, 3> anchor, axis;
+    r.legs[leg].Joints(Vec3::Zero(), &anchor, &axis);
+    const Vec3 foot = r.legs[leg].FootPosition(Vec3::Zero());
+    r.leg_reach_m += (Across(anchor[1], anchor[2], axis[1]) + Across(anchor[2], foot, axis[2])) / kNumLegs;
+  }
+  // the stand pose: given, or the feet under the hips at the trotting height
+  const std::vector<double>& given = params.stand_q_rad;
+  for (int k = 0; k < kNumJoints && !given.empty(); ++k) {
+    r.stand_q[k] = given.size() == kNumJoints ? given[k] : given[k % kJointsPerLeg];
+  }
+  r.has_folded = !params.folded_q_rad.empty();
+  for (int k = 0; k < kNumJoints && r.has_folded; ++k) {
+    const std::vector<double>& f = params.folded_q_rad;
+    r.folded_q[k] = f.size() == kNumJoints ? f[k] : f[k % kJointsPerLeg];
+  }
+  r.folded_height_m = params.folded_height_m;
+  double hip_z = 0.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) hip_z += r.legs[leg].root_B().z() / kNumLegs;
+  if (params.body_height_m > 0.0) {
+    r.body_height_m = params.body_height_m;
+  } else if (!given.empty()) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const Vec3 q = r.stand_q.segment<3>(kJointsPerLeg * leg);
+      r.body_height_m += (r.foot_radius_m - r.legs[leg].FootPosition(q).z()) / kNumLegs;
+    }
+  } else {
+    r.body_height_m = params.stand_leg_extension * r.leg_reach_m - hip_z + r.foot_radius_m;
+  }
+  if (given.empty()) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const LegChain& c = r.legs[leg];
+      const Vec3 target(c.root_B().x(), c.FootPosition(Vec3::Zero()).y(), r.foot_radius_m - r.body_height_m);
+      const int k = kJointsPerLeg * leg;
+      Vec3 q;
+      if (!SolveFoot(c, target, r.q_min.segment<3>(k), r.q_max.segment<3>(k), &q)) {
+        problems->Add(source + ": leg '" + r.params.leg_names[leg] + "' cannot put its foot under its hip " +
+                      FormatNumber(r.body_height_m) + " m below the torso within its joint limits; give "
+                      "stand_q_rad, or a body_height_m or stand_leg_extension it can reach");
+        continue;
+      }
+      r.stand_q.segment<3>(k) = q;
+    }
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    std::array<Vec3, 3> anchor;
+    r.legs[leg].Joints(r.stand_q.segment<3>(kJointsPerLeg * leg), &anchor, &r.joint_axis_B[leg]);
+  }
+
   for (int b = 0; b < m->nbody; ++b) r.mass_kg += m->body_mass[b];
   WholeBodyInertia(m, r.index, r.StandPose(), &r.com_stand_B, &r.inertia_stand_B);
+  {
+    DataPtr d = MakeData(m);
+    for (int k = 0; k < kNumJoints; ++k) d->qpos[r.index.qpos_adr[k]] = r.stand_q[k];
+    mj_kinematics(m, d.get());
+    mj_comPos(m, d.get());
+    mj_crb(m, d.get());
+    for (int k = 0; k < kNumJoints; ++k) {
+      const int dof = r.index.dof_adr[k];
+      r.joint_inertia_stand[k % kJointsPerLeg] += d->qM[m->dof_Madr[dof]] / kNumLegs;
+    }
+  }
   r.mpc_mass_kg = params.mpc_mass_kg > 0.0 ? params.mpc_mass_kg : r.mass_kg;
-  const Vec3 given(params.mpc_inertia_kg_m2[0], params.mpc_inertia_kg_m2[1], params.mpc_inertia_kg_m2[2]);
-  r.mpc_inertia_B = given.minCoeff() > 0.0 ? given : Vec3(r.inertia_stand_B.diagonal());
+  const Vec3 given_inertia(params.mpc_inertia_kg_m2[0], params.mpc_inertia_kg_m2[1], params.mpc_inertia_kg_m2[2]);
+  r.mpc_inertia_B = given_inertia.minCoeff() > 0.0 ? given_inertia : Vec3(r.inertia_stand_B.diagonal());
   const double weight_n = r.mass_kg * kGravity;
   r.compensation_max_force_n = params.compensation_max_force_n > 0.0 ? params.compensation_max_force_n : weight_n;
   r.compensation_max_force_rate_n_per_s = params.compensation_max_force_rate_n_per_s > 0.0
                                               ? params.compensation_max_force_rate_n_per_s
                                               : weight_n / 0.001;
   return r;
+}
+
+Vec12 StaticStandTorques(const mjModel* m, const RobotDescription& r) {
+  DataPtr d = MakeData(m);
+  for (int k = 0; k < kNumJoints; ++k) d->qpos[r.index.qpos_adr[k]] = r.stand_q[k];
+  mj_kinematics(m, d.get());
+  mj_comPos(m, d.get());
+  std::vector<mjtNum> bias(m->nv);
+  mj_rne(m, d.get(), 0, bias.data());
+  // shares: rows sum, moment about y (x f), moment about x (y f)
+  Eigen::Matrix<double, 3, kNumLegs> A;
+  std::array<Vec3, kNumLegs> p_BF;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    p_BF[leg] = r.legs[leg].FootPosition(r.stand_q.segment<3>(kJointsPerLeg * leg)) - r.com_stand_B;
+    A.col(leg) = Vec3(1.0, p_BF[leg].x(), p_BF[leg].y());
+  }
+  const Vec4 f = A.transpose() * (A * A.transpose()).ldlt().solve(Vec3(r.mass_kg * kGravity, 0.0, 0.0));
+  Vec12 tau;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const int k = kJointsPerLeg * leg;
+    Vec3 p;
+    Mat3 J;
+    r.legs[leg].FootPositionAndJacobian(r.stand_q.segment<3>(k), &p, &J);
+    const Vec3 t = -J.transpose() * Vec3(0.0, 0.0, f[leg]);
+    for (int j = 0; j < kJointsPerLeg; ++j) tau[k + j] = bias[r.index.dof_adr[k + j]] + t[j];
+  }
+  return tau;
 }
 
 }  // namespace mmc::model

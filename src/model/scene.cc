@@ -1,9 +1,6 @@
 #include "model/scene.h"
 
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace mmc::model {
@@ -83,33 +80,6 @@ double TerrainProfile::Height(double x) const {
   if (i >= t.slope_count) return 0.0;
   const Segment s = SlopeSegment(t, i);
   return s.z0 + (x - s.x0) / (s.x1 - s.x0) * (s.z1 - s.z0);
-}
-
-ModelPtr LoadScene(const std::string& robot_xml_path, const TerrainParams& terrain) {
-  CheckParams(terrain, "terrain");
-  std::ifstream f(robot_xml_path);
-  if (!f) throw ConfigError(robot_xml_path + ": model file not found or unreadable");
-  std::stringstream robot;
-  robot << f.rdbuf();
-  const std::string robot_name = std::filesystem::path(robot_xml_path).filename().string();
-  const std::string scene = BuildSceneXml(terrain, robot_name);
-
-  // the VFS is large (it holds fixed arrays): keep it off the stack
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  auto add = [&](const std::string& name, const std::string& text) {
-    if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(text.size())) != 0) {
-      throw ConfigError(robot_xml_path + ": cannot stage '" + name + "' for MuJoCo");
-    }
-    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name.c_str())], text.data(), text.size());
-  };
-  add(robot_name, robot.str());
-  add("scene.xml", scene);
-  char error[1024] = "";
-  ModelPtr m(mj_loadXML("scene.xml", vfs.get(), error, sizeof(error)));
-  mj_deleteVFS(vfs.get());
-  if (!m) throw ConfigError(robot_xml_path + ": MuJoCo could not compile the model: " + error);
-  return m;
 }
 
 }  // namespace mmc::model

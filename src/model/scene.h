@@ -38,10 +38,6 @@ struct TerrainParams {
 // The MJCF text of a scene that includes `robot_file` (a name in the same directory).
 std::string BuildSceneXml(const TerrainParams& terrain, const std::string& robot_file);
 
-// Compiles the robot at `robot_xml_path` inside the terrain's scene. A missing or
-// malformed model is a ConfigError naming the file and MuJoCo's message.
-ModelPtr LoadScene(const std::string& robot_xml_path, const TerrainParams& terrain);
-
 // The ground height of a terrain: the surface formula the scene realises (tests hold the
 // compiled scene against it with ray casts). For metrics and safety, never the controller.
 class TerrainProfile {

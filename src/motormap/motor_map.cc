@@ -293,6 +293,9 @@ void MotorMap::Learn(ConstRef input, double reward, Ref output, double phase) {
           w_in_.row(i) += eta_in_now_ * (pending_in_.transpose() - w_in_.row(i));
           RefreshSearch(i);
           w_out_.row(i) += eta_out_now_ * (pending_out_.transpose() - w_out_.row(i));
+          if (params_.output_limit > 0.0) {
+            w_out_.row(i) = w_out_.row(i).cwiseMax(-params_.output_limit).cwiseMin(params_.output_limit);
+          }
         }
       }
       ++updates_;

@@ -86,6 +86,10 @@ struct MotorMapParams {
   std::vector<double> input_init_lo = {-1.0};     // initial w_in, uniform, per input
   std::vector<double> input_init_hi = {1.0};
   double output_init = 0.0;        // initial w_out uniform in [-this, this]
+  // > 0: every output weight is kept in [-this, this] after each update (anti-windup: a
+  // weight beyond the clamp its output meets downstream leaves exploration no effect to
+  // learn from); 0: unbounded, as the paper's rule
+  double output_limit = 0.0;
 
   // never-ending learning: the least plasticity kept
   double floor_eta_in = 0.05;
@@ -123,6 +127,7 @@ struct MotorMapParams {
     v("input_init_lo", input_init_lo, Range{-1e9, 1e9});
     v("input_init_hi", input_init_hi, Range{-1e9, 1e9});
     v("output_init", output_init, Range{0.0, 1e6});
+    v("output_limit", output_limit, Range{0.0, 1e9});
     v("floor_eta_in", floor_eta_in, Range{0.0, 1.0});
     v("floor_eta_out", floor_eta_out, Range{0.0, 1.0});
     v("floor_radius", floor_radius, Range{0.0, 1000.0});

@@ -14,7 +14,7 @@ Plant::Plant(const mjModel* nominal, const model::RobotDescription& robot,
       unloaded_(model::CopyModel(nominal)),
       load_(load),
       index_(robot.index),
-      actuator_(actuator),
+      actuator_(actuator, robot.params.motor, robot.torque_limit_nm),
       params_(params),
       rng_(seed) {
   CheckParams(params_, "plant");
@@ -93,23 +93,31 @@ void Plant::RestoreState(StateReader& r) {
 }
 
 void Plant::Reset(const InitialPose& pose) {
-  if (!pose.leg_q_rad.empty() && pose.leg_q_rad.size() != kJointsPerLeg) {
+  const std::size_t n = pose.leg_q_rad.size();
+  if (n != 0 && n != kJointsPerLeg && n != kNumJoints) {
     throw ConfigError("initial: field 'leg_q_rad' must list " + std::to_string(kJointsPerLeg) +
-                      " angles (one per joint of a leg), or none for the stand pose");
+                      " angles (every leg), " + std::to_string(kNumJoints) +
+                      " (legs in the controller's order), or none for the stand pose");
   }
-  const Vec3 leg_q = pose.leg_q_rad.empty()
-                         ? robot_->StandPose()
-                         : Vec3(pose.leg_q_rad[0], pose.leg_q_rad[1], pose.leg_q_rad[2]);
+  const bool folded = pose.posture == Posture::kFolded;
+  if (folded && !robot_->has_folded) {
+    throw ConfigError("initial: field 'posture' is folded, but the robot YAML (" + robot_->params.name +
+                      ") gives no folded_q_rad and folded_height_m");
+  }
+  Vec12 leg_q = folded ? robot_->folded_q : robot_->StandPose();
+  for (std::size_t k = 0; k < kNumJoints && n > 0; ++k) leg_q[k] = pose.leg_q_rad[n == kNumJoints ? k : k % kJointsPerLeg];
   mj_resetData(model_.get(), data_.get());
   double* qpos = data_->qpos + index_.root_qpos;
-  for (int k = 0; k < 3; ++k) qpos[k] = pose.p_WB_m[k];
+  for (int k = 0; k < 2; ++k) qpos[k] = pose.p_WB_m[k];
+  // a height of 0: the posture's
+  qpos[2] = pose.p_WB_m[2] > 0.0 ? pose.p_WB_m[2] : folded ? robot_->folded_height_m : robot_->body_height_m;
   const Quat q(RotationFromRpy(Vec3(pose.rpy_rad[0], pose.rpy_rad[1], pose.rpy_rad[2])));
   qpos[3] = q.w();
   qpos[4] = q.x();
   qpos[5] = q.y();
   qpos[6] = q.z();
   for (int k = 0; k < kNumJoints; ++k) {
-    data_->qpos[index_.qpos_adr[k]] = leg_q[k % kJointsPerLeg];
+    data_->qpos[index_.qpos_adr[k]] = leg_q[k];
   }
   tau_cmd_.setZero();
   tau_applied_.setZero();
@@ -123,8 +131,9 @@ void Plant::Reset(const InitialPose& pose) {
 void Plant::Step() {
   for (int k = 0; k < kNumJoints; ++k) {
     const double qd = data_->qvel[index_.dof_adr[k]];
-    tau_applied_[k] = actuator_.Torque(k % kJointsPerLeg, tau_cmd_[k], qd);
-    data_->ctrl[index_.actuator_id[k]] = tau_applied_[k];
+    tau_applied_[k] = actuator_.Torque(k, tau_cmd_[k], qd);
+    // the MJCF's actuator turns control into joint torque by its gear and gain
+    data_->ctrl[index_.actuator_id[k]] = tau_applied_[k] / robot_->torque_per_control[k];
   }
   mj_step2(model_.get(), data_.get());
   ++steps_;

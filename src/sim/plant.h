@@ -36,15 +36,23 @@ struct PlantParams {
   }
 };
 
+// Where the joint angles and the height of InitialPose default from: the robot's stand
+// pose at its trotting height, or its folded posture lying on the ground.
+enum class Posture { kStand, kFolded };
+inline constexpr Names<Posture, 2> kPostureNames = {{{Posture::kStand, "stand"}, {Posture::kFolded, "folded"}}};
+
 // The starting configuration: torso position and roll/pitch/yaw, joint angles.
 struct InitialPose {
-  std::array<double, 3> p_WB_m = {0.0, 0.0, 0.3};
+  Posture posture = Posture::kStand;
+  std::array<double, 3> p_WB_m = {0.0, 0.0, 0.0};  // a height of 0: the posture's
   std::array<double, 3> rpy_rad = {0.0, 0.0, 0.0};
-  // every leg, in joint order; empty: the robot's stand pose
+  // 3 angles for every leg (joint order), 12 (legs in the controller's order), or none:
+  // the posture's
   std::vector<double> leg_q_rad = {};
 
   template <class V>
   void Visit(V& v) {
+    v("posture", posture, kPostureNames);
     v("p_WB_m", p_WB_m, Range{-100.0, 100.0});
     v("rpy_rad", rpy_rad, Range{-3.2, 3.2});
     v("leg_q_rad", leg_q_rad, Range{-3.2, 3.2});
@@ -57,7 +65,7 @@ class Plant {
   Plant(const mjModel* nominal, const model::RobotDescription& robot, const model::LoadParams& load,
         const ActuatorParams& actuator, const PlantParams& params, std::uint64_t seed = 1);
 
-  // Throws ConfigError unless leg_q_rad is empty or has one angle per joint of a leg.
+  // Throws ConfigError unless leg_q_rad has 0, 3 or 12 angles.
   void Reset(const InitialPose& pose);
 
   // Changes the load at run time (the viewer's key): the plant's masses go back to the

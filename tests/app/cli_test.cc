@@ -84,7 +84,7 @@ TEST(CliTest, AnUnusableRobotOrOutputFolderIsBadInput) {
     std::string text = xml.str();
     text.replace(text.find("name=\"body\""), 11, "name=\"torso\"");
     std::ofstream(dir + "/robot.xml") << text;
-    std::ofstream(dir + "/robot.yaml") << "mjcf: robot.xml\n";
+    std::ofstream(dir + "/robot.yaml") << "mjcf: robot.xml\ntorso_body: body\n";
   }
   Output o = RunCli("run " + kStandUp + " --set robot=" + dir + "/robot.yaml --out " + dir + "/out");
   EXPECT_EQ(o.code, 2);
@@ -96,6 +96,42 @@ TEST(CliTest, AnUnusableRobotOrOutputFolderIsBadInput) {
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.text.find("--out '" + dir + "/a_file/out': cannot create the folder"), std::string::npos)
       << o.text;
+}
+
+TEST(CliTest, RobotLoadingProblemsExitTwoNamingTheFileAndTheElement) {
+  // our second quadruped's MJCF, each time with one problem a published model may have
+  const std::string dir = (std::filesystem::path(testing::TempDir()) / "cli_loading").lexically_normal().string();
+  std::filesystem::create_directories(dir);
+  std::stringstream xml, yaml;
+  xml << std::ifstream(mmc::DataPath("models/test_quadruped/test_quadruped.xml")).rdbuf();
+  yaml << std::ifstream(mmc::DataPath("models/test_quadruped/robot.yaml")).rdbuf();
+  auto with = [](std::string text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+  };
+  const std::string robot_yaml = with(yaml.str(), "mjcf: test_quadruped.xml", "mjcf: robot.xml");
+  struct Case {
+    std::string xml, yaml, where, what;
+  };
+  const std::vector<Case> cases = {
+      {with(xml.str(), R"(<motor name="rf_kn" joint="rf_kn" class="kn"/>)", R"(<position name="rf_kn" joint="rf_kn" kp="80"/>)"),
+       robot_yaml, dir + "/robot.xml:", "<position name=\"rf_kn\">: a position actuator"},
+      {with(xml.str(), R"(<geom name="rh_foot")", R"(<geom name="rh_sole")"), robot_yaml, dir + "/robot.yaml",
+       "field 'foot_geoms': the model has no geom 'rh_foot'"},
+      {xml.str(), robot_yaml + "joints: [\"{leg}_{joint}_joint\"]\n", dir + "/robot.yaml",
+       "12 problems loading the robot"},
+      {with(xml.str(), "<default>", R"(<asset><mesh name="hull" file="hull.stl"/></asset><default>)"), robot_yaml,
+       dir + "/robot.xml:", "<mesh name=\"hull\">: cannot read file 'hull.stl'"},
+  };
+  for (const Case& c : cases) {
+    std::ofstream(dir + "/robot.xml") << c.xml;
+    std::ofstream(dir + "/robot.yaml") << c.yaml;
+    const Output o = RunCli("info --set robot=" + dir + "/robot.yaml");
+    EXPECT_EQ(o.code, 2) << c.what;
+    EXPECT_NE(o.text.find(c.where), std::string::npos) << o.text;
+    EXPECT_NE(o.text.find(c.what), std::string::npos) << o.text;
+  }
 }
 
 // Starts a learning run, waits until its log is being written, sends `signal`, and

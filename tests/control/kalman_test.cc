@@ -32,7 +32,7 @@ struct OneStep {
     const Mat3 R(Eigen::AngleAxisd(0.5, Vec3::UnitZ()));
     sensors.q_WB = Quat(R);
     sensors.accel_B = R.transpose() * (a_W + Vec3(0, 0, kGravity));  // specific force
-    const Vec3 q_stand = robot.StandPose();
+    const Vec3 q_stand = robot.StandPose().head<3>();
     for (int leg = 0; leg < kNumLegs; ++leg) {
       Vec3 p_BF;
       Mat3 J;
@@ -109,7 +109,7 @@ TEST(KalmanTest, ConvergesToTheTruthFromAWrongStart) {
   KalmanEstimator kf(KalmanParams{}, mc.robot);
   kf.Reset(wrong);
   SensorData sensors;
-  const Vec3 q_stand = mc.robot.StandPose();
+  const Vec3 q_stand = mc.robot.StandPose().head<3>();
   double err_p = 0, err_v = 0, err_feet = 0;
   for (int i = 0; i < 4000; ++i) {  // 2 s
     Vec12 tau;

@@ -10,7 +10,7 @@ namespace {
 
 TEST(ControlNoAllocTest, WbicTicksDoNotAllocate) {
   const support::LoadedRobot& mc = support::MiniCheetah();
-  RobotState s = support::StateAt(mc.robot, mc.robot.StandPose(), Vec3(0.0, 0.0, 0.29));
+  RobotState s = support::StateAt(mc.robot, mc.robot.StandPose().head<3>(), Vec3(0.0, 0.0, 0.29));
   Wbic wbic(mc.model.get(), mc.robot, WbicParams{}, 0.4);
   WbicCommand cmd;
   cmd.p_des_W = Vec3(0.0, 0.0, 0.29);

@@ -118,7 +118,7 @@ TEST_F(WbicTrotTest, TheTorquesSatisfyTheFloatingBaseDynamics) {
 
 TEST(WbicTest, StandingForcesAndTorquesStayWithinTheLimits) {
   const support::LoadedRobot& mc = support::MiniCheetah();
-  const RobotState s = support::StateAt(mc.robot, mc.robot.StandPose(), Vec3(0.0, 0.0, 0.29));
+  const RobotState s = support::StateAt(mc.robot, mc.robot.StandPose().head<3>(), Vec3(0.0, 0.0, 0.29));
   WbicCommand cmd;
   cmd.p_des_W = s.p_WB;
   cmd.stance = {true, true, true, true};

@@ -188,10 +188,18 @@ TEST(SceneTest, MissingAndMalformedModelsAreClearErrors) {
     LoadScene("/no/such/robot.xml", TerrainParams{});
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("/no/such/robot.xml: model file not found"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("cannot read '/no/such/robot.xml'"), std::string::npos) << e.what();
   }
   const std::string path = testing::TempDir() + "/broken.xml";
   std::ofstream(path) << "<mujoco><worldbody><body></mujoco>";
+  try {
+    LoadScene(path, TerrainParams{});
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.xml:1: not well-formed XML"), std::string::npos) << e.what();
+  }
+  // well-formed, but not a model MuJoCo compiles
+  std::ofstream(path) << "<mujoco><worldbody><body><joint type=\"bogus\"/></body></worldbody></mujoco>";
   try {
     LoadScene(path, TerrainParams{});
     FAIL();

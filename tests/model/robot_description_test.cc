@@ -19,7 +19,8 @@ TEST(RobotDescriptionTest, TheMiniCheetahsFactsComeFromItsFiles) {
   // MIT's MPC body from the YAML, the whole-body values from the MJCF
   EXPECT_EQ(r.mpc_mass_kg, 9.0);
   EXPECT_EQ(r.mpc_inertia_B, Vec3(0.07, 0.26, 0.242));
-  EXPECT_EQ(r.StandPose(), Vec3(0.0, -0.8, 1.6));
+  EXPECT_EQ(Vec3(r.StandPose().head<3>()), Vec3(0.0, -0.8, 1.6));
+  EXPECT_EQ(r.StandPose().tail<3>(), r.StandPose().head<3>());
   EXPECT_EQ(r.foot_radius_m, 0.015);
   // the hips (first joints) where the MJCF puts the ab/ad joints, sides and ends from them
   EXPECT_LT((r.legs[kFR].root_B() - Vec3(0.19, -0.049, 0.0)).norm(), 1e-12);
@@ -36,7 +37,7 @@ TEST(RobotDescriptionTest, WholeBodyInertiaMatchesMujocosCompositeInertia) {
   const RobotDescription& r = mc.robot;
   // MuJoCo's composite rigid body of the torso's subtree, at the stand pose and level
   DataPtr d = MakeData(mc.model.get());
-  for (int k = 0; k < kNumJoints; ++k) d->qpos[r.index.qpos_adr[k]] = r.StandPose()[k % 3];
+  for (int k = 0; k < kNumJoints; ++k) d->qpos[r.index.qpos_adr[k]] = r.StandPose()[k];
   mj_forward(mc.model.get(), d.get());
   const mjtNum* c = d->crb + 10 * r.index.body_id;  // about the subtree COM, world axes
   Mat3 I;
@@ -71,19 +72,42 @@ TEST_F(BadRobotTest, ErrorsNameTheFileAndWhatIsWrong) {
   std::string e = Error("torso_body: trunk\n");
   EXPECT_NE(e.find("robot.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("'trunk'"), std::string::npos) << e;
-  e = Error("leg_names: [FL, FR, HR, HL]\n");
-  EXPECT_NE(e.find("leg_names"), std::string::npos) << e;
-  EXPECT_NE(e.find("'FL'"), std::string::npos) << e;
   e = Error("leg_names: [FR, FL, HR]\n");
   EXPECT_NE(e.find("must list 4 legs"), std::string::npos) << e;
   e = Error("joint_names: [abad, hip, hip]\n");
   EXPECT_NE(e.find("repeats 'hip'"), std::string::npos) << e;
   e = Error("body_height_m: -1\n");
   EXPECT_NE(e.find("body_height_m"), std::string::npos) << e;
-  EXPECT_NE(e.find("[0.02, 2]"), std::string::npos) << e;
+  EXPECT_NE(e.find("[0, 2]"), std::string::npos) << e;
   e = Error("joint_names: [abad, knee, hip]\n");
   EXPECT_NE(e.find("torso outwards"), std::string::npos) << e;
   EXPECT_EQ(Error("name: fine\n"), "");
+}
+
+TEST_F(BadRobotTest, TheLegOrderComesFromTheHips) {
+  const LoadedRobot& mc = support::MiniCheetah();
+  const LoadedRobot r = LoadRobot(Write("leg_names: [HL, FL, HR, FR]\n"), {});
+  EXPECT_EQ(r.robot.params.leg_names, (std::vector<std::string>{"FR", "FL", "HR", "HL"}));
+  EXPECT_EQ(r.robot.index.joint_id, mc.robot.index.joint_id);
+  EXPECT_EQ(r.robot.index.foot_geom, mc.robot.index.foot_geom);
+}
+
+TEST_F(BadRobotTest, TheStandPoseIsComputedWhereTheYamlGivesNone) {
+  // the Mini Cheetah without its stand pose and height: the feet under the hips at 0.65
+  // of the legs' reach, knees bent as the joint limits and the knee-behind rule choose
+  const LoadedRobot r = LoadRobot(Write("name: computed\n"), {});
+  EXPECT_NEAR(r.robot.leg_reach_m, 0.209 + 0.195, 1e-3);
+  EXPECT_NEAR(r.robot.body_height_m, 0.65 * r.robot.leg_reach_m + r.robot.foot_radius_m, 1e-9);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 q = r.robot.stand_q.segment<3>(3 * leg);
+    const Vec3 p = r.robot.legs[leg].FootPosition(q);
+    EXPECT_NEAR(p.x(), r.robot.legs[leg].root_B().x(), 1e-6) << leg;
+    EXPECT_NEAR(p.z(), r.robot.foot_radius_m - r.robot.body_height_m, 1e-6) << leg;
+    EXPECT_NEAR(q[0], 0.0, 1e-6) << leg;
+    // the Mini Cheetah's own posture has this sign pattern: hip negative, knee positive
+    EXPECT_LT(q[1], 0.0) << leg;
+    EXPECT_GT(q[2], 0.5) << leg;
+  }
 }
 
 }  // namespace

@@ -95,6 +95,23 @@ TEST(MotorMapTest, OneIterationMatchesEquationsThreeToFive) {
   EXPECT_NEAR(m.baselines()[s], p.sigma * 1.5, 1e-15);  // eq. 5 from b = 0
 }
 
+TEST(MotorMapTest, AnOutputLimitKeepsEveryWeightWithinIt) {
+  // a reward that grows with the first output: learning pushes that weight up without end
+  auto run = [](double limit) {
+    MotorMapParams p = SmallParams();
+    p.output_limit = limit;
+    p.epochs = 1000;
+    MotorMap m(p);
+    Vector o = Vector::Zero(3);
+    for (int i = 0; i < 400; ++i) m.Learn(Vector::Zero(2), o[0], o);
+    return m.output_weights();
+  };
+  const MotorMap::Matrix free = run(0.0), limited = run(2.0);
+  EXPECT_GT(free.col(0).maxCoeff(), 5.0);  // measured 9.66
+  EXPECT_LE(limited.cwiseAbs().maxCoeff(), 2.0);
+  EXPECT_GT(limited.col(0).maxCoeff(), 1.9);   // it still learns up to the limit
+}
+
 TEST(MotorMapTest, NoUpdateWhenRewardIncreaseIsBelowTheBaseline) {
   MotorMapParams p = SmallParams();
   p.baseline_update = BaselineUpdate::kOnUpdate;

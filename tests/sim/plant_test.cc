@@ -47,7 +47,7 @@ TEST_F(PlantTest, FeetReportContactWhenStanding) {
   Vec12 tau;
   for (int i = 0; i < 600; ++i) {
     plant.ReadState(&s);
-    for (int k = 0; k < kNumJoints; ++k) tau[k] = 80 * (robot_.StandPose()[k % 3] - s.q[k]) - s.qd[k];
+    for (int k = 0; k < kNumJoints; ++k) tau[k] = 80 * (robot_.StandPose()[k] - s.q[k]) - s.qd[k];
     plant.SetTorqueCommand(tau);
     plant.Step();
   }

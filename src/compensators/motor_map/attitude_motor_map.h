@@ -139,13 +139,13 @@ struct AttitudeMotorMapParams {
     v("output_filter_cycles", output_filter_cycles, Range{0.0, 1000.0});
     v("output_scale", output_scale, Range{-100.0, 100.0}, Labels{"f_x", "f_y", "f_z"});
     v("output_legs", output_legs, Range{-100.0, 100.0}, Labels{"FR", "FL", "HR", "HL"});
-    v("torque_alpha_nm", torque_alpha_nm, Range{0.0, 100.0});
+    v("torque_alpha_nm", torque_alpha_nm, Range{0.0, 1e4});
     v("learn_period_s", learn_period_s, Range{1e-4, 1.0});
     v("deploy_period_s", deploy_period_s, Range{1e-5, 1.0});
     v("beta", beta, Range{0.0, 100.0});
     v("pitch_ref_deg", pitch_ref_deg, Range{-45.0, 45.0});
     v("roll_ref_deg", roll_ref_deg, Range{-45.0, 45.0});
-    v("max_force_n", max_force_n, Range{0.0, 500.0});
+    v("max_force_n", max_force_n, Range{0.0, 1e4});
     v("mirror_symmetric", mirror_symmetric);
     v("enabled", enabled);
     v("toggle_times_s", toggle_times_s, Range{0.0, 1e6});

@@ -27,7 +27,7 @@ BodyModel BodyModelFor(const model::RobotDescription& robot, double mu) {
   b.mass_kg = robot.mpc_mass_kg;
   b.inertia_B = robot.mpc_inertia_B;
   b.com_B = robot.com_stand_B;
-  b.height_m = robot.params.body_height_m;
+  b.height_m = robot.body_height_m;
   b.mu = mu;
   return b;
 }

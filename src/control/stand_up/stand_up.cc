@@ -20,7 +20,7 @@ Vec12 StandUp::Update(const Tick& now, const RobotState& state) {
   const double s = std::clamp((state.time_s - t_start_s_) / params_.rise_time_s, 0.0, 1.0);
   const double b = s * s * (3.0 - 2.0 * s);
   for (int k = 0; k < kNumJoints; ++k) {
-    const double q_goal = q_stand_[k % kJointsPerLeg];
+    const double q_goal = q_stand_[k];
     const double q_des = q_start_[k] + b * (q_goal - q_start_[k]);
     tau_[k] = params_.kp * (q_des - state.q[k]) - params_.kd * state.qd[k];
   }

@@ -21,8 +21,8 @@ struct StandUpParams {
   template <class V>
   void Visit(V& v) {
     v("period_s", period_s, Range{1e-4, 0.1});
-    v("kp", kp, Range{0.0, 1000.0});
-    v("kd", kd, Range{0.0, 100.0});
+    v("kp", kp, Range{0.0, 1e5});
+    v("kd", kd, Range{0.0, 1e4});
     v("rise_time_s", rise_time_s, Range{0.01, 60.0});
   }
 };
@@ -44,7 +44,7 @@ class StandUp final : public WithState<StandUp, Controller> {
 
  private:
   StandUpParams params_;
-  Vec3 q_stand_;
+  Vec12 q_stand_;
   Rate rate_;
   Vec12 q_start_ = Vec12::Zero();
   Vec12 tau_ = Vec12::Zero();

@@ -68,7 +68,7 @@ void SwingPlanner::Update(const RobotState& s, const GaitPhase& phase, const Vec
     const Vec3 p_hip = s.p_WB + Rz * hip_B;
     Vec3 offset = v_des_W * ph.remaining_s + 0.5 * s.v_WB * ph.stance_duration_s +
                   params_.k_v * (s.v_WB - v_des_W) +
-                  0.5 * robot_->params.body_height_m / kGravity * s.v_WB.cross(w_des);
+                  0.5 * robot_->body_height_m / kGravity * s.v_WB.cross(w_des);
     for (int k = 0; k < 2; ++k) {
       offset[k] = std::clamp(offset[k], -params_.max_offset_m, params_.max_offset_m);
     }

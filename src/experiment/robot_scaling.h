@@ -1,0 +1,34 @@
+// A scenario tuned on one robot, run on another: every number that carries a unit of
+// mass, length or time is scaled by dynamic similarity (equal Froude number v^2 / (g l)):
+//   mass    s_m = m / m_ref                (whole robot)
+//   length  s_l = l / l_ref                (leg reach: hip pitch axis to foot, knee straight)
+//   time    s_t = sqrt(s_l)
+//   joint inertia s_I,j = H_jj / H_jj,ref  (the joint-space inertia's diagonal at the stand pose)
+// so a gain with units [M^a L^b T^c] is multiplied by s_m^a s_l^b s_t^c: a gait period by
+// s_t, a swing height by s_l, a force by s_m, a Cartesian stiffness by s_m / s_t^2, a
+// joint stiffness by s_I / s_t^2 and a cost weight by the inverse square of its error's
+// scale. Speeds commanded in m/s and the run's clock are the user's and stay as given.
+#pragma once
+
+#include "common/types.h"
+#include "model/robot_description.h"
+
+namespace mmc::experiment {
+
+struct Scenario;
+
+struct Similarity {
+  double mass = 1.0;
+  double length = 1.0;
+  double time = 1.0;
+  Vec3 joint_inertia = Vec3::Ones();  // per joint of a leg, torso outwards
+};
+
+// The scales that take `reference` (the robot the numbers were tuned on) to `robot`.
+Similarity SimilarityBetween(const model::RobotDescription& reference, const model::RobotDescription& robot);
+
+// Scales the scenario's controller, stand-up, safety and compensator numbers by `k`.
+// Periods stay whole numbers of the control period (locomotion.wbic.period_s).
+void ScaleScenario(const Similarity& k, Scenario* s);
+
+}  // namespace mmc::experiment
