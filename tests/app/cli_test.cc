@@ -134,6 +134,29 @@ TEST(CliTest, RobotLoadingProblemsExitTwoNamingTheFileAndTheElement) {
   }
 }
 
+TEST(CliTest, InfoExitsTwoWhenTheMotorsCannotHoldTheStandPose) {
+  // our second quadruped with knee motors of 1 N m: its hind knees need 4.2 N m to stand
+  const std::string dir = (std::filesystem::path(testing::TempDir()) / "cli_weak").lexically_normal().string();
+  std::filesystem::create_directories(dir);
+  std::stringstream xml, yaml;
+  xml << std::ifstream(mmc::DataPath("models/test_quadruped/test_quadruped.xml")).rdbuf();
+  yaml << std::ifstream(mmc::DataPath("models/test_quadruped/robot.yaml")).rdbuf();
+  std::string text = xml.str();
+  text.replace(text.find(R"(<motor ctrlrange="-26 26"/>)"), 27, R"(<motor ctrlrange="-1 1"/>)");
+  std::ofstream(dir + "/robot.xml") << text;
+  std::string y = yaml.str();
+  y.replace(y.find("mjcf: test_quadruped.xml"), 24, "mjcf: robot.xml");
+  std::ofstream(dir + "/robot.yaml") << y;
+  const Output o = RunCli("info --set robot=" + dir + "/robot.yaml");
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_NE(o.text.find("the robot cannot stand"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("422.227 % of the torque limit of joint 'rh_kn'"), std::string::npos) << o.text;
+  // with its own motors it stands, at a fraction of their limits
+  const Output ok = RunCli("info --set robot=" + mmc::DataPath("models/test_quadruped/robot.yaml"));
+  ASSERT_EQ(ok.code, 0) << ok.text;
+  EXPECT_LT(nlohmann::json::parse(ok.text)["stand_torque_of_limit_max"].get<double>(), 0.5);
+}
+
 // Starts a learning run, waits until its log is being written, sends `signal`, and
 // returns the run's exit code and the output folder.
 std::pair<int, std::string> RunAndSignal(const std::string& name, const char* signal) {
