@@ -14,10 +14,6 @@ namespace {
 
 Mat3 RotationOf(const mjtNum* quat) { return Quat(quat[0], quat[1], quat[2], quat[3]).toRotationMatrix(); }
 
-}  // namespace
-
-namespace {
-
 // `value` with every "${VAR}" replaced by the environment variable VAR; an unset one is
 // a ConfigError naming the field.
 std::string ExpandEnv(const std::string& value, const std::string& source, const std::string& field) {
