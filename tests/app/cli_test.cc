@@ -98,36 +98,53 @@ TEST(CliTest, AnUnusableRobotOrOutputFolderIsBadInput) {
       << o.text;
 }
 
-TEST(CliTest, RobotLoadingProblemsExitTwoNamingTheFileAndTheElement) {
-  // our second quadruped's MJCF, each time with one problem a published model may have
-  const std::string dir = (std::filesystem::path(testing::TempDir()) / "cli_loading").lexically_normal().string();
-  std::filesystem::create_directories(dir);
-  std::stringstream xml, yaml;
-  xml << std::ifstream(mmc::DataPath("models/test_quadruped/test_quadruped.xml")).rdbuf();
-  yaml << std::ifstream(mmc::DataPath("models/test_quadruped/robot.yaml")).rdbuf();
-  auto with = [](std::string text, const std::string& from, const std::string& to) {
+// Our second quadruped's MJCF and robot YAML, to be written with one change each.
+struct TestQuadrupedFiles {
+  std::string dir, xml, yaml;
+  explicit TestQuadrupedFiles(const std::string& name)
+      : dir((std::filesystem::path(testing::TempDir()) / name).lexically_normal().string()) {
+    std::filesystem::create_directories(dir);
+    std::stringstream x, y;
+    x << std::ifstream(mmc::DataPath("models/test_quadruped/test_quadruped.xml")).rdbuf();
+    y << std::ifstream(mmc::DataPath("models/test_quadruped/robot.yaml")).rdbuf();
+    xml = x.str();
+    yaml = With(y.str(), "mjcf: test_quadruped.xml", "mjcf: robot.xml");
+  }
+  // `text` with its first `from` replaced by `to`; a failure if there is none.
+  static std::string With(std::string text, const std::string& from, const std::string& to) {
     const std::size_t at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     return at == std::string::npos ? text : text.replace(at, from.size(), to);
-  };
-  const std::string robot_yaml = with(yaml.str(), "mjcf: test_quadruped.xml", "mjcf: robot.xml");
+  }
+  // Writes robot.xml and robot.yaml; returns the YAML's path.
+  std::string Write(const std::string& robot_xml, const std::string& robot_yaml) const {
+    std::ofstream(dir + "/robot.xml") << robot_xml;
+    std::ofstream(dir + "/robot.yaml") << robot_yaml;
+    return dir + "/robot.yaml";
+  }
+};
+
+TEST(CliTest, RobotLoadingProblemsExitTwoNamingTheFileAndTheElement) {
+  // our second quadruped's MJCF, each time with one problem a published model may have
+  const TestQuadrupedFiles f("cli_loading");
+  const std::string& dir = f.dir;
+  const auto with = &TestQuadrupedFiles::With;
+  const std::string& robot_yaml = f.yaml;
   struct Case {
     std::string xml, yaml, where, what;
   };
   const std::vector<Case> cases = {
-      {with(xml.str(), R"(<motor name="rf_kn" joint="rf_kn" class="kn"/>)", R"(<position name="rf_kn" joint="rf_kn" kp="80"/>)"),
+      {with(f.xml, R"(<motor name="rf_kn" joint="rf_kn" class="kn"/>)", R"(<position name="rf_kn" joint="rf_kn" kp="80"/>)"),
        robot_yaml, dir + "/robot.xml:", "<position name=\"rf_kn\">: a position actuator"},
-      {with(xml.str(), R"(<geom name="rh_foot")", R"(<geom name="rh_sole")"), robot_yaml, dir + "/robot.yaml",
+      {with(f.xml, R"(<geom name="rh_foot")", R"(<geom name="rh_sole")"), robot_yaml, dir + "/robot.yaml",
        "field 'foot_geoms': the model has no geom 'rh_foot'"},
-      {xml.str(), robot_yaml + "joints: [\"{leg}_{joint}_joint\"]\n", dir + "/robot.yaml",
+      {f.xml, robot_yaml + "joints: [\"{leg}_{joint}_joint\"]\n", dir + "/robot.yaml",
        "12 problems loading the robot"},
-      {with(xml.str(), "<default>", R"(<asset><mesh name="hull" file="hull.stl"/></asset><default>)"), robot_yaml,
+      {with(f.xml, "<default>", R"(<asset><mesh name="hull" file="hull.stl"/></asset><default>)"), robot_yaml,
        dir + "/robot.xml:", "<mesh name=\"hull\">: cannot read file 'hull.stl'"},
   };
   for (const Case& c : cases) {
-    std::ofstream(dir + "/robot.xml") << c.xml;
-    std::ofstream(dir + "/robot.yaml") << c.yaml;
-    const Output o = RunCli("info --set robot=" + dir + "/robot.yaml");
+    const Output o = RunCli("info --set robot=" + f.Write(c.xml, c.yaml));
     EXPECT_EQ(o.code, 2) << c.what;
     EXPECT_NE(o.text.find(c.where), std::string::npos) << o.text;
     EXPECT_NE(o.text.find(c.what), std::string::npos) << o.text;
@@ -136,18 +153,10 @@ TEST(CliTest, RobotLoadingProblemsExitTwoNamingTheFileAndTheElement) {
 
 TEST(CliTest, InfoExitsTwoWhenTheMotorsCannotHoldTheStandPose) {
   // our second quadruped with knee motors of 1 N m: its hind knees need 4.2 N m to stand
-  const std::string dir = (std::filesystem::path(testing::TempDir()) / "cli_weak").lexically_normal().string();
-  std::filesystem::create_directories(dir);
-  std::stringstream xml, yaml;
-  xml << std::ifstream(mmc::DataPath("models/test_quadruped/test_quadruped.xml")).rdbuf();
-  yaml << std::ifstream(mmc::DataPath("models/test_quadruped/robot.yaml")).rdbuf();
-  std::string text = xml.str();
-  text.replace(text.find(R"(<motor ctrlrange="-26 26"/>)"), 27, R"(<motor ctrlrange="-1 1"/>)");
-  std::ofstream(dir + "/robot.xml") << text;
-  std::string y = yaml.str();
-  y.replace(y.find("mjcf: test_quadruped.xml"), 24, "mjcf: robot.xml");
-  std::ofstream(dir + "/robot.yaml") << y;
-  const Output o = RunCli("info --set robot=" + dir + "/robot.yaml");
+  const TestQuadrupedFiles f("cli_weak");
+  const std::string robot = f.Write(
+      TestQuadrupedFiles::With(f.xml, R"(<motor ctrlrange="-26 26"/>)", R"(<motor ctrlrange="-1 1"/>)"), f.yaml);
+  const Output o = RunCli("info --set robot=" + robot);
   EXPECT_EQ(o.code, 2) << o.text;
   EXPECT_NE(o.text.find("the robot cannot stand"), std::string::npos) << o.text;
   EXPECT_NE(o.text.find("422.227 % of the torque limit of joint 'rh_kn'"), std::string::npos) << o.text;
