@@ -117,6 +117,17 @@ set_tests_properties(LayeringTest.upward_include PROPERTIES
 
 set_tests_properties(LayeringTest.upward_include LayeringTest.own_include PROPERTIES LABELS unit)
 
+# Every file a test writes is in a folder of its own (tests/support/test_dir.h): the lint
+# fails on a fixed path under the temporary folder, and is shown one to catch.
+set(temp_lint /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/build/temp_paths_lint.py)
+add_test(NAME TempPathsLint.TheTestsNameNoFixedTemporaryPath COMMAND ${temp_lint} ${PROJECT_SOURCE_DIR})
+add_test(NAME TempPathsLint.AFixedTemporaryPathIsFound
+         COMMAND ${temp_lint} --text fixed.cc "std::ofstream(::testing::TempDir() + \"/map.bin\");")
+set_tests_properties(TempPathsLint.AFixedTemporaryPathIsFound PROPERTIES
+                     PASS_REGULAR_EXPRESSION "fixed.cc:1: a fixed path under the temporary folder")
+set_tests_properties(TempPathsLint.TheTestsNameNoFixedTemporaryPath TempPathsLint.AFixedTemporaryPathIsFound
+                     PROPERTIES LABELS unit)
+
 # An installed cheetah-mmc runs from anywhere.
 add_test(NAME InstallTest.RunsFromAnotherFolder
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build/install_test.sh ${CMAKE_BINARY_DIR})

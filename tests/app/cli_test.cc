@@ -14,10 +14,12 @@
 #include "common/resources.h"
 #include "sim/csv_log.h"
 #include "support/shell.h"
+#include "support/test_dir.h"
 
 namespace {
 
 using Output = mmc::testing::ShellOutput;
+using mmc::testing::TestDir;
 
 Output RunCli(const std::string& args) { return mmc::testing::RunShell(std::string(MMC_CLI) + " " + args); }
 
@@ -37,8 +39,8 @@ TEST(CliTest, InfoReportsNominalAndPlantMasses) {
 }
 
 TEST(CliTest, RunWritesResolvedScenarioLogAndSummary) {
-  const std::string out = testing::TempDir() + "/cli_run";
-  std::filesystem::remove_all(out);
+  const TestDir dir;
+  const std::string out = dir / "run";
   const Output o = RunCli("run " + kStandUp + " --set duration_s=3 --set log.metrics_start_s=2 --out " + out);
   ASSERT_EQ(o.code, 0) << o.text;
   std::ifstream summary(out + "/summary.json");
@@ -75,8 +77,8 @@ TEST(CliTest, BadInputIsExitCodeTwoWithAClearMessage) {
 
 TEST(CliTest, AnUnusableRobotOrOutputFolderIsBadInput) {
   // a model that compiles but has no torso of the YAML's name
-  const std::string dir = testing::TempDir() + "/cli_bad_robot";
-  std::filesystem::create_directories(dir);
+  const TestDir test_dir;
+  const std::string& dir = test_dir.path();
   {
     std::ifstream in(mmc::DataPath("models/mini_cheetah/mini_cheetah.xml"));
     std::stringstream xml;
@@ -100,10 +102,10 @@ TEST(CliTest, AnUnusableRobotOrOutputFolderIsBadInput) {
 
 // Our second quadruped's MJCF and robot YAML, to be written with one change each.
 struct TestQuadrupedFiles {
-  std::string dir, xml, yaml;
-  explicit TestQuadrupedFiles(const std::string& name)
-      : dir((std::filesystem::path(testing::TempDir()) / name).lexically_normal().string()) {
-    std::filesystem::create_directories(dir);
+  const TestDir test_dir;
+  const std::string dir = test_dir.path();
+  std::string xml, yaml;
+  TestQuadrupedFiles() {
     std::stringstream x, y;
     x << std::ifstream(mmc::DataPath("models/test_quadruped/test_quadruped.xml")).rdbuf();
     y << std::ifstream(mmc::DataPath("models/test_quadruped/robot.yaml")).rdbuf();
@@ -126,7 +128,7 @@ struct TestQuadrupedFiles {
 
 TEST(CliTest, RobotLoadingProblemsExitTwoNamingTheFileAndTheElement) {
   // our second quadruped's MJCF, each time with one problem a published model may have
-  const TestQuadrupedFiles f("cli_loading");
+  const TestQuadrupedFiles f;
   const std::string& dir = f.dir;
   const auto with = &TestQuadrupedFiles::With;
   const std::string& robot_yaml = f.yaml;
@@ -153,7 +155,7 @@ TEST(CliTest, RobotLoadingProblemsExitTwoNamingTheFileAndTheElement) {
 
 TEST(CliTest, InfoExitsTwoWhenTheMotorsCannotHoldTheStandPose) {
   // our second quadruped with knee motors of 1 N m: its hind knees need 4.2 N m to stand
-  const TestQuadrupedFiles f("cli_weak");
+  const TestQuadrupedFiles f;
   const std::string robot = f.Write(
       TestQuadrupedFiles::With(f.xml, R"(<motor ctrlrange="-26 26"/>)", R"(<motor ctrlrange="-1 1"/>)"), f.yaml);
   const Output o = RunCli("info --set robot=" + robot);
@@ -166,23 +168,23 @@ TEST(CliTest, InfoExitsTwoWhenTheMotorsCannotHoldTheStandPose) {
   EXPECT_LT(nlohmann::json::parse(ok.text)["stand_torque_of_limit_max"].get<double>(), 0.5);
 }
 
-// Starts a learning run, waits until its log is being written, sends `signal`, and
-// returns the run's exit code and the output folder.
-std::pair<int, std::string> RunAndSignal(const std::string& name, const char* signal) {
-  const std::string out = testing::TempDir() + "/" + name;
-  std::filesystem::remove_all(out);
+// Starts a learning run into `out`, waits until its log is being written, sends `signal`,
+// and returns the run's exit code.
+int RunAndSignal(const std::string& out, const char* signal) {
   const Output o = mmc::testing::RunShell(
       std::string(MMC_CLI) + " run " + mmc::DataPath("experiments/paper/learn_in_place.yaml") +
       " --set duration_s=60 --set log.metrics_start_s=50 --out " + out + " > /dev/null 2>&1 & pid=$!; "
       "for i in $(seq 600); do [ -f " + out + "/log.csv.tmp ] && break; sleep 0.01; done; "
       "sleep 1; kill -" + signal + " $pid; wait $pid; exit $?");
-  return {o.code, out};
+  return o.code;
 }
 
 TEST(CliTest, SigintAndSigtermStopTheRunAndWriteItsResults) {
+  const TestDir dir;
   for (const auto& [signal, number, code] :
        {std::tuple{"INT", 2, 130}, std::tuple{"TERM", 15, 143}}) {
-    const auto [rc, out] = RunAndSignal(std::string("cli_signal_") + signal, signal);
+    const std::string out = dir / signal;
+    const int rc = RunAndSignal(out, signal);
     EXPECT_EQ(rc, code) << signal;
     std::ifstream summary(out + "/summary.json");
     ASSERT_TRUE(summary) << signal;
@@ -210,10 +212,9 @@ std::string ReadAll(const std::string& path) {
 TEST(CliTest, AKilledLearningRunResumesToTheSameMapBitForBit) {
   const std::string scenario = mmc::DataPath("experiments/paper/learn_in_place.yaml") +
                                " --set duration_s=12 --set log.metrics_start_s=6 --set checkpoint_period_s=0.5";
-  const std::string alone = testing::TempDir() + "/cli_resume_alone";
-  const std::string killed = testing::TempDir() + "/cli_resume_killed";
-  std::filesystem::remove_all(alone);
-  std::filesystem::remove_all(killed);
+  const TestDir dir;
+  const std::string alone = dir / "alone";
+  const std::string killed = dir / "killed";
   ASSERT_EQ(RunCli("run " + scenario + " --out " + alone).code, 0);
   EXPECT_FALSE(std::filesystem::exists(alone + "/checkpoint.bin"));  // gone once it ended
   const Output k = mmc::testing::RunShell(
@@ -237,8 +238,8 @@ TEST(CliTest, AKilledLearningRunResumesToTheSameMapBitForBit) {
 }
 
 TEST(CliTest, ResumingWithoutACheckpointIsBadInput) {
-  const std::string out = testing::TempDir() + "/cli_resume_none";
-  std::filesystem::remove_all(out);
+  const TestDir dir;
+  const std::string out = dir / "run";
   ASSERT_EQ(RunCli("run " + kStandUp + " --set duration_s=0.3 --set log.metrics_start_s=0 --out " + out).code, 0);
   const Output o = RunCli("run --resume " + out);
   EXPECT_EQ(o.code, 2);
@@ -248,7 +249,8 @@ TEST(CliTest, ResumingWithoutACheckpointIsBadInput) {
 // On a terminal (script(1) gives the run one) a progress line is redrawn a few times a
 // second, and erased before the summary; --quiet and a pipe get none.
 TEST(CliTest, ATerminalShowsAProgressLineAndQuietOrAPipeDoNot) {
-  const std::string out = testing::TempDir() + "/cli_progress";
+  const TestDir dir;
+  const std::string out = dir / "run";
   const std::string run = std::string(MMC_CLI) + " run " + mmc::DataPath("experiments/trot_in_place.yaml") +
                           " --set duration_s=6 --out " + out;
   const Output tty = mmc::testing::RunShell("script -qec '" + run + "' /dev/null");
@@ -285,19 +287,20 @@ TEST(CliTest, TheMitBackendInABuildWithoutItSaysHowToBuildIt) {
 #ifdef MMC_HAVE_CHEETAH_SOFTWARE
   GTEST_SKIP() << "this build has the mit backend: tests/mit/mit_backend_test.cc runs it";
 #endif
+  const TestDir dir;
   const Output o = RunCli("run " + mmc::DataPath("experiments/mit/trot_in_place.yaml") + " --quiet --out " +
-                          testing::TempDir() + "/cli_mit");
+                          dir / "run");
   EXPECT_EQ(o.code, 2) << o.text;
   EXPECT_NE(o.text.find("field 'locomotion.backend': 'mit' needs a build with MIT's Cheetah-Software "
                         "(cmake -DMMC_CHEETAH_SOFTWARE=ON"),
             std::string::npos)
       << o.text;
-  EXPECT_FALSE(std::filesystem::exists(testing::TempDir() + "/cli_mit/summary.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "run/summary.json"));
 }
 
 TEST(CliTest, BadInputIsExitTwoWithTheInputNamed) {
-  const std::string dir = testing::TempDir() + "/cli_bad_input";
-  std::filesystem::remove_all(dir);
+  const TestDir test_dir;
+  const std::string& dir = test_dir.path();
   std::filesystem::create_directories(dir + "/a_folder");
   std::ofstream(dir + "/empty.yaml");
   std::ofstream(dir + "/binary.yaml", std::ios::binary) << std::string("a: 1\0\x01\x02\xff", 8);
@@ -367,8 +370,8 @@ double PeakAppliedForce(const std::string& log_path) {
 }
 
 TEST(CliTest, TenTimesTheMapsOutputIsClampedToTheRobotsLimit) {
-  const std::string dir = testing::TempDir() + "/cli_safety";
-  std::filesystem::remove_all(dir);
+  const TestDir test_dir;
+  const std::string& dir = test_dir.path();
   const std::string paper = mmc::DataPath("experiments/paper/");
   Output o = RunCli("run " + paper + "learn_in_place.yaml --set profile=tuned --set duration_s=7 " +
                     "--set log.metrics_start_s=4 --quiet --out " + dir + "/learn");

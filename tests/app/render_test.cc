@@ -6,6 +6,7 @@
 
 #include "common/resources.h"
 #include "support/shell.h"
+#include "support/test_dir.h"
 
 namespace {
 
@@ -36,8 +37,8 @@ int BrightPixels(const std::vector<unsigned char>& rgb, int level) {
 }
 
 TEST(RenderTest, SnapshotShowsTheStandingRobot) {
-  const std::string dir = testing::TempDir() + "/render_snap";
-  std::filesystem::remove_all(dir);
+  const mmc::testing::TestDir test_dir;
+  const std::string& dir = test_dir.path();
   const Output o = RunShell(kXvfb + kCli + " render " + kScenario +
                          " --set locomotion.gait=stand --set duration_s=1 --set log.metrics_start_s=0 --snapshot 0.8 --out " + dir);
   ASSERT_EQ(o.code, 0) << o.text;
@@ -52,8 +53,8 @@ TEST(RenderTest, SnapshotShowsTheStandingRobot) {
 }
 
 TEST(RenderTest, TwoSecondVideoHasSixtyFrames) {
-  const std::string video = testing::TempDir() + "/render_video.mp4";
-  std::filesystem::remove(video);
+  const mmc::testing::TestDir dir;
+  const std::string video = dir / "video.mp4";
   const Output o = RunShell(kXvfb + kCli + " render " + kScenario + " --set duration_s=2 --set log.metrics_start_s=0 --fps 30 --video " + video);
   ASSERT_EQ(o.code, 0) << o.text;
   const Output probe = RunShell("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
@@ -62,8 +63,9 @@ TEST(RenderTest, TwoSecondVideoHasSixtyFrames) {
 }
 
 TEST(RenderTest, WithoutADisplayItSaysSoAndExitsNonZero) {
+  const mmc::testing::TestDir dir;
   const Output o = RunShell("env -u DISPLAY -u WAYLAND_DISPLAY " + kCli + " render " + kScenario +
-                         " --set duration_s=0.3 --set log.metrics_start_s=0 --snapshot 0 --out " + testing::TempDir());
+                         " --set duration_s=0.3 --set log.metrics_start_s=0 --snapshot 0 --out " + dir.path());
   EXPECT_EQ(o.code, 3) << o.text;
   EXPECT_NE(o.text.find("no OpenGL context"), std::string::npos) << o.text;
   EXPECT_NE(o.text.find("xvfb-run"), std::string::npos) << o.text;

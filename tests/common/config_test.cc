@@ -5,6 +5,8 @@
 #include <cmath>
 #include <fstream>
 
+#include "support/test_dir.h"
+
 namespace mmc {
 namespace {
 
@@ -127,7 +129,8 @@ TEST(ConfigTest, MissingAndMalformedFiles) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/file.yaml: no such file"), std::string::npos);
   }
-  const std::string path = testing::TempDir() + "/bad.yaml";
+  const mmc::testing::TestDir dir;
+  const std::string path = dir / "bad.yaml";
   std::ofstream(path) << "a: [1, 2\n";
   try {
     LoadYamlFile(path);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "control/gait/gait.h"
+#include "support/test_dir.h"
 
 namespace mmc::compensators {
 using control::GaitPhase;
@@ -304,7 +305,8 @@ TEST(AttitudeMotorMapTest, TheRollMapIsSavedAndLoadedBesideThePitchMap) {
   s.rpy.x() = 0.05;
   CompensatorOutput out;
   for (int i = 0; i < 50; ++i) learned.Update(s, {}, &out);
-  const std::string file = ::testing::TempDir() + "/attitude_map.bin";
+  const mmc::testing::TestDir dir;
+  const std::string file = dir / "attitude_map.bin";
   learned.Save(file);
   p.load_file = file;
   const AttitudeMotorMap loaded(p);

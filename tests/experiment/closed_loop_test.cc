@@ -13,6 +13,7 @@
 #include "experiment/runner.h"
 #include "experiment/signals.h"
 #include "model/load.h"
+#include "support/test_dir.h"
 
 namespace mmc::experiment {
 namespace {
@@ -141,9 +142,9 @@ TEST(ClosedLoopTest, LoadEventsAreCheckedWhenTheScenarioLoads) {
 // The divergence watchdog: a NaN injected into the torques or the state ends the run as
 // diverged, names where and when, and never reaches the log.
 TEST(ClosedLoopTest, ANaNStopsTheRunAsDivergedAndNeverReachesTheLog) {
+  const mmc::testing::TestDir test_dir;
   for (const std::string component : {"torques", "state"}) {
-    const std::string dir = ::testing::TempDir() + "/diverged_" + component;
-    std::filesystem::remove_all(dir);
+    const std::string dir = test_dir / component;
     std::filesystem::create_directories(dir);
     const Scenario s = Walk("1");
     RunDriver driver(s);

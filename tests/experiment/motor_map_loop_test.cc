@@ -9,6 +9,7 @@
 #include "common/resources.h"
 #include "experiment/closed_loop.h"
 #include "experiment/runner.h"
+#include "support/test_dir.h"
 
 namespace mmc::experiment {
 namespace {
@@ -22,10 +23,9 @@ Scenario Load(const std::string& file, std::vector<std::string> overrides) {
   return LoadScenario(DataPath("experiments/paper/" + file), overrides);
 }
 
-// Learns for `learn_s` after 2 s of trot with the map off, saves the map, returns its path.
-std::string LearnMap(const std::string& tag, double load, double learn_s, int seed = 1) {
-  const std::string dir = ::testing::TempDir() + "/mm_" + tag;
-  std::filesystem::remove_all(dir);
+// Learns for `learn_s` after 2 s of trot with the map off, saves the map into the run's
+// folder `dir`, returns its path.
+std::string LearnMap(const std::string& dir, double load, double learn_s, int seed = 1) {
   const RunResult r = RunScenario(
       Load("learn_in_place.yaml", {"duration_s=" + std::to_string(2.0 + learn_s),
                                    "log.metrics_start_s=" + std::to_string(learn_s),
@@ -48,7 +48,8 @@ RunResult Deploy(const std::string& map, double load, std::vector<std::string> e
 }
 
 TEST(MotorMapLoopTest, ShortLearningHalvesTheLoadedPitchError) {
-  const std::string map = LearnMap("loaded", 2.0, 20.0);
+  const mmc::testing::TestDir dir;
+  const std::string map = LearnMap(dir / "learn", 2.0, 20.0);
   const RunResult r = Deploy(map, 2.0);
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_reason;
   ASSERT_EQ(r.compensators.at("windows").size(), 2u);
@@ -62,7 +63,8 @@ TEST(MotorMapLoopTest, ShortLearningHalvesTheLoadedPitchError) {
 }
 
 TEST(MotorMapLoopTest, DeployingAtTenKilohertzKeepsTheTrot) {
-  const std::string map = LearnMap("fast", 2.0, 20.0);
+  const mmc::testing::TestDir dir;
+  const std::string map = LearnMap(dir / "learn", 2.0, 20.0);
   // physics at 0.1 ms and the map looked up every step, switched on suddenly at 2 s
   const RunResult r = RunScenario(
       Load("test_in_place.yaml", {"duration_s=6", "motor_map.toggle_times_s=[2.0]",
@@ -80,8 +82,9 @@ TEST(MotorMapLoopTest, OnTheNominalRobotTheMapDoesNotHurt) {
   // With nothing to cancel but the trot's own 0.33 deg lean, 60 s of learning leaves a
   // small, seed-dependent residual (seeds 1-3 measured 0.40, 0.28, -0.04 deg; 20 s gave
   // -0.80 to +0.93), never a lean of the size of the load's 3 deg.
+  const mmc::testing::TestDir dir;
   for (int seed = 1; seed <= 3; ++seed) {
-    const std::string map = LearnMap("nominal_" + std::to_string(seed), 1.0, 60.0, seed);
+    const std::string map = LearnMap(dir / ("seed_" + std::to_string(seed)), 1.0, 60.0, seed);
     const RunResult r = Deploy(map, 1.0);
     ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_reason;
     const double off = Window(r, 0, "mean_pitch_deg"), on = Window(r, 1, "mean_pitch_deg");
@@ -91,9 +94,10 @@ TEST(MotorMapLoopTest, OnTheNominalRobotTheMapDoesNotHurt) {
 }
 
 TEST(MotorMapLoopTest, ASavedMapReloadsToIdenticalBehaviour) {
-  const std::string map = LearnMap("reload", 2.0, 5.0);
+  const mmc::testing::TestDir dir;
+  const std::string map = LearnMap(dir / "learn", 2.0, 5.0);
   const motormap::MotorMap a = motormap::MotorMap::Load(map);
-  const std::string copy = ::testing::TempDir() + "/mm_reload/copy.bin";
+  const std::string copy = dir / "copy.bin";
   a.Save(copy);
   const RunResult r1 = Deploy(map, 2.0, {"duration_s=7", "log.window_settle_s=0.5"});
   const RunResult r2 = Deploy(copy, 2.0, {"duration_s=7", "log.window_settle_s=0.5"});
@@ -135,7 +139,8 @@ TEST(MotorMapLoopTest, TheAttitudeMapCancelsMostOfALateralPayloadsRoll) {
 }
 
 TEST(MotorMapLoopTest, BadMapFileIsAClearConfigError) {
-  const std::string bad = ::testing::TempDir() + "/not_a_map.bin";
+  const mmc::testing::TestDir dir;
+  const std::string bad = dir / "not_a_map.bin";
   std::ofstream(bad) << "garbage";
   try {
     ClosedLoop sim(Load("test_in_place.yaml", {"motor_map.load_file=" + bad}));

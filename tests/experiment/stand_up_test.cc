@@ -4,6 +4,7 @@
 #include "common/resources.h"
 #include "experiment/runner.h"
 #include "support/mini_cheetah_fk.h"
+#include "support/test_dir.h"
 
 namespace mmc::experiment {
 namespace {
@@ -70,7 +71,8 @@ TEST(ScenarioTest, ErrorsNameFileAndField) {
 TEST(ScenarioTest, ResolvedScenarioReloadsToTheSameValues) {
   Scenario s = StandUpScenario(2.0);
   s.terrain.slope_deg = 9.5;
-  const std::string path = testing::TempDir() + "/resolved.yaml";
+  const mmc::testing::TestDir dir;
+  const std::string path = dir / "resolved.yaml";
   SaveScenario(s, path);
   const Scenario back = LoadScenario(path, {});
   EXPECT_EQ(back.robot, s.robot);

@@ -18,6 +18,7 @@
 #include "experiment/closed_loop.h"
 #include "experiment/runner.h"
 #include "support/shell.h"
+#include "support/test_dir.h"
 
 namespace mmc::experiment {
 namespace {
@@ -61,7 +62,8 @@ nlohmann::json RunCli(const std::string& scenario, const std::string& sets, cons
 TEST(MitBackendTest, TheMapLearnsBesideItThroughTheHookAlone) {
   // the pitch map (this project's defaults) learns for 20 s in place with the front legs'
   // mass doubled, then is deployed at MIT's 2 ms tick: off for [6.5, 15) s, on for [15, 22) s
-  const std::string dir = ::testing::TempDir() + "/mit_map";
+  const mmc::testing::TestDir test_dir;
+  const std::string& dir = test_dir.path();
   const auto learn = RunCli("learn_in_place.yaml",
                             "--set duration_s=30 --set log.metrics_start_s=25",
                             dir + "/learn");

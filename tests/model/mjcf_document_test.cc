@@ -10,6 +10,7 @@
 
 #include "common/resources.h"
 #include "model/robot_description.h"
+#include "support/test_dir.h"
 
 namespace mmc::model {
 namespace {
@@ -35,11 +36,6 @@ std::string Replace(std::string text, const std::string& from, const std::string
 class MjcfLoadingTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = (fs::path(::testing::TempDir()) / ("mjcf_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())))
-               .lexically_normal()
-               .string();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     xml_ = Read(DataPath("models/test_quadruped/test_quadruped.xml"));
     yaml_ = Read(DataPath("models/test_quadruped/robot.yaml"));
   }
@@ -55,7 +51,9 @@ class MjcfLoadingTest : public ::testing::Test {
     }
     return "";
   }
-  std::string dir_, xml_, yaml_;
+  const mmc::testing::TestDir test_dir_;
+  const std::string dir_ = test_dir_.path();
+  std::string xml_, yaml_;
 };
 
 TEST_F(MjcfLoadingTest, APositionActuatorIsRefusedWhereItIsWritten) {
@@ -154,10 +152,10 @@ TEST_F(MjcfLoadingTest, MuJoCo3SyntaxAndIncludesLoadAsPublished) {
   xml = xml.substr(0, a) + "<include file=\"" + dir_ + "/parts/body.xml\"/>" + xml.substr(b);
   // every limit written as a range only, as MuJoCo 3 allows
   xml = Replace(xml, R"(limited="true")", "");
-  testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStderr();
   LoadedRobot r;
   const std::string e = Load(xml, yaml_, &r);
-  const std::string notes = testing::internal::GetCapturedStderr();
+  const std::string notes = ::testing::internal::GetCapturedStderr();
   ASSERT_EQ(e, "");
   EXPECT_EQ(r.model->opt.integrator, mjINT_IMPLICIT);
   EXPECT_DOUBLE_EQ(r.robot.torque_limit_nm[0], 9.0);   // the joint's actuatorfrcrange

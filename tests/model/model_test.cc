@@ -10,11 +10,12 @@
 #include "model/scene.h"
 #include "support/mini_cheetah_fk.h"
 #include "support/robot.h"
+#include "support/test_dir.h"
 
 namespace mmc::model {
 namespace {
 
-class ModelTest : public testing::Test {
+class ModelTest : public ::testing::Test {
  protected:
   void SetUp() override {
     nominal_ = LoadScene(LoadRobotParams(DefaultRobotPath()).mjcf, TerrainParams{});
@@ -190,7 +191,8 @@ TEST(SceneTest, MissingAndMalformedModelsAreClearErrors) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot read '/no/such/robot.xml'"), std::string::npos) << e.what();
   }
-  const std::string path = testing::TempDir() + "/broken.xml";
+  const mmc::testing::TestDir dir;
+  const std::string path = dir / "broken.xml";
   std::ofstream(path) << "<mujoco><worldbody><body></mujoco>";
   try {
     LoadScene(path, TerrainParams{});

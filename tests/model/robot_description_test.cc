@@ -9,6 +9,7 @@
 
 #include "model/scene.h"
 #include "support/robot.h"
+#include "support/test_dir.h"
 
 namespace mmc::model {
 namespace {
@@ -50,12 +51,10 @@ TEST(RobotDescriptionTest, WholeBodyInertiaMatchesMujocosCompositeInertia) {
 class BadRobotTest : public ::testing::Test {
  protected:
   std::string Write(const std::string& yaml) {
-    const std::string dir = ::testing::TempDir() + "/bad_robot";
-    std::filesystem::create_directories(dir);
     const std::string src = LoadRobotParams(DefaultRobotPath()).mjcf;
-    std::filesystem::copy_file(src, dir + "/robot.xml", std::filesystem::copy_options::overwrite_existing);
-    std::ofstream(dir + "/robot.yaml") << "mjcf: robot.xml\n" << yaml;
-    return dir + "/robot.yaml";
+    std::filesystem::copy_file(src, dir_ / "robot.xml", std::filesystem::copy_options::overwrite_existing);
+    std::ofstream(dir_ / "robot.yaml") << "mjcf: robot.xml\n" << yaml;
+    return dir_ / "robot.yaml";
   }
   std::string Error(const std::string& yaml) {
     const std::string path = Write(yaml);
@@ -66,6 +65,7 @@ class BadRobotTest : public ::testing::Test {
     }
     return "";
   }
+  const mmc::testing::TestDir dir_;
 };
 
 TEST_F(BadRobotTest, ErrorsNameTheFileAndWhatIsWrong) {

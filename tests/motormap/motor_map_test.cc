@@ -15,6 +15,8 @@
 #include <set>
 #include <thread>
 
+#include "support/test_dir.h"
+
 namespace mmc::motormap {
 namespace {
 
@@ -424,14 +426,17 @@ TEST(MotorMapTest, PhaseCreditFindsTheOptimumUnderAPeriodicReward) {
 
 // ---------------------------------------------------------------- determinism, files
 
+// A map of `seed` that learned the settled toy plant for `steps` steps.
+MotorMap TrainedToyMap(std::uint64_t seed, int steps) {
+  ToyPlant plant;
+  plant.Settle();
+  MotorMap m(ToyParams(seed, steps));
+  RunToy(m, plant, steps, Mode::kLearn);
+  return m;
+}
+
 TEST(MotorMapTest, SameSeedAndInputsGiveBitIdenticalWeights) {
-  auto train = [](std::uint64_t seed) {
-    ToyPlant plant;
-    plant.Settle();
-    MotorMap m(ToyParams(seed, 500));
-    RunToy(m, plant, 500, Mode::kLearn);
-    return m;
-  };
+  auto train = [](std::uint64_t seed) { return TrainedToyMap(seed, 500); };
   const MotorMap a = train(7), b = train(7), c = train(8);
   EXPECT_EQ(a.input_weights(), b.input_weights());
   EXPECT_EQ(a.output_weights(), b.output_weights());
@@ -439,15 +444,11 @@ TEST(MotorMapTest, SameSeedAndInputsGiveBitIdenticalWeights) {
   EXPECT_NE(a.output_weights(), c.output_weights());
 }
 
-class MotorMapFileTest : public testing::Test {
+class MotorMapFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    // one file per test: ctest runs the cases of this binary in parallel processes
-    path_ = testing::TempDir() + "/map_" + testing::UnitTest::GetInstance()->current_test_info()->name() + ".bin";
-    ToyPlant plant;
-    plant.Settle();
-    map_ = std::make_unique<MotorMap>(ToyParams(5, 300));
-    RunToy(*map_, plant, 300, Mode::kLearn);
+    path_ = dir_ / "map.bin";
+    map_ = std::make_unique<MotorMap>(TrainedToyMap(5, 300));
     map_->Save(path_);
     std::ifstream f(path_, std::ios::binary);
     bytes_.assign(std::istreambuf_iterator<char>(f), {});
@@ -463,6 +464,7 @@ class MotorMapFileTest : public testing::Test {
     }
     return "";
   }
+  const mmc::testing::TestDir dir_;
   std::string path_;
   std::unique_ptr<MotorMap> map_;
   std::vector<char> bytes_;
@@ -489,17 +491,15 @@ TEST_F(MotorMapFileTest, RoundTripRestoresWeightsScheduleAndRandomState) {
   EXPECT_EQ(a.output_weights(), b.output_weights());
 }
 
-// The child of the kill test below: saves the two maps in turn into $MMC_SAVE_FOREVER
-// until it is killed. It runs only when that test starts it.
-TEST_F(MotorMapFileTest, DISABLED_SavesTwoMapsForever) {
+// The child of the kill test below: saves the fixture's map and the other map in turn
+// into $MMC_SAVE_FOREVER until it is killed. It runs only when that test starts it, and
+// writes nothing else (killed, it could not remove a folder of its own).
+TEST(MotorMapFileChild, DISABLED_SavesTwoMapsForever) {
   const char* path = std::getenv("MMC_SAVE_FOREVER");
-  if (!path) GTEST_SKIP() << "started by AKillWhileSavingLeavesTheOldOrTheNewFile";
-  ToyPlant plant;
-  plant.Settle();
-  MotorMap other(ToyParams(6, 300));
-  RunToy(other, plant, 300, Mode::kLearn);
+  if (!path) GTEST_SKIP() << "started by MotorMapFileTest.AKillWhileSavingLeavesTheOldOrTheNewFile";
+  const MotorMap mine = TrainedToyMap(5, 300), other = TrainedToyMap(6, 300);
   for (;;) {
-    map_->Save(path);
+    mine.Save(path);
     other.Save(path);
   }
 }
@@ -509,10 +509,7 @@ TEST_F(MotorMapFileTest, DISABLED_SavesTwoMapsForever) {
 // time, the file must be one of the two maps whole. Many kills land inside a save (a
 // .tmp is left): a file written in place would then be truncated.
 TEST_F(MotorMapFileTest, AKillWhileSavingLeavesTheOldOrTheNewFile) {
-  ToyPlant plant;
-  plant.Settle();
-  MotorMap other(ToyParams(6, 300));
-  RunToy(other, plant, 300, Mode::kLearn);
+  const MotorMap other = TrainedToyMap(6, 300);
   const std::string target = path_ + ".target";
   other.Save(target);
   std::ifstream f(target, std::ios::binary);
@@ -526,7 +523,7 @@ TEST_F(MotorMapFileTest, AKillWhileSavingLeavesTheOldOrTheNewFile) {
     ASSERT_GE(child, 0);
     if (child == 0) {
       execl("/proc/self/exe", "motormap_test", "--gtest_also_run_disabled_tests",
-            "--gtest_filter=MotorMapFileTest.DISABLED_SavesTwoMapsForever", nullptr);
+            "--gtest_filter=MotorMapFileChild.DISABLED_SavesTwoMapsForever", nullptr);
       _exit(127);
     }
     // wait for the child's first save, then a random instant

@@ -8,11 +8,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/test_dir.h"
+
 namespace mmc::sim {
 namespace {
 
 TEST(CsvLogTest, ReadBackGivesTheRowsWrittenToNineDigits) {
-  const std::string path = testing::TempDir() + "/csv_log_test.csv";
+  const mmc::testing::TestDir dir;
+  const std::string path = dir / "log.csv";
   {
     CsvLog log(path, {"t", "pitch", "f"});
     for (int i = 0; i < 50; ++i) log.Write({0.01 * i, std::sin(0.3 * i) * 1e-3, -120.0 + 7.3 * i});
@@ -29,7 +32,8 @@ TEST(CsvLogTest, ReadBackGivesTheRowsWrittenToNineDigits) {
 }
 
 TEST(CsvLogTest, AMalformedRowNamesTheFileAndTheLine) {
-  const std::string path = testing::TempDir() + "/csv_log_bad.csv";
+  const mmc::testing::TestDir dir;
+  const std::string path = dir / "bad.csv";
   for (const char* body : {"1,2\n3\n", "1,2\n3,x\n", "1,2\n3,4,5\n"}) {
     std::ofstream(path) << "a,b\n" << body;
     try {
@@ -39,7 +43,7 @@ TEST(CsvLogTest, AMalformedRowNamesTheFileAndTheLine) {
       EXPECT_EQ(std::string(e.what()), path + ": line 3: expected 2 numbers separated by commas");
     }
   }
-  EXPECT_THROW(ReadCsv(testing::TempDir() + "/no_such.csv"), std::runtime_error);
+  EXPECT_THROW(ReadCsv(dir / "no_such.csv"), std::runtime_error);
 }
 
 }  // namespace
