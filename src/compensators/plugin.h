@@ -13,6 +13,7 @@
 #include "common/robot_state.h"
 #include "common/state_io.h"
 #include "control/controller.h"
+#include "model/load.h"
 #include "model/robot_description.h"
 
 namespace mmc::compensators {
@@ -27,6 +28,19 @@ struct RunSetup {
   double metrics_start_s = 0.0;   // the steady window's start
   double window_settle_s = 0.0;   // skipped at the start of a plug-in's own windows
   double walking_from_s = 0.0;    // the controller walks from here (its windows start here)
+  // The plant's load from t = 0, and its changes. For the records a plug-in writes (a map
+  // file says what it learned on), never for control: the controller does not know them.
+  model::LoadParams load;
+  std::vector<model::LoadEvent> load_events;
+
+  // The plant's load at t_s.
+  const model::LoadParams& LoadAt(double t_s) const {
+    const model::LoadParams* now = &load;
+    for (const model::LoadEvent& e : load_events) {
+      if (e.t_s <= t_s) now = &e.load;
+    }
+    return *now;
+  }
 };
 
 // One physics step, after it: the simulator's true state.

@@ -46,6 +46,8 @@ ClosedLoop::ClosedLoop(const Scenario& s)
     setup.stride_s = s.locomotion.gait_period_s;
     setup.metrics_start_s = s.log.metrics_start_s;
     setup.window_settle_s = s.log.window_settle_s;
+    setup.load = s.load;
+    setup.load_events = s.load_events;
     if (s.locomotion.backend == control::LocomotionBackend::kMit) setup.walking_from_s = s.mit.walk_at_s;
     plugins_ = compensators::Registry::Make(s.compensators, setup);
     std::vector<std::unique_ptr<control::Compensator>> compensators;

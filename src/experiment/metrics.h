@@ -61,15 +61,24 @@ struct TerrainPass {
 // gait cycle, stay within `band_deg` of zero for `hold_s` (NaN while they have not). The
 // trot's own ripple would otherwise decide a narrow band.
 struct LoadResponse {
+  static constexpr double kRmsSpanS = 10.0;  // the RMS attitude error's span after the event
+
   double t_s = 0.0;
   double peak_abs_pitch_deg = 0.0, peak_abs_roll_deg = 0.0;
   double settle_s = NAN;
+
+  // sqrt(mean(roll^2 + pitch^2)) over [t_s, t_s + kRmsSpanS), or up to the next event, deg
+  double rms_attitude_deg() const { return samples_ ? std::sqrt(sum_sq_deg2_ / samples_) : NAN; }
 
   // roll and pitch raw and over the last gait cycle, deg
   void Add(double time_s, double roll_deg, double pitch_deg, double roll_cycle_deg, double pitch_cycle_deg,
            double band_deg, double hold_s) {
     peak_abs_pitch_deg = std::max(peak_abs_pitch_deg, std::abs(pitch_deg));
     peak_abs_roll_deg = std::max(peak_abs_roll_deg, std::abs(roll_deg));
+    if (time_s < t_s + kRmsSpanS) {
+      sum_sq_deg2_ += roll_deg * roll_deg + pitch_deg * pitch_deg;
+      ++samples_;
+    }
     if (!std::isnan(settle_s)) return;
     if (std::abs(pitch_cycle_deg) > band_deg || std::abs(roll_cycle_deg) > band_deg) {
       inside_since_s_ = NAN;
@@ -80,11 +89,13 @@ struct LoadResponse {
   }
   template <class A>
   void State(A& ar) {
-    ar(t_s)(peak_abs_pitch_deg)(peak_abs_roll_deg)(settle_s)(inside_since_s_);
+    ar(t_s)(peak_abs_pitch_deg)(peak_abs_roll_deg)(settle_s)(inside_since_s_)(sum_sq_deg2_)(samples_);
   }
 
  private:
   double inside_since_s_ = NAN;  // when both last entered the band
+  double sum_sq_deg2_ = 0.0;
+  std::int64_t samples_ = 0;
 };
 
 }  // namespace mmc::experiment

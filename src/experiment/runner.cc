@@ -321,7 +321,8 @@ nlohmann::json SummaryJson(const Scenario& s, const RunResult& r) {
     j["load_events"].push_back({{"t_s", e.t_s},
                                 {"peak_abs_pitch_deg", e.peak_abs_pitch_deg},
                                 {"peak_abs_roll_deg", e.peak_abs_roll_deg},
-                                {"settle_s", JsonNumber(e.settle_s)}});
+                                {"settle_s", JsonNumber(e.settle_s)},
+                                {"rms_attitude_10s_deg", JsonNumber(e.rms_attitude_deg())}});
   }
   j["wbic_failures"] = r.wbic_failures;
   return j;

@@ -13,16 +13,17 @@
 namespace mmc::motormap {
 namespace {
 
-// File layout (little-endian), version 2:
+// File layout (little-endian), version 3:
 //   char[8] "MOTORMAP"; u32 version; u32 rows, cols, n_in, n_out
 //   u64 L; L bytes: the MotorMapParams as YAML
+//   u64 P; P bytes: the provenance, YAML text (version 3; earlier versions have none)
 //   i64 iteration, epoch, updates; f64 eta_in_now, eta_out_now, radius_now; u32 mode
 //   u64 M; M bytes: the random engine's state (std::mt19937_64 text form)
 //   f64[size n_in] w_in; f64[size n_out] w_out; f64[size] baselines; f64[size] gains
 //   f64[phase_bins] the phase credit's means (version 2; version 1 has none)
 //   u64 FNV-1a hash of every byte before it
 constexpr char kMagic[8] = {'M', 'O', 'T', 'O', 'R', 'M', 'A', 'P'};
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;
 constexpr std::uint32_t kOldestVersion = 1;
 
 class Writer {
@@ -354,6 +355,7 @@ void MotorMap::Save(const std::string& path) const {
     w.Put(static_cast<std::uint32_t>(d));
   }
   w.PutBytes(YAML::Dump(SaveParams(params_)));
+  w.PutBytes(provenance_);
   w.Put<std::int64_t>(iteration_);
   w.Put<std::int64_t>(epoch_);
   w.Put<std::int64_t>(updates_);
@@ -413,6 +415,8 @@ MotorMap MotorMap::Parse(const std::string& bytes, const std::string& path) {
       params.n_out != int(dims[3])) {
     r.Fail("the header's dimensions disagree with its parameters");
   }
+  std::string provenance;
+  if (version >= 3) provenance = r.GetBytes("provenance");
   // before allocating: the weights these dimensions need must be in the file
   const std::size_t neurons = std::size_t(params.rows) * std::size_t(params.cols);
   if (neurons * std::size_t(params.n_in + params.n_out + 2) * sizeof(double) > body - r.pos()) {
@@ -420,6 +424,7 @@ MotorMap MotorMap::Parse(const std::string& bytes, const std::string& path) {
            std::to_string(params.cols) + " map");
   }
   MotorMap m(params);
+  m.provenance_ = std::move(provenance);
   m.iteration_ = r.Get<std::int64_t>("iteration");
   m.epoch_ = r.Get<std::int64_t>("epoch");
   m.updates_ = r.Get<std::int64_t>("updates");

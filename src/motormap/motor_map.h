@@ -235,6 +235,13 @@ class MotorMap {
   // One row per neuron: neuron,row,col,in_0..,out_0..,baseline,gain.
   void ExportCsv(const std::string& path) const;
 
+  // Where the map learned, as the application records it (YAML text; for instance the
+  // plant's load and the seconds of learning). Saved and loaded with the map, and carried
+  // by LoadInto; the map itself never reads it. Empty for a fresh map and for files of
+  // format version 1 and 2.
+  const std::string& provenance() const { return provenance_; }
+  void set_provenance(std::string yaml) { provenance_ = std::move(yaml); }
+
   // The checkpoint's fields (common/state_io.h): every learned value, the schedule's
   // progress, the action awaiting its reward and the random state; not the parameters.
   template <class A>
@@ -287,6 +294,7 @@ class MotorMap {
 
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
+  std::string provenance_;
 };
 
 }  // namespace mmc::motormap

@@ -348,6 +348,44 @@ TEST(CliTest, BadInputIsExitTwoWithTheInputNamed) {
   EXPECT_FALSE(std::filesystem::exists("out/trot_in_place/summary.json.tmp"));
 }
 
+// A map file records the load it learned on and its seconds of learning, over runs; a
+// static map deployed on another load is warned of in one line, and the summary says so.
+TEST(CliTest, AStaticMapOnAnotherLoadThanItLearnedOnIsWarnedOfInOneLine) {
+  const TestDir dir;
+  const std::string paper = mmc::DataPath("experiments/paper/");
+  // 0.5 s of learning with the front legs x2, then 1 s more, never-ending, the load
+  // falling to x1.5 after 0.5 s of it: the file records the load the run ended on
+  Output o = RunCli("run " + paper + "learn_in_place.yaml --set duration_s=1 --set log.metrics_start_s=0 " +
+                    "--set log.window_settle_s=0 --set motor_map.toggle_times_s=[0.5] --quiet --out " + dir / "x2");
+  ASSERT_EQ(o.code, 0) << o.text;
+  o = RunCli("run " + paper + "learn_in_place.yaml --set duration_s=1 --set log.metrics_start_s=0 " +
+             "--set log.window_settle_s=0 --set motor_map.enabled=true --set motor_map.toggle_times_s=[] " +
+             "--set motor_map.mode=never_ending --set 'load_events=[{t_s: 0.5, load: {front_leg_mass_scale: 1.5}}]' "
+             "--set motor_map.load_file=" +
+             dir / "x2/map.bin --quiet --out " + dir / "x1.5");
+  ASSERT_EQ(o.code, 0) << o.text;
+  EXPECT_EQ(o.text.find("warning"), std::string::npos) << "a learning map follows the load: " << o.text;
+  const auto deploy = [&](const std::string& load, const std::string& out) {
+    return RunCli("run " + paper + "test_in_place.yaml --set duration_s=0.3 --set log.metrics_start_s=0 " +
+                  "--set log.window_settle_s=0 --set motor_map.toggle_times_s=[] --set motor_map.enabled=true " +
+                  "--set load.front_leg_mass_scale=" + load + " --set motor_map.load_file=" + dir / "x1.5/map.bin" +
+                  " --quiet --out " + dir / out);
+  };
+  o = deploy("2", "deploy_x2");
+  ASSERT_EQ(o.code, 0) << o.text;
+  const std::size_t at = o.text.find("warning: motor_map.load_file " + dir / "x1.5/map.bin" + " learned 1.5 s");
+  EXPECT_NE(at, std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("(front_leg_mass_scale 1.5 there, 2 here)"), std::string::npos) << o.text;
+  EXPECT_EQ(o.text.find("warning", at + 1), std::string::npos) << "one line: " << o.text;
+  const auto summary = nlohmann::json::parse(ReadAll(dir / "deploy_x2/summary.json"));
+  EXPECT_NEAR(summary["motor_map"]["loaded_map"]["learned_s"].get<double>(), 1.5, 0.02);
+  EXPECT_EQ(summary["motor_map"]["loaded_map"]["load_difference"], "front_leg_mass_scale 1.5 there, 2 here");
+  // on the load it learned on last, nothing to say
+  o = deploy("1.5", "deploy_x1.5");
+  ASSERT_EQ(o.code, 0) << o.text;
+  EXPECT_EQ(o.text.find("warning"), std::string::npos) << o.text;
+}
+
 // The largest |f| per leg of the applied compensation (comp_f*) in a run's log, N.
 double PeakAppliedForce(const std::string& log_path) {
   const mmc::sim::CsvTable t = mmc::sim::ReadCsv(log_path);

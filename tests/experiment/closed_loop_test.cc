@@ -116,6 +116,12 @@ TEST(ClosedLoopTest, EachLoadEventHasItsPeakAndSettleTime) {
   EXPECT_EQ(r.load_responses[1].t_s, 6.0);
   EXPECT_GT(r.load_responses[1].settle_s, 0.08);
   EXPECT_LT(r.load_responses[1].settle_s, 0.7);
+  // the RMS attitude error up to the next event (3 s) or over 10 s: measured 2.99 deg while
+  // loaded, 0.47 after the removal (the trot's own lean and roll)
+  EXPECT_GT(r.load_responses[0].rms_attitude_deg(), 2.0);
+  EXPECT_LT(r.load_responses[0].rms_attitude_deg(), 4.0);
+  EXPECT_GT(r.load_responses[1].rms_attitude_deg(), 0.15);
+  EXPECT_LT(r.load_responses[1].rms_attitude_deg(), 1.2);
 }
 
 TEST(ClosedLoopTest, LoadEventsAreCheckedWhenTheScenarioLoads) {

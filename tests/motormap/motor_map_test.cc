@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -444,6 +445,31 @@ TEST(MotorMapTest, SameSeedAndInputsGiveBitIdenticalWeights) {
   EXPECT_NE(a.output_weights(), c.output_weights());
 }
 
+// A saved file's bytes with the checksum made anew.
+std::vector<char> Rehashed(std::vector<char> b) {
+  const std::uint64_t hash = Fnv1a(b.data(), b.size() - sizeof(hash));
+  std::memcpy(b.data() + b.size() - sizeof(hash), &hash, sizeof(hash));
+  return b;
+}
+
+// Where a version 3 file's provenance length lies: after the header (28 bytes) and the
+// parameters' length and text.
+std::size_t ProvenanceAt(const std::vector<char>& b) {
+  std::uint64_t params = 0;
+  std::memcpy(&params, b.data() + 28, sizeof(params));
+  return 28 + sizeof(params) + params;
+}
+
+// A version 3 file with an empty provenance as the older `version` wrote it: no
+// provenance field (a map without phase bins has no phase means either).
+std::vector<char> OlderVersion(std::vector<char> b, char version) {
+  const auto at = b.begin() + static_cast<std::ptrdiff_t>(ProvenanceAt(b));
+  EXPECT_TRUE(std::all_of(at, at + 8, [](char c) { return c == 0; })) << "a provenance is set";
+  b.erase(at, at + 8);
+  b[8] = version;
+  return Rehashed(std::move(b));
+}
+
 class MotorMapFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -598,12 +624,32 @@ TEST_F(MotorMapFileTest, PhaseMeansRoundTripAndVersionOneFilesLoad) {
   EXPECT_EQ(into.output_weights(), m.output_weights());
 
   // version 1 had no phase credit: the fixture's map without bins, re-labelled
-  std::vector<char> b = bytes_;
-  b[8] = 1;
-  const std::uint64_t hash = Fnv1a(b.data(), b.size() - sizeof(hash));
-  std::memcpy(b.data() + b.size() - sizeof(hash), &hash, sizeof(hash));
-  WriteBytes(b);
+  WriteBytes(OlderVersion(bytes_, 1));
   EXPECT_EQ(MotorMap::Load(path_).output_weights(), map_->output_weights());
+}
+
+TEST_F(MotorMapFileTest, TheProvenanceIsSavedLoadedAndCarriedIntoAMap) {
+  EXPECT_EQ(map_->provenance(), "");
+  const std::string yaml = "load: {front_leg_mass_scale: 2}\nlearned_s: 100\n";
+  map_->set_provenance(yaml);
+  map_->Save(path_);
+  const MotorMap back = MotorMap::Load(path_);
+  EXPECT_EQ(back.provenance(), yaml);
+  EXPECT_EQ(back.output_weights(), map_->output_weights());
+  MotorMap into(map_->params());
+  into.LoadInto(path_);
+  EXPECT_EQ(into.provenance(), yaml);
+  // a version 2 file (no provenance) loads with none, its weights whole
+  WriteBytes(OlderVersion(bytes_, 2));
+  EXPECT_EQ(MotorMap::Load(path_).provenance(), "");
+  EXPECT_EQ(MotorMap::Load(path_).output_weights(), map_->output_weights());
+  // a provenance longer than the file is a truncation, named
+  std::vector<char> b = bytes_;
+  const std::size_t at = ProvenanceAt(b);
+  const std::uint64_t huge = 1ull << 40;
+  std::memcpy(b.data() + at, &huge, sizeof(huge));
+  WriteBytes(Rehashed(b));
+  EXPECT_NE(LoadError().find("truncated"), std::string::npos) << LoadError();
 }
 
 TEST_F(MotorMapFileTest, BadFilesAreClearErrors) {

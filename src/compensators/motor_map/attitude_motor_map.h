@@ -216,6 +216,10 @@ class AttitudeMotorMap final : public control::WithState<AttitudeMotorMap, contr
   std::int64_t updates() const { return updates_; }
   // Saves map 0 to `file` and a split roll map to RollFile(file). Throws std::runtime_error.
   void Save(const std::string& file) const;
+  // Sets every map's provenance (motormap::MotorMap::provenance), saved with it.
+  void set_provenance(const std::string& yaml) {
+    for (Slot& m : maps_) m.map.set_provenance(yaml);
+  }
 
   template <class A>
   void State(A& ar) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "common/atomic_file.h"
@@ -61,6 +62,24 @@ void ExportAppliedForces(const AttitudeMotorMap& mm, int k, const model::RobotDe
   file.Commit();
 }
 
+// The fields in which two loads differ, as "field a there, b here; ...", or "".
+std::string LoadDifference(const model::LoadParams& there, const model::LoadParams& here) {
+  const YAML::Node a = SaveParams(there), b = SaveParams(here);
+  std::string d;
+  for (const auto& field : a) {
+    const std::string key = field.first.as<std::string>();
+    auto text = [](const YAML::Node& n) {
+      YAML::Emitter e;
+      e << YAML::Flow << n;
+      return std::string(e.c_str());
+    };
+    if (text(field.second) != text(b[key])) {
+      d += (d.empty() ? "" : "; ") + key + " " + text(field.second) + " there, " + text(b[key]) + " here";
+    }
+  }
+  return d;
+}
+
 }  // namespace
 
 void MotorMapPlugin::ResolvePaths(Params& p, const std::filesystem::path& dir) {
@@ -74,7 +93,27 @@ MotorMapPlugin::MotorMapPlugin(const Params& p, const RunSetup& setup)
       setup_(setup),
       owned_(std::make_unique<AttitudeMotorMap>(p)),
       mm_(owned_.get()),
-      windows_(MakeWindows(p, setup)) {}
+      windows_(MakeWindows(p, setup)) {
+  iteration_at_start_ = mm_->map(0).iteration();
+  const std::string& provenance = mm_->map(0).provenance();
+  if (provenance.empty()) return;
+  loaded_provenance_ = true;
+  const std::string source = params_.load_file + ": the map's provenance";
+  try {
+    const YAML::Node record = ParseYaml(provenance, source);
+    if (const YAML::Node s = record["learned_s"]) learned_before_s_ = s.as<double>();
+    if (const YAML::Node load = record["load"]) {
+      load_difference_ = LoadDifference(LoadParams<model::LoadParams>(load, source), setup.load);
+    }
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source + ": " + e.what());
+  }
+  if (params_.mode == MapMode::kDeploy && !load_difference_.empty()) {
+    std::cerr << "warning: motor_map.load_file " << params_.load_file << " learned " << learned_before_s_
+              << " s on another load (" << load_difference_ << "): deployed as a static lookup it can lean "
+              << "the robot more than no map; motor_map.mode=never_ending follows the load\n";
+  }
+}
 
 std::vector<Column> MotorMapPlugin::Columns() const {
   std::vector<Column> c;
@@ -95,6 +134,7 @@ std::vector<Column> MotorMapPlugin::Columns() const {
 
 void MotorMapPlugin::Observe(const StepView& v) {
   const RobotState& s = v.truth;
+  end_s_ = s.time_s;
   if (v.steady) {
     reward_.Add(mm_->last_reward());
     for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -126,6 +166,9 @@ void MotorMapPlugin::Summarize(nlohmann::json* j) const {
        {"coverage", JsonNumber(coverage_.inputs ? coverage_.fraction() : NAN)},
        {"quantisation_error", JsonNumber(coverage_.inputs ? coverage_.mean_quantisation() : NAN)}};
   if (params_.axes == MapAxes::kRollPitch) m["structure"] = NameOf(params_.structure, kMapStructureNames);
+  if (loaded_provenance_) {
+    m["loaded_map"] = {{"learned_s", learned_before_s_}, {"load_difference", load_difference_}};
+  }
   for (int leg = 0; leg < kNumLegs; ++leg) {
     m["mean_f_B_n"][setup_.robot->params.leg_names[leg]] = {
         JsonNumber(force_n_[3 * leg].mean()), JsonNumber(force_n_[3 * leg + 1].mean()), JsonNumber(force_n_[3 * leg + 2].mean())};
@@ -153,7 +196,14 @@ void MotorMapPlugin::Export(const std::string& out_dir) const {
   if (!save.empty() && std::filesystem::path(save).is_relative() && !out_dir.empty()) {
     save = out_dir + "/" + save;
   }
-  if (!save.empty()) mm_->Save(save);
+  if (!save.empty()) {
+    YAML::Node record(YAML::NodeType::Map);
+    record["load"] = SaveParams(setup_.LoadAt(end_s_));
+    record["learned_s"] =
+        learned_before_s_ + static_cast<double>(mm_->map(0).iteration() - iteration_at_start_) * params_.learn_period_s;
+    mm_->set_provenance(YAML::Dump(record) + "\n");
+    mm_->Save(save);
+  }
   if (out_dir.empty()) return;
   // a split structure's roll map beside its pitch map
   for (int k = 0; k < mm_->num_maps(); ++k) {

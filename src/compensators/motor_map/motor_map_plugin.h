@@ -11,7 +11,15 @@
 //             and mm_m{x,y,z}_B (their reactions' moment about the COM for the stance feet)
 //   files     the saved map (save_file), map_weights.csv and map_applied.csv (each neuron's
 //             applied force per leg), and map.roll.* for a split structure's roll map
-//   summary   "motor_map" and "windows"
+//   summary   "motor_map" (with "loaded_map": the loaded file's learned_s and
+//             load_difference, where it records them) and "windows"
+// The saved map records where it learned (its provenance, YAML):
+//   load        the plant's load when the run ended (model::LoadParams)
+//   learned_s   seconds of learning, those of the map it started from included
+// (nothing of the run's files: a resumed run must save the same bytes as one never stopped)
+// A map deployed as a static lookup on a plant whose load at t = 0 differs from the one
+// its file records gets a one-line warning on stderr: a fixed map on another load can lean
+// the robot more than no map.
 #pragma once
 
 #include <array>
@@ -66,7 +74,7 @@ class MotorMapPlugin final : public PluginWithState<MotorMapPlugin> {
 
   template <class A>
   void State(A& ar) {
-    ar(windows_)(reward_)(force_n_)(moment_nm_)(coverage_)(measured_updates_);
+    ar(windows_)(reward_)(force_n_)(moment_nm_)(coverage_)(measured_updates_)(end_s_);
   }
 
  private:
@@ -80,6 +88,13 @@ class MotorMapPlugin final : public PluginWithState<MotorMapPlugin> {
   std::array<RunningStat, 3> moment_nm_;
   motormap::Coverage coverage_;      // of map 0's inputs, over the steady window while on
   std::int64_t measured_updates_ = 0;  // the updates whose input coverage has counted
+  // what the loaded map's file recorded: its seconds of learning, and how its load
+  // differs from this run's at t = 0 ("" if it does not, or the file records none)
+  bool loaded_provenance_ = false;
+  double learned_before_s_ = 0.0;
+  std::string load_difference_;
+  std::int64_t iteration_at_start_ = 0;  // map 0's learning iterations when the run began
+  double end_s_ = 0.0;                   // the last step observed
 };
 
 }  // namespace mmc::compensators
