@@ -43,6 +43,7 @@ SWEEPS = {
     "rocking": "sweeps/rocking",
     "mit": "sweeps/mit",
     "robots": "sweeps/robots",
+    "adaptation": "sweeps/adaptation",
 }
 # the columns a snapshot keeps
 KEEP = re.compile(r"^(point|name|seed|status|grid\..*|steady\..*|windows\.\d+\..*|motor_map\..*|"
@@ -850,12 +851,185 @@ def robots(d, f):
     return lines
 
 
+# --- adaptation: load steps with the maps learning on ---------------------------------------
+
+ADAPTATION_EVENTS = [
+    ("inplace", "in place, front legs x2.2 at 8 s, x1 at 20 s"),
+    ("lateral", "in place, 4.5 kg at (0.05, -0.05, 0.06) m, 8 s to 20 s"),
+    ("rear", "in place, rear legs x2, 8 s to 20 s"),
+    ("walk", "0.8 m/s, 3 kg at (0.10, 0.03, 0.06) m, 10 s to 25 s"),
+]
+ADAPTATION_METHODS = [
+    ("mpc", "MPC-WBIC alone"),
+    ("integral", "MIT's speed-gated integral"),
+    ("pi", "attitude PI"),
+    ("l1", "L1-adaptive"),
+    ("l1_pi", "L1-adaptive + attitude PI"),
+    ("raw_empty", "pitch map as the paper applies it, from an empty map"),
+    ("map_prev", "pitch map, from the previous load's map"),
+    ("map_empty", "pitch map, from an empty map"),
+    ("att_prev", "attitude map, from the previous load's map"),
+    ("att_empty", "attitude map, from an empty map"),
+    ("map_pi_prev", "pitch map + attitude PI, from the previous load's map"),
+    ("scaled_prev", "pitch map, exploration scaled to the error, from the previous load's map"),
+    ("scaled_empty", "pitch map, exploration scaled to the error, from an empty map"),
+    ("att_scaled_prev", "attitude map, exploration scaled to the error, from the previous load's map"),
+    ("att_scaled_empty", "attitude map, exploration scaled to the error, from an empty map"),
+    ("explore_prev", "ablation: pitch map, exploration scaled alone, from the previous load's map"),
+    ("explore_gain_prev", "ablation: the same with the gain floor at 1"),
+    ("radius_prev", "ablation: pitch map, neighbourhood floor 8 alone, from the previous load's map"),
+]
+
+
+def adaptation_rows(d, point, event):
+    return d.rows("adaptation", point, event=event)
+
+
+def settle_times(rows, k):
+    """Event k's settle time of each completed run, inf where it never settled."""
+    ok = completed(rows)
+    return sorted(float(x) if number(x) else math.inf
+                  for x in pd.to_numeric(ok.get(f"load_events.{k}.settle_s", pd.Series(dtype=float)), errors="coerce"))
+
+
+def median(sorted_values):
+    """The median of sorted values (inf counts as the largest), nan for none."""
+    n = len(sorted_values)
+    if not n:
+        return math.nan
+    return sorted_values[n // 2] if n % 2 else 0.5 * (sorted_values[n // 2 - 1] + sorted_values[n // 2])
+
+
+def median_worst(times):
+    """'median / worst' over seeds, in s ('median s' for one run); never for a run that did not settle."""
+    if not times:
+        return "-"
+
+    def one(x):
+        return "never" if math.isinf(x) else f"{x:.2f} s"
+
+    if len(times) == 1:
+        return one(times[0])
+    never = sum(math.isinf(x) for x in times)
+    return f"{one(median(times))} / {one(times[-1])}" + (f" ({never} of {len(times)} never)" if never else "")
+
+
+def event_cells(f, key, rows, k):
+    """Event k's settle, peak and RMS cells, each quoted as KEY.K.settle|peak|rms."""
+    ok = completed(rows)
+    if ok.empty or f"load_events.{k}.peak_abs_pitch_deg" not in ok:
+        return ["-", "-", "-"]
+    peak = (f"{fmt(max(column(ok, f'load_events.{k}.peak_abs_pitch_deg')))} / "
+            f"{fmt(max(column(ok, f'load_events.{k}.peak_abs_roll_deg')))}")
+    return [f.quote(f"{key}.{k}.settle", median_worst(settle_times(rows, k))), f.quote(f"{key}.{k}.peak", peak),
+            f.quote(f"{key}.{k}.rms", fmt_stats(column(ok, f"load_events.{k}.rms_attitude_10s_deg")))]
+
+
+def adaptation(d, f):
+    if not d.has("adaptation"):
+        return []
+    lines = ["## Adaptation: load steps with the maps learning", "",
+             "`experiments/sweeps/adaptation.yaml`, the tuned profile. A load is attached and later removed; the "
+             "controller is not told. Each map keeps learning (never-ending, the paper's rule) from the previous "
+             "load's map (learned 100 s on the unloaded robot) or from an empty map; 10 seeds for a map, one run for "
+             "a deterministic method. Settle: until the stride-averaged pitch and roll stay within 0.5 deg for 2 s, "
+             "median / worst seed (never: not within the run). Peak |pitch| / |roll|: the worst seed's, deg. RMS: "
+             "the RMS attitude error over the 10 s after the event, mean ± sd over seeds, deg.", ""]
+    for event, title in ADAPTATION_EVENTS:
+        lines += [f"### {title}", ""]
+        lines += header(["method", "attach: settle", "attach: peak", "attach: RMS 10 s", "removal: settle",
+                         "removal: peak", "removal: RMS 10 s", "falls"])
+        for m, label in ADAPTATION_METHODS:
+            rows = adaptation_rows(d, m, event)
+            if rows.empty:
+                continue
+            key = f"adaptation.{event}.{m}"
+            lines.append(row([label] + event_cells(f, key, rows, 0) + event_cells(f, key, rows, 1) +
+                             [f"{falls(rows)} of {len(rows)}"]))
+        lines.append("")
+    lines += ["### No load, 60 s", "",
+              "In place on the unloaded robot for 64 s, measured from 4 s: a never-ending map must leave it as it is.",
+              ""]
+    lines += header(["method", "RMS attitude error", "roll ripple", "peak abs(roll)", "abs(mean pitch)", "falls"])
+    for m, label in ADAPTATION_METHODS:
+        rows = adaptation_rows(d, m, "none")
+        if rows.empty:
+            continue
+        ok = completed(rows)
+        key = f"adaptation.none.{m}"
+        lines.append(row([label, f.quote(key + ".rms", fmt_stats(column(ok, "steady.rms_attitude_deg"))),
+                          f.quote(key + ".ripple_roll", fmt_stats(column(ok, "steady.ripple_roll_deg"))),
+                          f.quote(key + ".peak_roll", fmt_stats(column(ok, "steady.peak_abs_roll_deg"))),
+                          fmt_stats(column(ok, "steady.mean_pitch_deg"), absolute=True), f"{falls(rows)} of {len(rows)}"]))
+    lines.append("")
+    lines += adaptation_targets(d, f)
+    return lines
+
+
+def adaptation_targets(d, f):
+    """The never-ending map's targets, measured for the pitch map of the tuned profile under
+    the paper's rule and with exploration scaled to the error."""
+    lines = ["### Against the adaptation targets", "",
+             "The pitch map of the tuned profile, never-ending: as the paper's rule learns (`map_*`) and with "
+             "exploration scaled to the error (`scaled_*`).", ""]
+    lines += header(["target", "setting", "measured", "met"])
+
+    def add(text, setting, value, ok):
+        lines.append(row([text, setting, value, "yes" if ok else "**no**"]))
+
+    for setting in ("map", "scaled"):
+        for start, med, worst in (("prev", 1.0, 2.0), ("empty", 2.0, 4.0)):
+            point = f"{setting}_{start}"
+            for event in ("inplace", "walk"):
+                for k, what in ((0, "attach"), (1, "removal")):
+                    times = settle_times(adaptation_rows(d, point, event), k)
+                    if times:
+                        add(f"{event}, {what}, from {'the previous load' + chr(39) + 's' if start == 'prev' else 'an empty'}"
+                            f" map: settle median <= {med} s, worst <= {worst} s", f"`{point}`", median_worst(times),
+                            median(times) <= med and times[-1] <= worst)
+        for event in ("inplace", "walk"):
+            pi = column(adaptation_rows(d, "pi", event), "load_events.0.peak_abs_pitch_deg")
+            peaks = column(adaptation_rows(d, f"{setting}_prev", event), "load_events.0.peak_abs_pitch_deg")
+            if pi and peaks:
+                add(f"{event}, attach: peak abs(pitch) <= the attitude PI's ({fmt(pi[0])} deg)", f"`{setting}_prev`",
+                    f"worst seed {fmt(max(peaks))} deg", max(peaks) <= pi[0])
+        alone = column(adaptation_rows(d, "mpc", "none"), "steady.rms_attitude_deg")
+        maps = column(adaptation_rows(d, f"{setting}_prev", "none"), "steady.rms_attitude_deg")
+        if alone and maps:
+            add("no load, 60 s: RMS attitude error <= MPC-WBIC alone's + 0.05 deg", f"`{setting}_prev`",
+                f"{fmt(max(maps))} deg worst seed (alone {fmt(alone[0])})", max(maps) <= alone[0] + 0.05)
+    every = d.frames["adaptation"]
+    add("0 falls in every run of the study", "every method",
+        f.quote("adaptation.falls", f"{falls(every)} of {len(every)} runs"), falls(every) == 0)
+    lines.append("")
+    return lines
+
+
+LABEL_ADAPTATION = dict(ADAPTATION_METHODS)
+
+
+def adaptation_readme(d):
+    """The README's lines of the adaptation study: settle times, median / worst seed."""
+    if not d.has("adaptation"):
+        return []
+    points = ("mpc", "pi", "l1_pi", "map_prev", "scaled_prev", "att_scaled_prev")
+    lines = header(["settle, median / worst seed", "MPC-WBIC alone", "attitude PI", "L1-adaptive + PI",
+                    "pitch map, never-ending (the paper's rule)", "pitch map, exploration scaled to the error",
+                    "attitude map, exploration scaled to the error"])
+    for event, title in (("inplace", "in place, front legs x2.2"), ("walk", "0.8 m/s, 3 kg payload")):
+        for k, what in ((0, "attach"), (1, "removal")):
+            lines.append(row([f"{title}: {what}"] +
+                             [median_worst(settle_times(adaptation_rows(d, p, event), k)) for p in points]))
+    return lines
+
+
 def render(d):
     f = Figures()
     body = (setting_tables(d, f) + targets(d, f) + every_method(d, f) + profiles(d, f) + why_paper_rolls(d, f) +
             ablation(d, f) + slopes_fresh(d, f) + load_grid(d, f) +
             gains(d, f, "gains_attitude_pi", "The attitude PI's gains", "settle") +
-            gains(d, f, "gains_l1_adaptive", "The L1-adaptive controller's parameters", "steady"))
+            gains(d, f, "gains_l1_adaptive", "The L1-adaptive controller's parameters", "steady") +
+            adaptation(d, f))
     results = ["# Results", "",
                "Generated by `python3 scripts/results.py` from the sweeps of `bash scripts/reproduce.sh` (snapshots "
                "in docs/data/); do not edit by hand. A run without a map is deterministic, so it runs once (seed 1); "
@@ -866,6 +1040,7 @@ def render(d):
     f.table("rocking", rocking(d, f))
     f.table("mit", mit_side_by_side(d, f))
     f.table("robots", robots(d, f))
+    f.table("adaptation.readme", adaptation_readme(d))
     headline(d, f)
     return f, "\n".join(results).rstrip("\n") + "\n"
 
