@@ -9,7 +9,7 @@
 // when it is kept (and named on stderr) so that its files can be read.
 //
 // This header is the only place under tests/ that may name the temporary folder: the
-// lint tests/build/temp_paths_lint.sh fails on any other.
+// lint tests/build/temp_paths_lint.py fails on any other.
 #pragma once
 
 #include <gtest/gtest.h>
