@@ -5,10 +5,12 @@
 #   rear      in place, the rear legs' mass x2 from 8 s to 20 s
 #   walk      at 0.8 m/s, 3 kg at (0.10, 0.03, 0.06) m from 10 s to 25 s (the payload step)
 #   none      in place, no load for 60 s: a never-ending map must leave the robot alone
-# Every method of the every-method table runs on the same events. Each map keeps learning
-# (never-ending, the paper's rule in the tuned profile) from the previous load's map (the
-# one it learned on the unloaded robot, 100 s in place or at 0.8 m/s: `learn`, `learn_att`)
-# or from an empty map. A method without a map is deterministic and runs for seed 1.
+# Every method of the every-method table runs on the same events, but the oracle (it cannot
+# follow load events) and the 25 Hz roll-torque map. Each map keeps learning (never-ending,
+# the paper's rule in the tuned profile) from the previous load's map (the one it learned
+# on the unloaded robot, 100 s in place or at 0.8 m/s: `learn`, `learn_att`) or from an
+# empty map; `scaled_*` beside it with exploration scaled to the error, and the ablation of
+# that setting's three choices. A method without a map is deterministic and runs for seed 1.
 # Part of scripts/reproduce.sh; scripts/results.py reads its table (docs/RESULTS.md,
 # "Adaptation").
 name: adaptation
