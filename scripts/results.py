@@ -930,8 +930,10 @@ def adaptation(d, f):
         return []
     lines = ["## Adaptation: load steps with the maps learning", "",
              "`experiments/sweeps/adaptation.yaml`, the tuned profile. A load is attached and later removed; the "
-             "controller is not told. Each map keeps learning (never-ending, the paper's rule) from the previous "
-             "load's map (learned 100 s on the unloaded robot) or from an empty map; 10 seeds for a map, one run for "
+             "controller is not told. Each map keeps learning (never-ending: the paper's rule, and beside it with "
+             "exploration scaled to the error, `scaled_*`, whose three choices the ablation rows take one at a time) "
+             "from the previous load's map (learned 100 s on the unloaded robot) or from an empty map; 10 seeds for a "
+             "map, one run for "
              "a deterministic method. Settle: until the stride-averaged pitch and roll stay within 0.5 deg for 2 s, "
              "median / worst seed (never: not within the run). Peak |pitch| / |roll|: the worst seed's, deg. RMS: "
              "the RMS attitude error over the 10 s after the event, mean ± sd over seeds, deg.", ""]
