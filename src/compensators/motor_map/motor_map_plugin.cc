@@ -64,18 +64,17 @@ void ExportAppliedForces(const AttitudeMotorMap& mm, int k, const model::RobotDe
 
 // The fields in which two loads differ, as "field a there, b here; ...", or "".
 std::string LoadDifference(const model::LoadParams& there, const model::LoadParams& here) {
-  const YAML::Node a = SaveParams(there), b = SaveParams(here);
+  const auto text = [](const YAML::Node& n) {
+    YAML::Emitter e;
+    e << YAML::Flow << n;
+    return std::string(e.c_str());
+  };
+  const YAML::Node b = SaveParams(here);
   std::string d;
-  for (const auto& field : a) {
+  for (const auto& field : SaveParams(there)) {
     const std::string key = field.first.as<std::string>();
-    auto text = [](const YAML::Node& n) {
-      YAML::Emitter e;
-      e << YAML::Flow << n;
-      return std::string(e.c_str());
-    };
-    if (text(field.second) != text(b[key])) {
-      d += (d.empty() ? "" : "; ") + key + " " + text(field.second) + " there, " + text(b[key]) + " here";
-    }
+    const std::string a_text = text(field.second), b_text = text(b[key]);
+    if (a_text != b_text) d += (d.empty() ? "" : "; ") + key + " " + a_text + " there, " + b_text + " here";
   }
   return d;
 }
