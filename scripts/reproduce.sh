@@ -42,11 +42,12 @@ if $all; then sweep load_grid.yaml sweeps/load_grid --seeds "$seeds"; fi
 if [[ -d "${MMC_SHARED_DIR:-$root/../shared}/third_party/cheetah-software" ]]; then
   bash "$root/scripts/build_mit.sh" cheetah-mmc bench_control
   CHEETAH_MMC_CLI="$root/build-mit/bin/cheetah-mmc" sweep mit.yaml sweeps/mit --seeds "$seeds"
+  CHEETAH_MMC_CLI="$root/build-mit/bin/cheetah-mmc" sweep adaptation_mit.yaml sweeps/adaptation_mit --seeds "$seeds"
   "$root/build-mit/bin/bench_control" --benchmark_filter='BM_ControlPeriod|BM_ControllerPeriod/0$|BM_MitControlPeriod' \
     --benchmark_repetitions=10 --benchmark_report_aggregates_only=true --benchmark_format=json \
     > "$out/sweeps/mit/bench_mit.json"
 else
-  echo "reproduce: no Cheetah-Software source (MMC_SHARED_DIR): the mit tables keep their snapshots"
+  echo "reproduce: no Cheetah-Software source (MMC_SHARED_DIR): the mit and adaptation_mit tables keep their snapshots"
 fi
 if command -v xvfb-run > /dev/null; then
   # Fig. 10(c): walking with the map (3.5 s) and without it (7.5 s), from the side and the front

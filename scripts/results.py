@@ -44,6 +44,7 @@ SWEEPS = {
     "mit": "sweeps/mit",
     "robots": "sweeps/robots",
     "adaptation": "sweeps/adaptation",
+    "adaptation_mit": "sweeps/adaptation_mit",
     "faults": "sweeps/faults",
 }
 # the columns a snapshot keeps
@@ -467,7 +468,15 @@ def slopes_fresh(d, f):
 
 # --- the load grid -----------------------------------------------------------------------------
 
-GRID_TARGET_DEG = {"in_place": 0.3, "walk_1mps": 0.5}  # |mean pitch| and |mean roll|, after settling
+GRID_TARGET_DEG = {"in_place": 0.3, "walk_1mps": 0.5}
+
+
+def seed_counts(df):
+    """'N' when every point ran N seeds, else each count with the points that ran it."""
+    per = df.groupby("name", sort=False)["seed"].nunique()
+    if per.nunique() == 1:
+        return str(per.iloc[0])
+    return "; ".join(f"{n} for {', '.join(per[per == n].index)}" for n in sorted(per.unique()))  # |mean pitch| and |mean roll|, after settling
 
 
 def load_grid(d, f):
@@ -480,7 +489,7 @@ def load_grid(d, f):
     lines = ["## Load grid", "",
              "`experiments/sweeps/load_grid.yaml`. Each point: 2 s of MPC-WBIC alone, then 100 s of never-ending "
              "learning from a fresh map; the last 20 s measured. Per-seed |mean pitch| / |mean roll| and the RMS "
-             f"attitude error, deg, mean over seeds. Seeds: {df['seed'].nunique()}.", ""]
+             f"attitude error, deg, mean over seeds. Seeds: {seed_counts(df)}.", ""]
     for setting in settings:
         lines += [f"### {setting}", ""] + header(["case", "MPC-WBIC: pitch / roll, RMS att."] +
                                                  [f"{m}: pitch / roll, RMS att., falls" for m in methods])
@@ -873,13 +882,19 @@ ADAPTATION_METHODS = [
     ("att_prev", "attitude map, from the previous load's map"),
     ("att_empty", "attitude map, from an empty map"),
     ("map_pi_prev", "pitch map + attitude PI, from the previous load's map"),
-    ("scaled_prev", "pitch map, exploration scaled to the error, from the previous load's map"),
-    ("scaled_empty", "pitch map, exploration scaled to the error, from an empty map"),
-    ("att_scaled_prev", "attitude map, exploration scaled to the error, from the previous load's map"),
-    ("att_scaled_empty", "attitude map, exploration scaled to the error, from an empty map"),
-    ("explore_prev", "ablation: pitch map, exploration scaled alone, from the previous load's map"),
-    ("explore_gain_prev", "ablation: the same with the gain floor at 1"),
-    ("radius_prev", "ablation: pitch map, neighbourhood floor 8 alone, from the previous load's map"),
+    ("rec_prev", "pitch map, recommended never-ending setting, from the previous load's map"),
+    ("rec_empty", "pitch map, recommended never-ending setting, from an empty map"),
+    ("att_rec_prev", "attitude map, recommended never-ending setting, from the previous load's map"),
+    ("att_rec_empty", "attitude map, recommended never-ending setting, from an empty map"),
+    ("rec_no_explore_prev", "ablation: the recommended setting, its exploration not scaled to the error"),
+    ("rec_no_gain_prev", "ablation: the same, the gain floor at 0.5"),
+    ("rec_no_radius_prev", "ablation: the same, the neighbourhood floor at 3"),
+    ("rec_no_eta_prev", "ablation: the same, the output rate's floor at 0.2"),
+    ("rec_no_alpha_prev", "ablation: the same, exploring (2, 0, 10) N"),
+    ("rec_no_sagittal_prev", "ablation: the same, the stance projection with lateral forces (own_axis)"),
+    ("rec_no_anti_prev", "ablation: the same, exploration not antithetic"),
+    ("push_prev", "not taken: pitch map whose cells learned to push back, the paper's rule"),
+    ("rec_push_prev", "not taken: the same in the recommended setting"),
 ]
 
 
@@ -932,9 +947,13 @@ def adaptation(d, f):
         return []
     lines = ["## Adaptation: load steps with the maps learning", "",
              "`experiments/sweeps/adaptation.yaml`, the tuned profile. A load is attached and later removed; the "
-             "controller is not told. Each map keeps learning (never-ending: the paper's rule, and beside it with "
-             "exploration scaled to the error, `scaled_*`, whose three choices the ablation rows take one at a time) "
-             "from the previous load's map (learned 100 s on the unloaded robot) or from an empty map; 10 seeds for a "
+             "controller is not told. Each map keeps learning (never-ending: the paper's rule, and beside it the "
+             "recommended never-ending setting, `--set profile=never_ending` (docs/METHOD.md); the ablation rows undo "
+             "its seven choices one at a time, and the rows marked not taken measure one more idea, with the paper's "
+             "rule and in the recommended setting: a map whose cells away from zero error learned to push back, its "
+             "reference moved within +-3 deg every second while it learned) "
+             "from the previous load's map (learned 100 s on the unloaded robot, in the same setting) or from an "
+             "empty map; 10 seeds for a "
              "map, one run for "
              "a deterministic method. Settle: until the stride-averaged pitch and roll stay within 0.5 deg for 2 s, "
              "median / worst seed (never: not within the run). Peak |pitch| / |roll|: the worst seed's, deg. RMS: "
@@ -949,7 +968,7 @@ def adaptation(d, f):
                 continue
             key = f"adaptation.{event}.{m}"
             lines.append(row([label] + event_cells(f, key, rows, 0) + event_cells(f, key, rows, 1) +
-                             [f"{falls(rows)} of {len(rows)}"]))
+                             [f.quote(key + ".falls", f"{falls(rows)} of {len(rows)}")]))
         lines.append("")
     lines += ["### No load, 60 s", "",
               "In place on the unloaded robot for 64 s, measured from 4 s: a never-ending map must leave it as it is.",
@@ -966,22 +985,57 @@ def adaptation(d, f):
                           f.quote(key + ".peak_roll", fmt_stats(column(ok, "steady.peak_abs_roll_deg"))),
                           fmt_stats(column(ok, "steady.mean_pitch_deg"), absolute=True), f"{falls(rows)} of {len(rows)}"]))
     lines.append("")
+    lines += adaptation_mit(d, f)
     lines += adaptation_targets(d, f)
+    return lines
+
+
+ADAPTATION_MIT = [
+    ("mpc", "MIT's stack alone"),
+    ("map_prev", "pitch map, the paper's rule, from the previous load's map"),
+    ("map_empty", "pitch map, the paper's rule, from an empty map"),
+    ("rec_prev", "pitch map, recommended never-ending setting, from the previous load's map"),
+    ("rec_empty", "pitch map, recommended never-ending setting, from an empty map"),
+]
+
+
+def adaptation_mit(d, f):
+    """The load step in place beside MIT's controller, where its backend was built."""
+    if not d.has("adaptation_mit"):
+        return []
+    lines = ["### Beside MIT's controller: in place, front legs x2.2 at 14 s, x1 at 26 s", "",
+             "`experiments/sweeps/adaptation_mit.yaml`, `locomotion.backend: mit` (MIT's stack, its Kalman "
+             "estimator, the map through MMC_Controller's hook); the map on from 10 s, learned beside MIT's "
+             "controller for 100 s on the unloaded robot. The same columns as above.", ""]
+    lines += header(["method", "attach: settle", "attach: peak", "attach: RMS 10 s", "removal: settle",
+                     "removal: peak", "removal: RMS 10 s", "roll sd, 10-40 s", "falls"])
+    for m, label in ADAPTATION_MIT:
+        rows = d.rows("adaptation_mit", m)
+        if rows.empty:
+            continue
+        key = f"adaptation_mit.{m}"
+        lines.append(row([label] + event_cells(f, key, rows, 0) + event_cells(f, key, rows, 1) +
+                         [f.quote(key + ".std_roll", fmt_stats(column(completed(rows), "steady.std_roll_deg"))),
+                          f"{falls(rows)} of {len(rows)}"]))
+    lines.append("")
     return lines
 
 
 def adaptation_targets(d, f):
     """The never-ending map's targets, measured for the pitch map of the tuned profile under
-    the paper's rule and with exploration scaled to the error."""
+    the paper's rule and in the recommended never-ending setting."""
     lines = ["### Against the adaptation targets", "",
-             "The pitch map of the tuned profile, never-ending: as the paper's rule learns (`map_*`) and with "
-             "exploration scaled to the error (`scaled_*`).", ""]
+             "Never-ending maps of the tuned profile: the pitch map as the paper's rule learns (`map_*`), and the "
+             "pitch map and the attitude map in the recommended never-ending setting (`rec_*`, `att_rec_*`; "
+             "`--set profile=never_ending`, with `motor_map.axes=roll_pitch` for the attitude map). The test "
+             "`AdaptationLoopTest` checks two of the targets the recommended pitch map meets in CI: the attach from "
+             "an empty map in place, and the unloaded robot.", ""]
     lines += header(["target", "setting", "measured", "met"])
 
     def add(text, setting, value, ok):
         lines.append(row([text, setting, value, "yes" if ok else "**no**"]))
 
-    for setting in ("map", "scaled"):
+    for setting in ("map", "rec", "att_rec"):
         for start, med, worst in (("prev", 1.0, 2.0), ("empty", 2.0, 4.0)):
             point = f"{setting}_{start}"
             for event in ("inplace", "walk"):
@@ -1002,11 +1056,41 @@ def adaptation_targets(d, f):
         if alone and maps:
             add("no load, 60 s: RMS attitude error <= MPC-WBIC alone's + 0.05 deg", f"`{setting}_prev`",
                 f"{fmt(max(maps))} deg worst seed (alone {fmt(alone[0])})", max(maps) <= alone[0] + 0.05)
+    for point in ("pitch_map_never_ending", "attitude_map_never_ending"):
+        if d.has("load_grid") and (line := grid_never_worse(d, f, point)):
+            lines.append(line)
+    if d.has("adaptation_mit"):
+        times = [settle_times(d.rows("adaptation_mit", "rec_prev"), k) for k in (0, 1)]
+        fell = falls(d.rows("adaptation_mit", "rec_prev"))
+        add("beside MIT's controller, from the previous load's map: median settle <= 1.5 s, no falls",
+            "`rec_prev`", f"attach {median_worst(times[0])}, removal {median_worst(times[1])}, {fell} falls",
+            all(t and median(t) <= 1.5 for t in times) and fell == 0)
     every = d.frames["adaptation"]
     add("0 falls in every run of the study", "every method",
         f.quote("adaptation.falls", f"{falls(every)} of {len(every)} runs"), falls(every) == 0)
     lines.append("")
     return lines
+
+
+def grid_never_worse(d, f, point):
+    """The target row: on every load of the load grid, in place and at 1 m/s, a map's steady
+    RMS attitude error (worst seed) at most MPC-WBIC alone's; None without its runs."""
+    if d.rows("load_grid", point).empty:
+        return None
+    worse, fell = [], 0
+    for case in d.frames["load_grid"]["grid.case"].dropna().unique():
+        for setting in ("in_place", "walk_1mps"):
+            rows = d.rows("load_grid", point, case=case, setting=setting)
+            alone = column(d.rows("load_grid", "mpc", case=case, setting=setting), "steady.rms_attitude_deg")
+            maps = column(completed(rows), "steady.rms_attitude_deg")
+            fell += falls(rows)
+            if alone and maps and max(maps) > alone[0]:
+                worse.append(f"{case} {setting.replace('_', ' ')}: {fmt(max(maps))} against {fmt(alone[0])}")
+    measured = ("worse on " + "; ".join(worse) if worse else "not worse on any of the 20") + f"; {fell} falls"
+    measured = f.quote(f"adaptation.grid.{point}", measured)
+    return row(["every load of the load grid, in place and at 1 m/s: steady RMS attitude error (worst seed) <= "
+                "MPC-WBIC alone's, no falls", f"`{point}` (load grid)", measured,
+                "yes" if not worse and not fell else "**no**"])
 
 
 LABEL_ADAPTATION = dict(ADAPTATION_METHODS)
@@ -1016,10 +1100,10 @@ def adaptation_readme(d):
     """The README's lines of the adaptation study: settle times, median / worst seed."""
     if not d.has("adaptation"):
         return []
-    points = ("mpc", "pi", "l1_pi", "map_prev", "scaled_prev", "att_scaled_prev")
+    points = ("mpc", "pi", "l1_pi", "map_prev", "rec_prev", "att_rec_prev")
     lines = header(["settle, median / worst seed", "MPC-WBIC alone", "attitude PI", "L1-adaptive + PI",
-                    "pitch map, never-ending (the paper's rule)", "pitch map, exploration scaled to the error",
-                    "attitude map, exploration scaled to the error"])
+                    "pitch map, never-ending (the paper's rule)", "pitch map, recommended never-ending setting",
+                    "attitude map, recommended never-ending setting"])
     for event, title in (("inplace", "in place, front legs x2.2"), ("walk", "0.8 m/s, 3 kg payload")):
         for k, what in ((0, "attach"), (1, "removal")):
             lines.append(row([f"{title}: {what}"] +
@@ -1204,6 +1288,7 @@ def render(d):
     f.table("mit", mit_side_by_side(d, f))
     f.table("robots", robots(d, f))
     f.table("adaptation.readme", adaptation_readme(d))
+    f.table("adaptation_mit", adaptation_mit(d, f)[2:])
     f.table("faults.readme", faults_readme(d))
     headline(d, f)
     return f, "\n".join(results).rstrip("\n") + "\n"

@@ -47,7 +47,7 @@ mmc_test(sim_test SOURCES sim/actuator_test.cc sim/plant_test.cc sim/csv_log_tes
 mmc_test(experiment_test SOURCES experiment/stand_up_test.cc experiment/locomotion_test.cc
          experiment/motor_map_loop_test.cc experiment/closed_loop_test.cc
          experiment/second_robot_test.cc experiment/published_robots_test.cc experiment/profile_test.cc
-         experiment/checkpoint_test.cc LIBS mmc_experiment LABEL loop)
+         experiment/checkpoint_test.cc experiment/adaptation_loop_test.cc LIBS mmc_experiment LABEL loop)
 # the published third-party models are test data, read where MMC_SHARED_DIR says
 target_compile_definitions(experiment_test PRIVATE MMC_SHARED_DIR_DEFAULT="${MMC_SHARED_DIR}")
 # the CLI as a user runs it; the render tests each start an X server through xvfb-run,

@@ -9,8 +9,13 @@
 # follow load events) and the 25 Hz roll-torque map. Each map keeps learning (never-ending,
 # the paper's rule in the tuned profile) from the previous load's map (the one it learned
 # on the unloaded robot, 100 s in place or at 0.8 m/s: `learn`, `learn_att`) or from an
-# empty map; `scaled_*` beside it with exploration scaled to the error, and the ablation of
-# that setting's three choices. A method without a map is deterministic and runs for seed 1.
+# empty map; `rec_*` beside it in the recommended never-ending setting (the profile
+# never_ending), learning its previous load's map in the same setting (`learn_rec`), and
+# the ablation of that setting: each of its seven choices undone alone (`rec_no_*`); then
+# an idea measured and not taken: a map whose cells away from zero error learned to push
+# back (its reference moved while it learned), with the paper's rule and in the
+# recommended setting. A method without a map is deterministic
+# and runs for seed 1.
 # Part of scripts/reproduce.sh; scripts/results.py reads its table (docs/RESULTS.md,
 # "Adaptation").
 name: adaptation
@@ -29,16 +34,14 @@ defs:
   pi: &pi [attitude_pi.enabled=true]
   l1: &l1 [l1_adaptive.enabled=true]
   integral: &integral [mit_integral.enabled=true]
-  # plasticity that rises with the error: exploration scaled to it (at full gain), and a
-  # wider floor of the neighbourhood
-  scaled: &scaled [motor_map.map.explore_ref_reward=1, motor_map.map.floor_gain=1.0, motor_map.map.floor_radius=8]
-  # its three choices one at a time
-  explore: &explore [motor_map.map.explore_ref_reward=1]
-  explore_gain: &explore_gain [motor_map.map.explore_ref_reward=1, motor_map.map.floor_gain=1.0]
-  radius: &radius [motor_map.map.floor_radius=8]
+  # the recommended never-ending setting (experiments/profiles/never_ending.yaml)
+  rec: &rec [profile=never_ending]
   # a map learning on the unloaded robot (learn_grid.yaml): never-ending from an empty map
   # for 100 s, with no load event
   learning: &learning [duration_s=102, "load_events=[]", log.metrics_start_s=82]
+  # the map's reference moved within +-3 deg every second until 90 s while it learns, so
+  # that its cells away from zero error win and learn to push back
+  push: &push [motor_map.excursion_deg=3, motor_map.excursion_hold_s=1, motor_map.excursion_until_s=90]
 grid:
   event:
     inplace: []
@@ -48,38 +51,77 @@ grid:
       set: [duration_s=35, locomotion.command.vx_mps=0.8, locomotion.command.start_s=0.5,
             locomotion.command.ramp_s=1.0,
             "load_events=[{t_s: 10, load: {payload_kg: 3, payload_pos_m: [0.10, 0.03, 0.06]}}, {t_s: 25, load: {}}]"]
+      # each map from the one it learned walking
       points:
         map_prev: [*walk_prev]
         map_pi_prev: [*walk_prev]
-        scaled_prev: [*walk_prev]
-        att_scaled_prev: ["motor_map.load_file={point:learn_att@event=walk}/map.bin"]
-        explore_prev: [*walk_prev]
-        explore_gain_prev: [*walk_prev]
-        radius_prev: [*walk_prev]
         att_prev: ["motor_map.load_file={point:learn_att@event=walk}/map.bin"]
+        att_rec_prev: ["motor_map.load_file={point:learn_att_rec@event=walk}/map.bin"]
+        rec_prev: ["motor_map.load_file={point:learn_rec@event=walk}/map.bin"]
+        rec_no_explore_prev: ["motor_map.load_file={point:learn_rec_no_explore@event=walk}/map.bin"]
+        rec_no_gain_prev: ["motor_map.load_file={point:learn_rec_no_gain@event=walk}/map.bin"]
+        rec_no_radius_prev: ["motor_map.load_file={point:learn_rec_no_radius@event=walk}/map.bin"]
+        rec_no_eta_prev: ["motor_map.load_file={point:learn_rec_no_eta@event=walk}/map.bin"]
+        rec_no_alpha_prev: ["motor_map.load_file={point:learn_rec_no_alpha@event=walk}/map.bin"]
+        rec_no_sagittal_prev: ["motor_map.load_file={point:learn_rec_no_sagittal@event=walk}/map.bin"]
+        rec_no_anti_prev: ["motor_map.load_file={point:learn_rec_no_anti@event=walk}/map.bin"]
+        push_prev: ["motor_map.load_file={point:learn_push@event=walk}/map.bin"]
+        rec_push_prev: ["motor_map.load_file={point:learn_rec_push@event=walk}/map.bin"]
     none: [duration_s=64, "load_events=[]"]
 points:
+  # the previous load's maps: 100 s on the unloaded robot, in place and walking
   - {name: learn, scenario: ../loads/learn_grid.yaml, grid: {event: [inplace, walk]}, set: [*learning]}
   - {name: learn_att, scenario: ../loads/learn_grid.yaml, grid: {event: [inplace, walk]}, set: [*learning, *att]}
+  - {name: learn_att_rec, scenario: ../loads/learn_grid.yaml, grid: {event: [inplace, walk]},
+     set: [*learning, *att, *rec]}
+  - {name: learn_rec, scenario: ../loads/learn_grid.yaml, grid: {event: [inplace, walk]},
+     set: [*learning, *rec]}
+  - {name: learn_rec_no_explore, scenario: ../loads/learn_grid.yaml, grid: {event: [inplace, walk]},
+     set: [*learning, *rec, motor_map.map.explore_ref_reward=0]}
+  - {name: learn_rec_no_gain, scenario: ../loads/learn_grid.yaml, grid: {event: [inplace, walk]},
+     set: [*learning, *rec, motor_map.map.floor_gain=0.5]}
+  - {name: learn_rec_no_radius, scenario: ../loads/learn_grid.yaml, grid: {event: [inplace, walk]},
+     set: [*learning, *rec, motor_map.map.floor_radius=3]}
+  - {name: learn_rec_no_eta, scenario: ../loads/learn_grid.yaml, grid: {event: [inplace, walk]},
+     set: [*learning, *rec, motor_map.map.floor_eta_out=0.2]}
+  - {name: learn_rec_no_alpha, scenario: ../loads/learn_grid.yaml, grid: {event: [inplace, walk]},
+     set: [*learning, *rec, "motor_map.map.alpha=[2, 0, 10]"]}
+  - {name: learn_rec_no_sagittal, scenario: ../loads/learn_grid.yaml, grid: {event: [inplace, walk]},
+     set: [*learning, *rec, motor_map.stance_projection=own_axis]}
+  - {name: learn_rec_no_anti, scenario: ../loads/learn_grid.yaml, grid: {event: [inplace, walk]},
+     set: [*learning, *rec, motor_map.map.antithetic=false]}
+  - {name: learn_push, scenario: ../loads/learn_grid.yaml, grid: {event: [inplace, walk]},
+     set: [*learning, *ne, *push]}
+  - {name: learn_rec_push, scenario: ../loads/learn_grid.yaml, grid: {event: [inplace, walk]},
+     set: [*learning, *rec, *push]}
+  # every method of the every-method table that can follow a load event
   - {name: mpc, seeds: [1], set: [*off]}
   - {name: integral, seeds: [1], set: [*off, *integral]}
   - {name: pi, seeds: [1], set: [*off, *pi]}
   - {name: l1, seeds: [1], set: [*off, *l1]}
   - {name: l1_pi, seeds: [1], set: [*off, *l1, *pi]}
+  # the maps with the paper's rule
   - {name: map_prev, set: [*ne, *prev]}
   - {name: map_empty, set: [*ne]}
   - {name: raw_empty, set: [*ne, *raw]}
   - {name: att_prev, set: [*ne, *att, *prev_att]}
   - {name: att_empty, set: [*ne, *att]}
   - {name: map_pi_prev, set: [*ne, *prev, *pi]}
-  - {name: scaled_prev, set: [*ne, *prev, *scaled]}
-  - {name: scaled_empty, set: [*ne, *scaled]}
-  - {name: att_scaled_prev, set: [*ne, *att, *prev_att, *scaled]}
-  - {name: att_scaled_empty, set: [*ne, *att, *scaled]}
-  # the ablation of `scaled`, from the previous load's map
-  - {name: explore_prev, set: [*ne, *prev, *explore]}
-  - {name: explore_gain_prev, set: [*ne, *prev, *explore_gain]}
-  - {name: radius_prev, set: [*ne, *prev, *radius]}
+  # the recommended setting, from an empty map and from the previous load's map
+  - {name: rec_empty, set: [*rec]}
+  - {name: att_rec_empty, set: [*rec, *att]}
+  - {name: att_rec_prev, set: [*rec, *att, "motor_map.load_file={point:learn_att_rec@event=inplace}/map.bin"]}
+  # rec_prev, its ablation (each choice undone alone) and the ideas not taken
+  - {name: rec_prev, set: [*rec, "motor_map.load_file={point:learn_rec@event=inplace}/map.bin"]}
+  - {name: rec_no_explore_prev, set: [*rec, motor_map.map.explore_ref_reward=0, "motor_map.load_file={point:learn_rec_no_explore@event=inplace}/map.bin"]}
+  - {name: rec_no_gain_prev, set: [*rec, motor_map.map.floor_gain=0.5, "motor_map.load_file={point:learn_rec_no_gain@event=inplace}/map.bin"]}
+  - {name: rec_no_radius_prev, set: [*rec, motor_map.map.floor_radius=3, "motor_map.load_file={point:learn_rec_no_radius@event=inplace}/map.bin"]}
+  - {name: rec_no_eta_prev, set: [*rec, motor_map.map.floor_eta_out=0.2, "motor_map.load_file={point:learn_rec_no_eta@event=inplace}/map.bin"]}
+  - {name: rec_no_alpha_prev, set: [*rec, "motor_map.map.alpha=[2, 0, 10]", "motor_map.load_file={point:learn_rec_no_alpha@event=inplace}/map.bin"]}
+  - {name: rec_no_sagittal_prev, set: [*rec, motor_map.stance_projection=own_axis, "motor_map.load_file={point:learn_rec_no_sagittal@event=inplace}/map.bin"]}
+  - {name: rec_no_anti_prev, set: [*rec, motor_map.map.antithetic=false, "motor_map.load_file={point:learn_rec_no_anti@event=inplace}/map.bin"]}
+  - {name: push_prev, set: [*ne, *push, "motor_map.load_file={point:learn_push@event=inplace}/map.bin"]}
+  - {name: rec_push_prev, set: [*rec, *push, "motor_map.load_file={point:learn_rec_push@event=inplace}/map.bin"]}
 table: [load_events.0.settle_s, load_events.0.peak_abs_pitch_deg, load_events.0.peak_abs_roll_deg,
         load_events.0.rms_attitude_10s_deg, load_events.1.settle_s, load_events.1.peak_abs_pitch_deg,
         load_events.1.peak_abs_roll_deg, load_events.1.rms_attitude_10s_deg, steady.rms_attitude_deg]

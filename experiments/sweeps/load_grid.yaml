@@ -37,6 +37,10 @@ points:
   # the pitch map as this project applies its forces, and as the paper does
   - {name: pitch_map, set: [motor_map.axes=pitch]}
   - {name: pitch_map_raw, set: [motor_map.axes=pitch, *raw]}
+  # the pitch map and the attitude map in the recommended never-ending setting (the
+  # profile never_ending)
+  - {name: pitch_map_never_ending, set: [motor_map.axes=pitch, profile=never_ending]}
+  - {name: attitude_map_never_ending, set: [*att, profile=never_ending]}
   # the attitude map with the paper's credit, then named alternatives, each adding one
   - {name: attitude_map, set: [*att]}
   - {name: attitude_map_scaled, set: [*scaled]}

@@ -47,8 +47,9 @@ YAML::Node Merged(const YAML::Node& base, const YAML::Node& over) {
   return out;
 }
 
-// A named profile (experiments/profiles/NAME.yaml) under the scenario's own fields.
-YAML::Node WithProfile(const YAML::Node& root, const std::string& source) {
+// A named profile (experiments/profiles/NAME.yaml) under the scenario's own fields. A
+// profile may name the profile it builds on; `chain` holds the names seen, for cycles.
+YAML::Node WithProfile(const YAML::Node& root, const std::string& source, std::vector<std::string> chain = {}) {
   const YAML::Node name = root["profile"];
   if (!name) return root;
   std::string profile;
@@ -65,9 +66,13 @@ YAML::Node WithProfile(const YAML::Node& root, const std::string& source) {
     throw ConfigError(source + ": field 'profile': no profile '" + profile + "' (" + path +
                       "); allowed: " + ProfileNames());
   }
-  const YAML::Node overlay = LoadYamlFile(path);
-  if (overlay.IsMap() && overlay["profile"]) throw ConfigError(path + ": a profile cannot name a profile");
-  return Merged(overlay, root);
+  if (std::find(chain.begin(), chain.end(), profile) != chain.end()) {
+    std::string cycle;
+    for (const std::string& n : chain) cycle += n + " -> ";
+    throw ConfigError(source + ": field 'profile': the profiles name each other in a cycle (" + cycle + profile + ")");
+  }
+  chain.push_back(profile);
+  return Merged(WithProfile(LoadYamlFile(path), path, chain), root);
 }
 
 // plant.profile: realistic's fields under the plant section's own.

@@ -174,6 +174,7 @@ MotorMap::MotorMap(const MotorMapParams& params) : params_(params), rng_(params.
   gain_ = Vector::Ones(n);
   pending_in_ = Vector::Zero(params_.n_in);
   pending_out_ = Vector::Zero(params_.n_out);
+  noise_ = Vector::Zero(params_.n_out);
 
   // initial weights: inputs uniform in their box, outputs uniform in +-output_init
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -318,9 +319,12 @@ void MotorMap::Learn(ConstRef input, double reward, Ref output, double phase) {
   const double explore = params_.explore_ref_reward > 0
                              ? std::min(1.0, std::sqrt(std::max(0.0, -reward) / params_.explore_ref_reward))
                              : 1.0;
+  const bool mirrored = params_.antithetic && mirror_next_;
   for (int k = 0; k < params_.n_out; ++k) {
-    pending_out_[k] = w_out_(s, k) + explore * g * alpha_[k] * normal_(rng_);
+    noise_[k] = mirrored ? -noise_[k] : normal_(rng_);
+    pending_out_[k] = w_out_(s, k) + explore * g * alpha_[k] * noise_[k];
   }
+  mirror_next_ = params_.antithetic && !mirrored;
   gain_[s] = std::max(floor_gain, g - params_.eta_s);
   pending_in_ = input;
   pending_winner_ = s;
@@ -470,6 +474,7 @@ void MotorMap::LoadInto(const std::string& path) {
 void MotorMap::Reseed(std::uint64_t seed) {
   rng_.seed(seed);
   normal_.reset();
+  mirror_next_ = false;
 }
 
 void MotorMap::ExportCsv(const std::string& path) const {

@@ -13,6 +13,8 @@
 // Act:     O = w_out,s + x g_s (alpha ⊙ lambda),  lambda_k ~ N(0, 1)
 //          x = 1 (the paper), or with explore_ref_reward R_x > 0, x = min(1, sqrt(-R / R_x)):
 //          exploration shrinks with the error (for a reward -e^2, x = |e| / sqrt(R_x))
+//          with antithetic: lambda of every second iteration is minus the one before, so
+//          that the noise sums to zero over each pair (its power falls as f^2 towards 0 Hz)
 //          alpha in R^n_out: the exploration amplitude of each output component, given
 //          as a pattern repeated over the outputs (the paper's "(1, 1, 5)" read as
 //          f_x, f_y, f_z of each leg, in N)
@@ -76,6 +78,7 @@ struct MotorMapParams {
   std::vector<double> alpha = {1.0, 1.0, 5.0};  // exploration amplitude pattern, output units
   double eta_s = 0.05;             // exploration gain decrement per win (Table 1)
   double explore_ref_reward = 0.0; // R_x: 0 = exploration independent of the reward
+  bool antithetic = false;         // every second draw of lambda is minus the one before
   double gain_min = 0.1;           // exploration gain floor
   double sigma = 0.8;              // baseline rate (Table 1)
   BaselineUpdate baseline_update = BaselineUpdate::kAlways;
@@ -118,6 +121,7 @@ struct MotorMapParams {
     v("alpha", alpha, Range{0.0, 1e6});
     v("eta_s", eta_s, Range{0.0, 1.0});
     v("explore_ref_reward", explore_ref_reward, Range{0.0, 1e9});
+    v("antithetic", antithetic);
     v("gain_min", gain_min, Range{0.0, 1.0});
     v("sigma", sigma, Range{0.0, 1.0});
     v("baseline_update", baseline_update, kBaselineUpdateNames);
@@ -248,10 +252,11 @@ class MotorMap {
   void State(A& ar) {
     ar(mode_)(w_in_)(w_out_)(baseline_)(gain_)(iteration_)(epoch_)(updates_)(eta_in_now_)
         (eta_out_now_)(radius_now_)(has_pending_)(pending_winner_)(pending_reward_)
-        (pending_in_)(pending_out_)(pending_bin_)(phase_mean_)(rng_)(normal_);
+        (pending_in_)(pending_out_)(pending_bin_)(phase_mean_)(rng_)(normal_)(noise_)(mirror_next_);
     if constexpr (std::is_same_v<A, StateReader>) {
       if (w_in_.rows() != size() || w_in_.cols() != params_.n_in || w_out_.rows() != size() ||
-          w_out_.cols() != params_.n_out || phase_mean_.size() != params_.phase_bins) {
+          w_out_.cols() != params_.n_out || phase_mean_.size() != params_.phase_bins ||
+          noise_.size() != params_.n_out) {
         ar.Fail("the checkpoint's map has other dimensions than the scenario's");
       }
       for (int i = 0; i < size(); ++i) RefreshSearch(i);
@@ -291,6 +296,8 @@ class MotorMap {
   Vector pending_in_, pending_out_;
   int pending_bin_ = 0;
   Vector phase_mean_;  // phase_bins
+  Vector noise_;       // n_out: lambda of the last action
+  bool mirror_next_ = false;  // antithetic: the next action takes -noise_
 
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "control/gait/gait.h"
 #include "support/test_dir.h"
 
@@ -125,6 +128,39 @@ AttitudeMotorMapParams RollPitch(MapStructure structure) {
   p.structure = structure;
   p.mirror_symmetric = structure == MapStructure::kSplit;
   return p;
+}
+
+TEST(AttitudeMotorMapTest, ExcursionsMoveTheReferenceWhileItLearnsAndOnlyThen) {
+  AttitudeMotorMapParams p = RollPitch(MapStructure::kSplit);
+  p.mode = MapMode::kNeverEnding;
+  p.excursion_deg = 3.0;
+  p.excursion_hold_s = 1.0;
+  p.excursion_until_s = 6.0;
+  AttitudeMotorMap mm(p);
+  RobotState s;  // level: the map's error is minus its reference
+  CompensatorOutput out;
+  auto error_at = [&](double t_s, int k) {
+    s.time_s = t_s;
+    mm.Update(s, {}, &out);
+    return mm.input(k)[0];
+  };
+  std::vector<double> pitch;
+  for (int hold = 0; hold < 6; ++hold) {
+    const double e = error_at(hold + 0.1, 0);
+    EXPECT_LE(std::abs(e), 3.0);
+    EXPECT_EQ(error_at(hold + 0.9, 0), e) << "held for the whole second";
+    EXPECT_NE(error_at(hold + 0.5, 1), e) << "roll draws its own";
+    pitch.push_back(e);
+  }
+  // six draws within +-3 deg spread over it, not one value
+  EXPECT_GT(*std::max_element(pitch.begin(), pitch.end()) - *std::min_element(pitch.begin(), pitch.end()), 1.0);
+  EXPECT_EQ(error_at(6.0, 0), 0.0) << "none from excursion_until_s";
+  EXPECT_EQ(error_at(6.0, 1), 0.0);
+  p.mode = MapMode::kDeploy;
+  AttitudeMotorMap deployed(p);
+  s.time_s = 2.5;
+  deployed.Update(s, {}, &out);
+  EXPECT_EQ(deployed.input(0)[0], 0.0) << "a deployed map holds the reference it is given";
 }
 
 TEST(AttitudeMotorMapTest, TheSplitRollMapActsInTheAntisymmetricHalf) {

@@ -47,6 +47,32 @@ TEST(StanceProjectionTest, KeepingPitchRemovesTheRollAndYawAndLeavesTheSwingLegs
   EXPECT_GT(std::abs(f[kFR].y()), 1.0);
 }
 
+TEST(StanceProjectionTest, WithoutLateralForcesTheRollIsCancelledInTheSagittalPlane) {
+  LegVectors f = PitchCouple();
+  f[kFR].x() = -3.0;  // a fore-aft force on each stance foot: a pitch moment with no roll
+  f[kHL].x() = -3.0;
+  f[kHL].y() = 4.0;
+  ProjectStanceMoment(Trot(), Vec3::Zero(), kDiagonal, MomentAxes::kPitch, &f, /*lateral=*/false);
+  const Vec3 m = StanceMoment(Trot(), Vec3::Zero(), kDiagonal, f);
+  EXPECT_NEAR(m.x(), 0.0, 1e-12);
+  EXPECT_NEAR(m.z(), 0.0, 1e-12);
+  EXPECT_LT(m.y(), -1.0);
+  EXPECT_EQ(f[kFR].y(), 0.0);
+  EXPECT_EQ(f[kHL].y(), 0.0);
+  EXPECT_EQ(f[kFL], Vec3(1.0, 2.0, 3.0));
+  // the nearest such pattern: its correction is orthogonal to every sagittal pattern with
+  // neither roll nor yaw
+  LegVectors g = ZeroLegVectors();
+  g[kFR] = Vec3(2.0, 7.0, -1.0);
+  g[kHL] = Vec3(-5.0, 1.0, 3.0);
+  ProjectStanceMoment(Trot(), Vec3::Zero(), kDiagonal, MomentAxes::kPitch, &g, false);
+  LegVectors sagittal = PitchCouple();
+  sagittal[kFR].x() = sagittal[kHL].x() = -3.0;
+  double dot = 0.0;
+  for (int leg : {kFR, kHL}) dot += (f[leg] - sagittal[leg]).dot(g[leg]);
+  EXPECT_NEAR(dot, 0.0, 1e-9);
+}
+
 TEST(StanceProjectionTest, TheProjectionIsTheNearestForcePatternWithNoRollOrYaw) {
   // its correction is orthogonal to every stance force pattern that makes neither roll nor
   // yaw: no other pattern with that property is closer to the original

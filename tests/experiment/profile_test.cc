@@ -4,10 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <cstdlib>
+#include <fstream>
 
 #include "common/resources.h"
 #include "compensators/motor_map/attitude_motor_map.h"
 #include "experiment/scenario.h"
+#include "support/test_dir.h"
 
 namespace mmc::experiment {
 namespace {
@@ -32,6 +36,40 @@ TEST(ProfileTest, AProfileSitsUnderTheScenarioAndTheOverrides) {
   EXPECT_TRUE(tuned.compensators.get<compensators::AttitudeMotorMapParams>().mirror_symmetric);
 }
 
+TEST(ProfileTest, AProfileBuildsOnTheProfileItNames) {
+  const Scenario s = Load({"profile=never_ending"});
+  const auto& mm = s.compensators.get<compensators::AttitudeMotorMapParams>();
+  // its own fields, the tuned profile's under them, and the scenario's over both
+  EXPECT_EQ(mm.map.explore_ref_reward, 1.0);
+  EXPECT_EQ(mm.map.floor_radius, 8.0);
+  EXPECT_EQ(s.locomotion.mpc.weights[1], 3.0);
+  EXPECT_TRUE(mm.mirror_symmetric);
+  EXPECT_EQ(mm.mode, compensators::MapMode::kLearn);
+}
+
+TEST(ProfileTest, ProfilesThatNameEachOtherAreACycle) {
+  // a data folder of the test's own: the shipped models and scenarios, two profiles
+  namespace fs = std::filesystem;
+  const std::string scenario = DataPath("experiments/paper/learn_in_place.yaml");
+  testing::TestDir data;
+  fs::create_directories(data / "experiments/profiles");
+  fs::create_directory_symlink(DataPath("models"), data / "models");
+  std::ofstream(data / "experiments/profiles/a.yaml") << "profile: b\n";
+  std::ofstream(data / "experiments/profiles/b.yaml") << "profile: a\n";
+  const std::string shipped = DataDir();
+  setenv("CHEETAH_MMC_DATA", data.path().c_str(), 1);
+  std::string m;
+  try {
+    LoadScenario(scenario, {"profile=a"});
+  } catch (const ConfigError& e) {
+    m = e.what();
+  }
+  setenv("CHEETAH_MMC_DATA", shipped.c_str(), 1);
+  EXPECT_NE(m.find("profiles/b.yaml: field 'profile': the profiles name each other in a cycle (a -> b -> a)"),
+            std::string::npos)
+      << m;
+}
+
 TEST(ProfileTest, AnUnknownProfileNamesTheOnesThatExist) {
   try {
     Load({"profile=papr"});
@@ -39,7 +77,7 @@ TEST(ProfileTest, AnUnknownProfileNamesTheOnesThatExist) {
   } catch (const ConfigError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("learn_in_place.yaml: field 'profile': no profile 'papr'"), std::string::npos) << m;
-    EXPECT_NE(m.find("allowed: paper, tuned"), std::string::npos) << m;
+    EXPECT_NE(m.find("allowed: never_ending, paper, tuned"), std::string::npos) << m;
   }
 }
 

@@ -216,6 +216,29 @@ TEST(MotorMapTest, ScaledExplorationShrinksWithTheError) {
   EXPECT_LT((o - o_paper).norm(), 1e-12);
 }
 
+TEST(MotorMapTest, AntitheticNoiseAlternatesWithItsNegative) {
+  MotorMapParams p = SmallParams();
+  p.eta_s = 0.0;  // keep the gain at 1
+  p.eta_in = p.eta_out = p.eta_in_final = p.eta_out_final = 0.0;
+  p.antithetic = true;
+  MotorMap m(p);
+  const Vector in = Vector::Zero(2);
+  const Vector w = m.output_weights().row(m.Winner(in)).transpose();
+  Vector o(3);
+  std::vector<Vector> noise;
+  for (int i = 0; i < 6; ++i) {
+    m.Learn(in, 0.0, o);
+    noise.push_back(o - w);
+  }
+  for (int i = 0; i < 6; i += 2) {
+    EXPECT_GT(noise[i].norm(), 0.1);
+    EXPECT_LT((noise[i + 1] + noise[i]).norm(), 1e-12) << "draw " << i + 1 << " mirrors draw " << i;
+  }
+  // each pair draws afresh
+  EXPECT_GT((noise[2] - noise[0]).norm(), 0.1);
+  EXPECT_GT((noise[2] + noise[0]).norm(), 0.1);
+}
+
 // ---------------------------------------------------------------- modes
 
 TEST(MotorMapTest, DeployIsAStaticNoiselessLookup) {

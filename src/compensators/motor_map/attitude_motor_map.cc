@@ -1,6 +1,7 @@
 #include "compensators/motor_map/attitude_motor_map.h"
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 
 namespace mmc::compensators {
@@ -78,6 +79,21 @@ void Check(const AttitudeMotorMapParams& p) {
   }
 }
 
+// The excursion of reference `axis` (0 pitch, 1 roll) at t_s, deg: uniform in
+// [-excursion_deg, excursion_deg], a hash (SplitMix64's finaliser) of the seed, the hold's
+// index and the axis, so that a checkpoint needs nothing of it and nothing is allocated.
+double Excursion(const AttitudeMotorMapParams& p, int axis, double t_s) {
+  if (p.excursion_deg <= 0.0 || t_s >= p.excursion_until_s) return 0.0;
+  const auto hold = static_cast<std::uint64_t>(std::floor(t_s / p.excursion_hold_s));
+  std::uint64_t z = p.map.seed * 0x9E3779B97F4A7C15ull + (2 * hold + static_cast<std::uint64_t>(axis) + 1) *
+                                                              0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  const double u = static_cast<double>(z >> 11) * 0x1.0p-53;  // [0, 1)
+  return p.excursion_deg * (2.0 * u - 1.0);
+}
+
 }  // namespace
 
 std::string RollFile(const std::string& file) {
@@ -150,8 +166,10 @@ bool ToggledOnAt(const AttitudeMotorMapParams& p, double t_s) {
 
 void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& context,
                               CompensatorOutput* out) {
-  const double e_p = s.rpy.y() * kDegPerRad - params_.pitch_ref_deg, edot_p = s.w_B.y() * kDegPerRad;
-  const double e_r = s.rpy.x() * kDegPerRad - params_.roll_ref_deg, edot_r = s.w_B.x() * kDegPerRad;
+  const double pitch_ref = params_.pitch_ref_deg + (deploy_ ? 0.0 : Excursion(params_, 0, s.time_s));
+  const double roll_ref = params_.roll_ref_deg + (deploy_ ? 0.0 : Excursion(params_, 1, s.time_s));
+  const double e_p = s.rpy.y() * kDegPerRad - pitch_ref, edot_p = s.w_B.y() * kDegPerRad;
+  const double e_r = s.rpy.x() * kDegPerRad - roll_ref, edot_r = s.w_B.x() * kDegPerRad;
   const double r_p = motormap::PaperReward(e_p, edot_p, params_.beta);
   const double r_r = motormap::PaperReward(e_r, edot_r, params_.beta);
   Slot& first = maps_[0];
@@ -199,8 +217,9 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
       m.filtered = m.output;
     }
     LegVectors f = Project(filtered ? m.filtered : m.output, m.projection);
-    if (params_.stance_projection == StanceProjection::kOwnAxis) {
-      control::ProjectStanceMoment(s, Com(context), context.stance, m.axes, &f);
+    if (params_.stance_projection != StanceProjection::kNone) {
+      control::ProjectStanceMoment(s, Com(context), context.stance, m.axes, &f,
+                                   params_.stance_projection == StanceProjection::kOwnAxis);
     }
     for (int leg = 0; leg < kNumLegs; ++leg) f_B[leg] += f[leg];
   }

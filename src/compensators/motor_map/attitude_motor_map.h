@@ -40,8 +40,11 @@
 // map's forces, for the feet in stance, onto those whose moment about the COM has no
 // component about the axes the map is not rewarded on (control/compensation/
 // stance_projection.h: the pitch map's keep pitch, the roll map's roll, the joint map's
-// both; yaw never); `output_filter_cycles` = n > 0 low-passes each deployed map's output
-// with a time constant of n gait cycles, tau = n T (T = context.gait_period_s):
+// both; yaw never), and `own_axis_sagittal` the same with no lateral force on a stance
+// foot, so that the roll a diagonal pair's pitch forces make is cancelled by vertical and
+// fore-aft forces rather than by lateral ones, which sway the robot;
+// `output_filter_cycles` = n > 0 low-passes each deployed map's output with a time
+// constant of n gait cycles, tau = n T (T = context.gait_period_s):
 //   o_f <- o_f + (1 - e^(-dt / tau)) (o - o_f),   dt = deploy_period_s,
 // before the projection (a learning map acts with its outputs as drawn, so that each
 // action is credited as it was taken). Then each applied component is scaled by
@@ -85,9 +88,11 @@ enum class MapOutput { kLegForces, kBodyTorque, kRollTorque };
 inline constexpr Names<MapOutput, 3> kMapOutputNames = {{{MapOutput::kLegForces, "leg_forces"},
                                                          {MapOutput::kBodyTorque, "body_torque"},
                                                          {MapOutput::kRollTorque, "roll_torque"}}};
-enum class StanceProjection { kNone, kOwnAxis };
-inline constexpr Names<StanceProjection, 2> kStanceProjectionNames = {
-    {{StanceProjection::kNone, "none"}, {StanceProjection::kOwnAxis, "own_axis"}}};
+enum class StanceProjection { kNone, kOwnAxis, kOwnAxisSagittal };
+inline constexpr Names<StanceProjection, 3> kStanceProjectionNames = {
+    {{StanceProjection::kNone, "none"},
+     {StanceProjection::kOwnAxis, "own_axis"},
+     {StanceProjection::kOwnAxisSagittal, "own_axis_sagittal"}}};
 
 struct AttitudeMotorMapParams {
   MapMode mode = MapMode::kOff;
@@ -105,6 +110,12 @@ struct AttitudeMotorMapParams {
   double beta = 0.001;               // reward weight of the rate term
   double pitch_ref_deg = 0.0;
   double roll_ref_deg = 0.0;
+  // Excursions of the map's reference while it learns, so that cells away from zero error
+  // win and learn to push back: each reference moves to a value drawn uniformly within
+  // +-excursion_deg, held for excursion_hold_s, until excursion_until_s (0 = none).
+  double excursion_deg = 0.0;
+  double excursion_hold_s = 1.0;
+  double excursion_until_s = 0.0;
   double max_force_n = 60.0;         // safety clamp on each applied component
   bool mirror_symmetric = true;      // each map in its left-right half (see above)
   bool enabled = true;               // at t = 0
@@ -145,6 +156,9 @@ struct AttitudeMotorMapParams {
     v("beta", beta, Range{0.0, 100.0});
     v("pitch_ref_deg", pitch_ref_deg, Range{-45.0, 45.0});
     v("roll_ref_deg", roll_ref_deg, Range{-45.0, 45.0});
+    v("excursion_deg", excursion_deg, Range{0.0, 45.0});
+    v("excursion_hold_s", excursion_hold_s, Range{1e-3, 1e3});
+    v("excursion_until_s", excursion_until_s, Range{0.0, 1e6});
     v("max_force_n", max_force_n, Range{0.0, 1e4});
     v("mirror_symmetric", mirror_symmetric);
     v("enabled", enabled);

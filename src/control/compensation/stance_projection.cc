@@ -23,7 +23,7 @@ Vec3 StanceMoment(const RobotState& s, const Vec3& com_B, const std::array<bool,
 }
 
 void ProjectStanceMoment(const RobotState& s, const Vec3& com_B, const std::array<bool, kNumLegs>& stance,
-                         MomentAxes keep, LegVectors* f_B) {
+                         MomentAxes keep, LegVectors* f_B, bool lateral) {
   // the removed axes: always yaw, and roll or pitch unless kept
   std::array<int, 2> removed{};
   int rows = 0;
@@ -37,6 +37,10 @@ void ProjectStanceMoment(const RobotState& s, const Vec3& com_B, const std::arra
     if (!stance[leg]) continue;
     const Mat3 minus_skew = -Skew(LeverArm(s, com_B, leg));
     for (int k = 0; k < rows; ++k) C.block<1, 3>(k, 3 * leg) = minus_skew.row(removed[k]);
+    if (!lateral) {
+      C.col(3 * leg + 1).setZero();
+      (*f_B)[leg].y() = 0.0;
+    }
     f.segment<3>(3 * leg) = (*f_B)[leg];
   }
   const auto Cd = C.topRows(rows);

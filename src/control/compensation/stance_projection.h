@@ -8,7 +8,10 @@
 // is the nearest set of forces (least squares) whose moment has no component about those
 // axes; the moment about the kept axes is what that leaves. On a trot's diagonal stance
 // pair a fore-aft difference of vertical force is a pitch and a roll moment at once; its
-// projection for `kPitch` cancels the roll with lateral forces. Swing feet are untouched.
+// projection for `kPitch` cancels the roll with lateral forces. With `lateral` false the
+// projection is onto the forces that also have no lateral component on any stance foot
+// (C_d's lateral columns zeroed and f_y set to 0 first: the nearest such forces), so that
+// the roll is cancelled with vertical and fore-aft forces alone. Swing feet are untouched.
 #pragma once
 
 #include <array>
@@ -23,7 +26,7 @@ enum class MomentAxes { kRoll, kPitch, kRollPitch };
 
 // Projects the stance feet's forces in f_B (see above). `com_B`: c_B, m.
 void ProjectStanceMoment(const RobotState& s, const Vec3& com_B, const std::array<bool, kNumLegs>& stance,
-                         MomentAxes keep, LegVectors* f_B);
+                         MomentAxes keep, LegVectors* f_B, bool lateral = true);
 
 // The moment about the COM, in B (N m), of the reactions to the stance feet's forces.
 Vec3 StanceMoment(const RobotState& s, const Vec3& com_B, const std::array<bool, kNumLegs>& stance,
