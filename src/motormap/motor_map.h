@@ -220,7 +220,7 @@ class MotorMap {
   double eta_out_now() const { return eta_out_now_; }
   double radius_now() const { return radius_now_; }
 
-  // Versioned binary file; see motor_map.cc for the layout. Throws std::runtime_error.
+  // Versioned binary file; see motor_map_file.cc for the layout. Throws std::runtime_error.
   void Save(const std::string& path) const;
   // Reads a file into a new map. Truncated, corrupt (checksum), wrong-magic or
   // wrong-version files throw std::runtime_error naming the file and the problem.
