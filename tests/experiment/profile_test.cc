@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include "common/resources.h"
@@ -48,7 +48,7 @@ TEST(ProfileTest, AProfileBuildsOnTheProfileItNames) {
 }
 
 TEST(ProfileTest, ProfilesThatNameEachOtherAreACycle) {
-  // a data folder of the test's own: the shipped models and scenarios, two profiles
+  // a data folder of the test's own: the shipped models and two profiles that name each other
   namespace fs = std::filesystem;
   const std::string scenario = DataPath("experiments/paper/learn_in_place.yaml");
   testing::TestDir data;
