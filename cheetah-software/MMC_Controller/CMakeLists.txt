@@ -31,7 +31,7 @@ find_package(yaml-cpp REQUIRED)
 set(mmc_src ${MMC_SOURCE_DIR}/src)
 add_library(mmc_map_core STATIC
   ${mmc_src}/common/atomic_file.cc ${mmc_src}/common/clock.cc ${mmc_src}/common/config.cc
-  ${mmc_src}/common/rotation.cc ${mmc_src}/motormap/motor_map.cc
+  ${mmc_src}/common/rotation.cc ${mmc_src}/motormap/motor_map.cc ${mmc_src}/motormap/motor_map_file.cc
   ${mmc_src}/control/compensation/compensator_stack.cc
   ${mmc_src}/control/compensation/stance_projection.cc
   ${mmc_src}/compensators/motor_map/attitude_motor_map.cc ${mmc_src}/mit/stack_hook.cc)
