@@ -26,22 +26,10 @@ target_include_directories(mmc_mit_controller SYSTEM PUBLIC ${PROJECT_SOURCE_DIR
 target_link_libraries(mmc_mit_controller PUBLIC robot biomimetics dynacore_param_handler qpOASES
                       Goldfarb_Optimizer osqp WBC_Ctrl VisionMPC)
 
-# the motor map and the safety stage, from cheetah-mmc (C++20, Eigen, yaml-cpp)
-find_package(yaml-cpp REQUIRED)
-set(mmc_src ${MMC_SOURCE_DIR}/src)
-add_library(mmc_map_core STATIC
-  ${mmc_src}/common/atomic_file.cc ${mmc_src}/common/clock.cc ${mmc_src}/common/config.cc
-  ${mmc_src}/common/rotation.cc ${mmc_src}/motormap/motor_map.cc ${mmc_src}/motormap/motor_map_file.cc
-  ${mmc_src}/control/compensation/compensator_stack.cc
-  ${mmc_src}/control/compensation/stance_projection.cc
-  ${mmc_src}/compensators/motor_map/attitude_motor_map.cc ${mmc_src}/mit/stack_hook.cc)
-set_target_properties(mmc_map_core PROPERTIES CXX_STANDARD 20 CXX_STANDARD_REQUIRED ON
-                      POSITION_INDEPENDENT_CODE ON)
-# the winner search's min-reduction vectorises without an OpenMP runtime; and the tree's
-# own -Werror (MINI_CHEETAH_BUILD) is for its code, not for a dependency's
-target_compile_options(mmc_map_core PRIVATE -fopenmp-simd -Wno-error)
-target_include_directories(mmc_map_core PUBLIC ${mmc_src} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mmc_map_core PUBLIC yaml-cpp)
+# the motor map and the safety stage: cheetah-mmc's map core (C++20, Eigen, yaml-cpp), one
+# target whose sources cheetah-mmc keeps in one list
+include(${MMC_SOURCE_DIR}/cmake/MapCore.cmake)
+mmc_add_map_core(mmc_map_core ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(mmc_ctrl main.cpp)
 set_target_properties(mmc_ctrl PROPERTIES CXX_STANDARD 20 CXX_STANDARD_REQUIRED ON)

@@ -16,9 +16,9 @@
 #include <filesystem>
 #include <memory>
 #include <string>
-#include <tuple>
 #include <vector>
 
+#include "common/sections.h"
 #include "compensators/plugin.h"
 
 namespace mmc::compensators {
@@ -34,22 +34,7 @@ template <class... P>
 class PluginRegistry {
  public:
   // Every plug-in's section of the scenario, at its top level.
-  struct Params {
-    std::tuple<typename P::Params...> sections;
-
-    template <class V>
-    void Visit(V& v) {
-      (v.Section(P::kSection, std::get<typename P::Params>(sections)), ...);
-    }
-    template <class T>
-    T& get() {
-      return std::get<T>(sections);
-    }
-    template <class T>
-    const T& get() const {
-      return std::get<T>(sections);
-    }
-  };
+  using Params = SectionList<P...>;
 
   // Paths in the sections are taken relative to `dir`.
   static void ResolvePaths(Params& p, const std::filesystem::path& dir) {

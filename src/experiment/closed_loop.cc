@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 #include "control/stand_up/stand_up.h"
 #include "model/load.h"
@@ -29,8 +31,9 @@ ClosedLoop::ClosedLoop(const Scenario& s)
   plant_.Reset(s.initial);
   plant_.ReadState(&truth_);
   estimate_ = truth_;
-  // the mit backend runs MIT's estimator instead
-  if (s.estimator.type == EstimatorType::kKalman && s.locomotion.backend != control::LocomotionBackend::kMit) {
+  const backends::Capabilities backend = BackendCapabilities(s);
+  // a backend with its own estimator reads the sensors instead
+  if (s.estimator.type == EstimatorType::kKalman && !backend.own_estimator) {
     kalman_ = std::make_unique<control::KalmanEstimator>(s.estimator.kalman, robot_);
     kalman_->Reset(truth_);
   }
@@ -38,74 +41,78 @@ ClosedLoop::ClosedLoop(const Scenario& s)
   if (s.controller == ControllerType::kStandUp) {
     controller_ = std::make_unique<control::StandUp>(s.stand_up, robot_, dt);
   } else if (s.controller == ControllerType::kLocomotion) {
-    compensators::RunSetup setup;
-    setup.source = s.source;
-    setup.robot = &robot_;
-    setup.physics_dt_s = dt;
-    setup.duration_s = s.duration_s;
-    setup.stride_s = s.locomotion.gait_period_s;
-    setup.metrics_start_s = s.log.metrics_start_s;
-    setup.window_settle_s = s.log.window_settle_s;
-    setup.load = s.load;
-    setup.load_events = s.load_events;
-    if (s.locomotion.backend == control::LocomotionBackend::kMit) setup.walking_from_s = s.mit.walk_at_s;
-    plugins_ = compensators::Registry::Make(s.compensators, setup);
-    std::vector<std::unique_ptr<control::Compensator>> compensators;
-    for (const auto& p : plugins_) compensators.push_back(p->TakeCompensator());
-    controller_ = s.locomotion.backend == control::LocomotionBackend::kMit
-                      ? MakeMit(std::move(compensators))
-                      : MakeOurs(std::move(compensators));
+    controller_ = MakeLocomotion(backend);
+    loco_ = dynamic_cast<control::LocomotionController*>(controller_.get());
   }
   if (controller_) controller_->Reset(estimate_);
 }
 
-std::unique_ptr<control::Controller> ClosedLoop::MakeOurs(
-    std::vector<std::unique_ptr<control::Compensator>> compensators) {
-  const Scenario& s = scenario_;
-  const double dt = s.plant.physics_dt_s;
-  control::BodyModel body = control::BodyModelFor(robot_, s.locomotion.friction_mu);
-  if (s.controller_knows_load) {
-    // the oracle: the controller's model carries the load; the MPC its mass, its COM and
-    // the inertia it adds about the COM in the stand pose (the diagonal the MPC keeps)
-    model::ApplyLoad(s.load, robot_, controller_model_.get());
-    body.mass_kg += model::TotalMass(controller_model_.get()) - model::TotalMass(nominal_.model.get());
-    Mat3 loaded, unloaded;
-    Vec3 com_unloaded;
-    model::WholeBodyInertia(controller_model_.get(), robot_.index, robot_.StandPose(), &body.com_B, &loaded);
-    model::WholeBodyInertia(nominal_.model.get(), robot_.index, robot_.StandPose(), &com_unloaded, &unloaded);
-    body.inertia_B += (loaded - unloaded).diagonal();
+namespace {
+
+// What the control::Uses flags `uses` ask for, in words.
+std::string UsesInWords(std::uint32_t uses) {
+  std::string out;
+  for (auto [flag, words] : {std::pair{control::kWritesReferenceOffset, "the planner's reference"},
+                             std::pair{control::kWritesPlannerModel, "the planner's model"},
+                             std::pair{control::kReadsBodyModel, "the body model"},
+                             std::pair{control::kReadsCommandedForces, "the commanded forces"}}) {
+    if (uses & flag) out += (out.empty() ? "" : ", ") + std::string(words);
   }
-  auto loco = std::make_unique<control::LocomotionController>(
-      controller_model_.get(), robot_, s.locomotion, body,
-      control::CompensatorStack(std::move(compensators), control::CompensationLimitsFor(robot_), dt), dt);
-  loco_ = loco.get();
-  return loco;
+  return out;
 }
 
-std::unique_ptr<control::Controller> ClosedLoop::MakeMit(
-    std::vector<std::unique_ptr<control::Compensator>> compensators) {
+}  // namespace
+
+std::unique_ptr<control::Controller> ClosedLoop::MakeLocomotion(const backends::Capabilities& backend) {
   const Scenario& s = scenario_;
-  // MMC_Controller's hook gives per-leg forces and the nominal body; nothing of MIT's
-  // reference, planner or commanded forces
+  const std::string& name = s.locomotion.backend;
+  const double dt = s.plant.physics_dt_s;
+  // a compensator may ask only for what the backend gives
   for (const compensators::EnabledCompensator& c : compensators::Registry::Enabled(s.compensators)) {
-    if (c.uses & ~std::uint32_t{control::kReadsBodyModel}) {
-      throw ConfigError(s.source + ": field '" + c.switch_field + "' switches on " + c.section +
-                        ", which needs our controller's reference, planner or forces; with "
-                        "locomotion.backend: mit a compensator gives per-leg forces only");
+    if (const std::uint32_t missing = c.uses & ~backend.compensator_uses) {
+      const bool writes = backend.compensator_uses & (control::kWritesReferenceOffset | control::kWritesPlannerModel);
+      throw ConfigError(s.source + ": field '" + c.switch_field + "' switches on " + c.section + ", which needs " +
+                        UsesInWords(missing) + ", which locomotion.backend: " + name + " does not give" +
+                        (writes ? "" : " (a compensator there gives per-leg forces only)"));
     }
   }
-  // the compensators run at MIT's tick, inside MMC_Controller
+  compensators::RunSetup setup;
+  setup.source = s.source;
+  setup.robot = &robot_;
+  setup.physics_dt_s = dt;
+  setup.duration_s = s.duration_s;
+  setup.stride_s = s.locomotion.gait_period_s;
+  setup.metrics_start_s = s.log.metrics_start_s;
+  setup.window_settle_s = s.log.window_settle_s;
+  setup.load = s.load;
+  setup.load_events = s.load_events;
+  setup.walking_from_s = backends::Registry::WalkingFromS(name, s.backends);
+  plugins_ = compensators::Registry::Make(s.compensators, setup);
+  std::vector<std::unique_ptr<control::Compensator>> compensators;
+  for (const auto& p : plugins_) compensators.push_back(p->TakeCompensator());
+  // the compensators run at the backend's tick
+  const double tick_s = backend.compensator_tick_s > 0.0 ? backend.compensator_tick_s : dt;
   std::optional<control::CompensatorStack> stack;
   try {
-    stack.emplace(std::move(compensators), control::CompensationLimitsFor(robot_), mit::kMitTickS);
+    stack.emplace(std::move(compensators), control::CompensationLimitsFor(robot_), tick_s);
   } catch (const ConfigError& e) {
-    throw ConfigError(s.source + ": with locomotion.backend: mit the compensators run every " +
-                      FormatNumber(mit::kMitTickS) + " s, MIT's controller tick: " + e.what() +
+    throw ConfigError(s.source + ": with locomotion.backend: " + name + " the compensators run every " +
+                      FormatNumber(tick_s) + " s, the controller's tick: " + e.what() +
                       " (set the compensator's period field, e.g. motor_map.deploy_period_s)");
   }
-  return mit::MakeMitLocomotion(robot_, s.mit, s.locomotion,
-                                s.estimator.type == EstimatorType::kGroundTruth, &sensors_, &truth_,
-                                std::move(*stack), s.plant.physics_dt_s, s.source);
+  backends::BuildSetup build;
+  build.source = s.source;
+  build.robot = &robot_;
+  build.locomotion = &s.locomotion;
+  build.physics_dt_s = dt;
+  build.nominal = nominal_.model.get();
+  build.controller_model = controller_model_.get();
+  build.controller_knows_load = s.controller_knows_load;
+  build.load = &s.load;
+  build.ground_truth_estimate = s.estimator.type == EstimatorType::kGroundTruth;
+  build.sensors = &sensors_;
+  build.truth = &truth_;
+  return backends::Registry::Make(name, s.backends, build, std::move(*stack));
 }
 
 namespace {

@@ -83,9 +83,8 @@ class ClosedLoop {
   void Estimate();
   // Puts on the torso the sum of the pushes acting at time t_s.
   void ApplyPushes(double t_s);
-  // The locomotion controller of each backend, with the compensators.
-  std::unique_ptr<control::Controller> MakeOurs(std::vector<std::unique_ptr<control::Compensator>> compensators);
-  std::unique_ptr<control::Controller> MakeMit(std::vector<std::unique_ptr<control::Compensator>> compensators);
+  // The scenario's locomotion backend's controller, with the compensators' plug-ins.
+  std::unique_ptr<control::Controller> MakeLocomotion(const backends::Capabilities& backend);
 
   Scenario scenario_;
   model::LoadedRobot nominal_;        // the MJCF as written: the plant is built from it
@@ -99,7 +98,7 @@ class ClosedLoop {
   std::unique_ptr<control::KalmanEstimator> kalman_;
   std::vector<std::unique_ptr<compensators::Plugin>> plugins_;
   std::unique_ptr<control::Controller> controller_;  // null: no torque (passive)
-  control::LocomotionController* loco_ = nullptr;     // controller_, when it is that
+  control::LocomotionController* loco_ = nullptr;     // controller_, when it is ours
   std::vector<std::int64_t> event_steps_;            // the physics step of each load event
   std::size_t next_event_ = 0;
   std::optional<Divergence> diverged_;

@@ -254,8 +254,8 @@ RunResult Execute(const Scenario& s, const std::string& out_dir, bool resume,
   }
   // a stopped run can always be resumed; one that ended has nothing left to resume
   const bool interrupted = driver.result().status == RunStatus::kInterrupted;
-  // MIT's controller keeps its state in globals: a run of the mit backend ends there
-  const bool resumable = s.locomotion.backend != control::LocomotionBackend::kMit;
+  // a backend whose state cannot be saved ends there
+  const bool resumable = BackendCapabilities(s).checkpointable;
   if (!out_dir.empty() && interrupted && resumable) WriteCheckpoint(out_dir, driver, log->Flush());
   const RunResult result = driver.Finish();
   if (!out_dir.empty() && !interrupted) std::filesystem::remove(out_dir + "/checkpoint.bin");

@@ -95,47 +95,6 @@ YAML::Node WithPlantProfile(const YAML::Node& root, const std::string& source) {
   return out;
 }
 
-// What MIT's controller can and cannot do here: its trot only (its gait period and duty),
-// its own WBC, no oracle and no checkpoints; it measures only once it walks.
-void CheckMitBackend(Scenario& s, const std::filesystem::path& dir) {
-  const std::string& src = s.source;
-  const auto refuse = [&](const std::string& field, const std::string& why) {
-    throw ConfigError(src + ": field '" + field + "' " + why + " with locomotion.backend: mit");
-  };
-  const control::LocomotionParams& l = s.locomotion;
-  const double period_s = mit::MitTrotPeriod(mit::kMitTickS);
-  if (l.gait != control::GaitType::kTrot) refuse("locomotion.gait", "must be trot (MIT's cmpc_gait 9)");
-  if (std::abs(l.gait_period_s - period_s) > 1e-9) {
-    refuse("locomotion.gait_period_s", "must be " + FormatNumber(period_s) + " (MIT's trot)");
-  }
-  if (l.gait_duty != 0.5) refuse("locomotion.gait_duty", "must be 0.5 (MIT's trot)");
-  if (l.mode != control::LocomotionMode::kWbic) {
-    refuse("locomotion.mode", "must be wbic (MIT's use_wbc sits in its user parameters)");
-  }
-  if (s.controller_knows_load) refuse("controller_knows_load", "must be false (MIT's model is its own)");
-  if (s.checkpoint_period_s > 0.0) refuse("checkpoint_period_s", "must be 0 (MIT's state cannot be saved)");
-  if (s.mit.walk_at_s <= s.mit.stand_at_s) {
-    refuse("mit.walk_at_s", "must be later than mit.stand_at_s (" + FormatNumber(s.mit.stand_at_s) + ")");
-  }
-  if (s.safety.arm_after_s < s.mit.walk_at_s) {
-    refuse("safety.arm_after_s", "must be at least mit.walk_at_s (" + FormatNumber(s.mit.walk_at_s) +
-                                     "): MIT's start-up lays the robot down before it stands");
-  }
-  if (s.log.metrics_start_s < s.mit.walk_at_s) {
-    refuse("log.metrics_start_s", "must be at least mit.walk_at_s (" + FormatNumber(s.mit.walk_at_s) +
-                                      "): before it MIT's controller is still standing up");
-  }
-  for (auto [file, field] : {std::pair{&s.mit.robot_parameters, "mit.robot_parameters"},
-                             std::pair{&s.mit.user_parameters, "mit.user_parameters"},
-                             std::pair{&s.mit.mmc_parameters, "mit.mmc_parameters"}}) {
-    if (file->empty()) continue;
-    ResolveBeside(dir, file);
-    if (const std::string problem = FileProblem(*file); !problem.empty()) {
-      throw ConfigError(src + ": field '" + field + "': '" + *file + "' " + problem);
-    }
-  }
-}
-
 Scenario FromYaml(YAML::Node root, const std::string& source,
                   const std::vector<std::string>& overrides, const std::filesystem::path& dir) {
   if (root.IsNull()) {
@@ -148,6 +107,8 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
   root = WithPlantProfile(root, source);
   Scenario s = LoadParams<Scenario>(root, source);
   s.source = source;
+  backends::Registry::CheckName(s.locomotion.backend, source, "locomotion.backend");
+  const backends::Capabilities backend = BackendCapabilities(s);
   // timed events in order: load events strictly (each replaces the one before), the
   // others may coincide
   const auto in_order = [&](const auto& events, const std::string& field, bool strictly) {
@@ -164,8 +125,7 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
   in_order(s.push_events, "push_events", false);
   in_order(s.plant.motor_faults, "plant.motor_faults", false);
   model::CheckPatches(s.terrain, source);
-  if (s.plant.SensorFaults() && s.estimator.type == EstimatorType::kGroundTruth &&
-      s.locomotion.backend != control::LocomotionBackend::kMit) {
+  if (s.plant.SensorFaults() && s.estimator.type == EstimatorType::kGroundTruth && !backend.own_estimator) {
     throw ConfigError(source + ": the plant's sensor faults (bias, mounting, encoders, sensor delay) reach the "
                       "controller only through an estimator, and field 'estimator.type' is ground_truth; "
                       "set estimator.type: kalman");
@@ -182,20 +142,23 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
                       ") to measure, shorter than one gait cycle (" + FormatNumber(stride_s) +
                       " s); allowed range " + FormatRange({0.0, s.duration_s - stride_s}));
   }
-  if (s.controller == ControllerType::kLocomotion &&
-      s.locomotion.backend == control::LocomotionBackend::kMit) {
-    CheckMitBackend(s, dir);
-  }
   if (s.robot.empty()) s.robot = model::DefaultRobotPath();
   ResolveBeside(dir, &s.robot);
   compensators::Registry::ResolvePaths(s.compensators, dir);
   if (const std::string problem = FileProblem(s.robot); !problem.empty()) {
     throw ConfigError(source + ": field 'robot': '" + s.robot + "' " + problem);
   }
-  const bool mit = s.controller == ControllerType::kLocomotion && s.locomotion.backend == control::LocomotionBackend::kMit;
-  if (mit && std::filesystem::weakly_canonical(s.robot) != std::filesystem::weakly_canonical(model::DefaultRobotPath())) {
-    throw ConfigError(source + ": field 'robot' must be the shipped Mini Cheetah with locomotion.backend: mit "
-                      "(MIT's controller carries the Mini Cheetah's own model)");
+  if (s.controller == ControllerType::kLocomotion) {
+    backends::CheckSetup check;
+    check.source = source;
+    check.dir = dir;
+    check.robot = s.robot;
+    check.locomotion = &s.locomotion;
+    check.controller_knows_load = s.controller_knows_load;
+    check.checkpoint_period_s = s.checkpoint_period_s;
+    check.safety_arm_after_s = s.safety.arm_after_s;
+    check.metrics_start_s = s.log.metrics_start_s;
+    backends::Registry::Check(s.locomotion.backend, s.backends, check);
   }
   if (s.scale_to_robot) {
     const model::RobotParams robot = model::LoadRobotParams(s.robot);
@@ -236,6 +199,11 @@ void SaveYaml(const YAML::Node& node, const std::string& path, const std::string
 }
 
 }  // namespace
+
+backends::Capabilities BackendCapabilities(const Scenario& s) {
+  if (s.controller != ControllerType::kLocomotion) return {};
+  return backends::Registry::CapabilitiesOf(s.locomotion.backend);
+}
 
 void SaveScenario(const Scenario& s, const std::string& path) {
   SaveYaml(SaveParams(s), path, "fully resolved scenario, as run");

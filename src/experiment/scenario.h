@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "backends/registry.h"
 #include "common/config.h"
 #include "compensators/registry.h"
 #include "control/estimator/kalman.h"
 #include "control/locomotion/locomotion.h"
 #include "control/stand_up/stand_up.h"
-#include "mit/mit_locomotion.h"
 #include "model/load.h"
 #include "model/robot_description.h"
 #include "model/scene.h"
@@ -104,7 +104,7 @@ struct Scenario {
   sim::InitialPose initial;
   control::StandUpParams stand_up;
   control::LocomotionParams locomotion;
-  mit::MitParams mit;  // with locomotion.backend: mit
+  backends::BackendParams backends;  // their sections (mit) sit at the top level
   compensators::CompensatorParams compensators;  // their sections sit at the top level
   EstimatorParams estimator;
   SafetyParams safety;
@@ -135,7 +135,7 @@ struct Scenario {
     v.Section("initial", initial);
     v.Section("stand_up", stand_up);
     v.Section("locomotion", locomotion);
-    v.Section("mit", mit);
+    backends.Visit(v);
     compensators.Visit(v);
     v.Section("estimator", estimator);
     v.Section("safety", safety);
@@ -154,6 +154,10 @@ Scenario ParseScenario(const std::string& text, const std::string& source,
 
 // The defaults with overrides only (for commands that need no scenario file).
 Scenario DefaultScenario(const std::vector<std::string>& overrides);
+
+// The capabilities of the backend that runs the scenario's controller: a locomotion
+// backend's, or those of the project's own for the other controllers.
+backends::Capabilities BackendCapabilities(const Scenario& s);
 
 // Writes the fully resolved scenario.
 void SaveScenario(const Scenario& s, const std::string& path);

@@ -9,6 +9,10 @@
 namespace mmc::mit {
 namespace {
 
+// The description puts the legs in the controller's order by their hips (FR, FL, HR, HL),
+// which is Cheetah-Software's: leg k is leg k on both sides.
+constexpr LegPermutation kSameLegs = {0, 1, 2, 3};
+
 constexpr const char* kNoCheckpoint =
     "locomotion.backend: mit cannot be copied or checkpointed (MIT's controller keeps its "
     "state in globals); use backend ours for checkpoints";
@@ -48,10 +52,8 @@ class MitLocomotion final : public control::Controller {
         truth_(truth),
         stack_(std::move(stack)),
         body_(control::BodyModelFor(robot, loco.friction_mu)),
-        hook_(&stack_, &body_, MatchLegs(robot)),
+        hook_(&stack_, &body_, kSameLegs),
         tick_rate_("mit controller_dt", kMitTickS, physics_dt_s) {
-    const LegPermutation ours = MatchLegs(robot);
-    for (int k = 0; k < kNumLegs; ++k) mit_leg_[ours[k]] = k;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       Vec3 p_BF;
       Mat3 J;
@@ -88,10 +90,9 @@ class MitLocomotion final : public control::Controller {
     if (now.Due(tick_rate_)) ControllerTick(now.time_s);
     Vec12 tau = Vec12::Zero();
     for (int i = 0; i < 12; ++i) {
-      const int leg = i / 3, m = 3 * mit_leg_[leg] + i % 3;
-      if (!flags_[mit_leg_[leg]]) continue;
+      if (!flags_[i / 3]) continue;
       const double q = sign_[i] * sensors_->q[i], qd = sign_[i] * sensors_->qd[i];
-      const double tau_mit = kp_[m] * (q_des_[m] - q) + kd_[m] * (qd_des_[m] - qd) + tau_ff_[m];
+      const double tau_mit = kp_[i] * (q_des_[i] - q) + kd_[i] * (qd_des_[i] - qd) + tau_ff_[i];
       tau[i] = sign_[i] * tau_mit;
     }
     return tau;
@@ -104,16 +105,6 @@ class MitLocomotion final : public control::Controller {
   void RestoreState(StateReader&) override { throw ConfigError(kNoCheckpoint); }
 
  private:
-  // MIT's leg k is our leg MatchLegs(robot)[k]: FR, FL, HR, HL by the hips' signs.
-  static LegPermutation MatchLegs(const model::RobotDescription& robot) {
-    LegPermutation ours{};
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      const int k = (robot.front[leg] > 0 ? 0 : 2) + (robot.side[leg] > 0 ? 1 : 0);
-      ours[k] = leg;
-    }
-    return ours;
-  }
-
   int ControlMode(double t_s) const {
     return t_s < params_.stand_at_s ? 0 : t_s < params_.walk_at_s ? 6 : 4;
   }
@@ -122,9 +113,8 @@ class MitLocomotion final : public control::Controller {
     const SensorData& s = *sensors_;
     mmc_cs::BridgeInput in;
     for (int i = 0; i < 12; ++i) {
-      const int m = 3 * mit_leg_[i / 3] + i % 3;
-      in.q[m] = static_cast<float>(sign_[i] * s.q[i]);
-      in.qd[m] = static_cast<float>(sign_[i] * s.qd[i]);
+      in.q[i] = static_cast<float>(sign_[i] * s.q[i]);
+      in.qd[i] = static_cast<float>(sign_[i] * s.qd[i]);
     }
     in.quat_xyzw[0] = static_cast<float>(s.q_WB.x());
     in.quat_xyzw[1] = static_cast<float>(s.q_WB.y());
@@ -171,7 +161,7 @@ class MitLocomotion final : public control::Controller {
     s.qd = sensors_->qd;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       s.p_WF[leg] = s.p_WB + s.R_WB * robot_.legs[leg].FootPosition(s.q.segment<3>(3 * leg));
-      s.contact[leg] = e.contact[mit_leg_[leg]] > 0.f;
+      s.contact[leg] = e.contact[leg] > 0.f;
     }
   }
 
@@ -186,7 +176,6 @@ class MitLocomotion final : public control::Controller {
   StackHook hook_;
   std::unique_ptr<mmc_cs::Bridge> bridge_;
   Rate tick_rate_;
-  std::array<int, kNumLegs> mit_leg_{};  // our leg i is MIT's leg mit_leg_[i]
   std::array<double, 12> sign_{};        // q_mit = sign q, per joint in our order
   std::array<float, 12> q_des_{}, qd_des_{}, kp_{}, kd_{}, tau_ff_{};  // MIT's order
   std::array<int, kNumLegs> flags_{};

@@ -11,7 +11,7 @@
 // Joint signs s (q_mit = s q) are read from the description: at q = 0, Cheetah-Software's
 // abad turns about +x and its hip and knee about -y, so s = sign(J_y,abad), sign(J_x,hip),
 // sign(J_x,knee) of the leg's Jacobian J = d p_BF / d q there (both zero legs point down).
-// Legs are matched by the signs of the hips' x and y in B: MIT's order is FR, FL, HR, HL.
+// The description's leg order (FR, FL, HR, HL, by the hips) is MIT's.
 //
 // The control mode follows the scenario's clock: 0 (passive; MIT's start-up fold) before
 // stand_at_s, 6 (recovery stand) before walk_at_s, 4 (locomotion) after. The velocity

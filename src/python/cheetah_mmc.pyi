@@ -12,7 +12,7 @@ the robot's order (FR, FL, HR, HL for the Mini Cheetah); joints leg-major (ab/ad
 knee).
 """
 
-from typing import Any, Dict, List, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 import numpy.typing as npt
@@ -54,6 +54,12 @@ def run(scenario: Scenario, out_dir: str = "") -> Dict[str, Any]:
     as a dict. With ``out_dir`` it writes the same files there (log.csv, summary.json,
     scenario.resolved.yaml, the map). Releases the GIL. Ctrl-C stops it as it stops the
     CLI, with its results so far and a checkpoint written, then raises KeyboardInterrupt."""
+
+def info(scenario: Optional[Scenario] = None) -> Dict[str, Any]:
+    """The robot report of the scenario's robot (the defaults' without one), as the CLI's
+    `info` prints it: masses nominal and loaded, the derived description, per leg its foot,
+    joints and stand torques, and the controller's numbers as the scenario runs them."""
+    ...
 
 def read_log(path: str) -> Dict[str, FloatArray]:
     """A run's log.csv as one 1-D array per column (``t``, ``roll``, ``pitch``, ...;

@@ -361,6 +361,12 @@ TEST(CliTest, BadInputIsExitTwoWithTheInputNamed) {
       {"run " + mit + " --set safety.arm_after_s=1", "field 'safety.arm_after_s' must be at least mit.walk_at_s"},
       {"run " + mit + " --set log.metrics_start_s=5", "field 'log.metrics_start_s' must be at least mit.walk_at_s"},
       {"run " + mit + " --set mit.user_parameters=" + dir + "/none.yaml", "field 'mit.user_parameters'"},
+      {"run " + mit + " --set robot=" + mmc::DataPath("models/test_quadruped/robot.yaml"),
+       "field 'robot' must be the shipped Mini Cheetah with locomotion.backend: mit"},
+      {"run " + mit + " --set attitude_pi.enabled=true",
+       "field 'attitude_pi.enabled' switches on attitude_pi, which needs the planner's reference"},
+      {"run " + trot + " --set locomotion.backend=drake",
+       "field 'locomotion.backend' is 'drake', allowed values: ours, mit"},
   };
   for (const auto& c : cases) {
     const Output o = RunCli(c.args);

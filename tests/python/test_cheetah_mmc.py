@@ -49,6 +49,20 @@ def test_a_python_run_gives_the_cli_summary_bit_for_bit(tmp_path):
         np.testing.assert_allclose(in_memory[name], on_disk[name], rtol=1e-8, atol=1e-12)
 
 
+def test_info_gives_the_cli_info_dict_and_the_load_it_adds():
+    overrides = ["load.front_leg_mass_scale=2"]
+    cli = subprocess.run([CLI, "info"] + sum((["--set", o] for o in overrides), []),
+                         capture_output=True, text=True, check=True)
+    report = mmc.info(mmc.default_scenario(overrides))
+    assert report == json.loads(cli.stdout)
+    # the plant carries the front legs' links twice: 2 x 1.24 kg more on the Mini Cheetah
+    added = report["total_mass_kg"]["plant"] - report["total_mass_kg"]["nominal"]
+    front = [report["leg_link_mass_kg"][leg]["nominal"] for leg in ("FR", "FL")]
+    assert added == pytest.approx(sum(front), rel=1e-9)
+    assert 1.0 < added < 5.0
+    assert mmc.info()["total_mass_kg"]["plant"] == pytest.approx(report["total_mass_kg"]["nominal"], rel=1e-12)
+
+
 def test_stepping_reaches_the_state_that_running_does():
     scenario = mmc.load_scenario(*LEARN)
     stepped = mmc.Simulation(scenario, record_log=False)

@@ -87,13 +87,10 @@ enum class LocomotionMode { kWbic, kMpcOnly };
 inline constexpr Names<LocomotionMode, 2> kLocomotionModeNames = {
     {{LocomotionMode::kWbic, "wbic"}, {LocomotionMode::kMpcOnly, "mpc_only"}}};
 
-// Whose locomotion stack runs: this project's, or MIT's Cheetah-Software (mit/).
-enum class LocomotionBackend { kOurs, kMit };
-inline constexpr Names<LocomotionBackend, 2> kLocomotionBackendNames = {
-    {{LocomotionBackend::kOurs, "ours"}, {LocomotionBackend::kMit, "mit"}}};
-
 struct LocomotionParams {
-  LocomotionBackend backend = LocomotionBackend::kOurs;
+  // whose stack runs these: a name of the backends' registry (backends/registry.h), which
+  // the scenario checks; the other fields are this project's stack's (`ours`)
+  std::string backend = "ours";
   LocomotionMode mode = LocomotionMode::kWbic;
   GaitType gait = GaitType::kTrot;
   double gait_period_s = 0.26;
@@ -108,7 +105,7 @@ struct LocomotionParams {
 
   template <class V>
   void Visit(V& v) {
-    v("backend", backend, kLocomotionBackendNames);
+    v("backend", backend);
     v("mode", mode, kLocomotionModeNames);
     v("gait", gait, kGaitTypeNames);
     v("gait_period_s", gait_period_s, Range{0.05, 5.0});

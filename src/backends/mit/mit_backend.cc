@@ -1,0 +1,60 @@
+#include "backends/mit/mit_backend.h"
+
+#include <cmath>
+#include <filesystem>
+#include <utility>
+
+#include "common/config.h"
+#include "model/robot_params.h"
+
+namespace mmc::backends {
+
+void MitBackend::Check(Params& p, const CheckSetup& setup) {
+  const auto refuse = [&](const std::string& field, const std::string& why) {
+    throw ConfigError(setup.source + ": field '" + field + "' " + why + " with locomotion.backend: mit");
+  };
+  const control::LocomotionParams& l = *setup.locomotion;
+  const double period_s = mit::MitTrotPeriod(mit::kMitTickS);
+  if (l.gait != control::GaitType::kTrot) refuse("locomotion.gait", "must be trot (MIT's cmpc_gait 9)");
+  if (std::abs(l.gait_period_s - period_s) > 1e-9) {
+    refuse("locomotion.gait_period_s", "must be " + FormatNumber(period_s) + " (MIT's trot)");
+  }
+  if (l.gait_duty != 0.5) refuse("locomotion.gait_duty", "must be 0.5 (MIT's trot)");
+  if (l.mode != control::LocomotionMode::kWbic) {
+    refuse("locomotion.mode", "must be wbic (MIT's use_wbc sits in its user parameters)");
+  }
+  if (setup.controller_knows_load) refuse("controller_knows_load", "must be false (MIT's model is its own)");
+  if (setup.checkpoint_period_s > 0.0) refuse("checkpoint_period_s", "must be 0 (MIT's state cannot be saved)");
+  if (p.walk_at_s <= p.stand_at_s) {
+    refuse("mit.walk_at_s", "must be later than mit.stand_at_s (" + FormatNumber(p.stand_at_s) + ")");
+  }
+  if (setup.safety_arm_after_s < p.walk_at_s) {
+    refuse("safety.arm_after_s", "must be at least mit.walk_at_s (" + FormatNumber(p.walk_at_s) +
+                                     "): MIT's start-up lays the robot down before it stands");
+  }
+  if (setup.metrics_start_s < p.walk_at_s) {
+    refuse("log.metrics_start_s", "must be at least mit.walk_at_s (" + FormatNumber(p.walk_at_s) +
+                                      "): before it MIT's controller is still standing up");
+  }
+  for (auto [file, field] : {std::pair{&p.robot_parameters, "mit.robot_parameters"},
+                             std::pair{&p.user_parameters, "mit.user_parameters"},
+                             std::pair{&p.mmc_parameters, "mit.mmc_parameters"}}) {
+    if (file->empty()) continue;
+    if (std::filesystem::path(*file).is_relative()) *file = (setup.dir / *file).lexically_normal().string();
+    if (const std::string problem = FileProblem(*file); !problem.empty()) {
+      throw ConfigError(setup.source + ": field '" + field + "': '" + *file + "' " + problem);
+    }
+  }
+  if (std::filesystem::weakly_canonical(setup.robot) != std::filesystem::weakly_canonical(model::DefaultRobotPath())) {
+    throw ConfigError(setup.source + ": field 'robot' must be the shipped Mini Cheetah with locomotion.backend: mit "
+                      "(MIT's controller carries the Mini Cheetah's own model)");
+  }
+}
+
+std::unique_ptr<control::Controller> MitBackend::Make(const Params& p, const BuildSetup& setup,
+                                                      control::CompensatorStack stack) {
+  return mit::MakeMitLocomotion(*setup.robot, p, *setup.locomotion, setup.ground_truth_estimate, setup.sensors,
+                                setup.truth, std::move(stack), setup.physics_dt_s, setup.source);
+}
+
+}  // namespace mmc::backends
