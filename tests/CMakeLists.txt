@@ -47,7 +47,8 @@ mmc_test(sim_test SOURCES sim/actuator_test.cc sim/plant_test.cc sim/csv_log_tes
 mmc_test(experiment_test SOURCES experiment/stand_up_test.cc experiment/locomotion_test.cc
          experiment/motor_map_loop_test.cc experiment/closed_loop_test.cc
          experiment/second_robot_test.cc experiment/published_robots_test.cc experiment/profile_test.cc
-         experiment/checkpoint_test.cc experiment/adaptation_loop_test.cc LIBS mmc_experiment LABEL loop)
+         experiment/checkpoint_test.cc experiment/adaptation_loop_test.cc experiment/robot_scaling_test.cc
+         LIBS mmc_experiment LABEL loop)
 # the published third-party models are test data, read where MMC_SHARED_DIR says
 target_compile_definitions(experiment_test PRIVATE MMC_SHARED_DIR_DEFAULT="${MMC_SHARED_DIR}")
 # the CLI as a user runs it; the render tests each start an X server through xvfb-run,
@@ -123,6 +124,15 @@ set_tests_properties(LayeringTest.upward_include PROPERTIES
                      PASS_REGULAR_EXPRESSION "experiment/runner.h(: No such file|' file not found)")
 
 set_tests_properties(LayeringTest.upward_include LayeringTest.own_include PROPERTIES LABELS unit)
+
+# Every number declares its unit where its struct lists it: one without does not compile.
+set(MMC_COMMON_INCLUDES "$<TARGET_PROPERTY:mmc_common,INTERFACE_INCLUDE_DIRECTORIES>")
+add_test(NAME UnitsTest.ANumberWithoutAUnitDoesNotCompile
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only "-I$<JOIN:${MMC_COMMON_INCLUDES},;-I>"
+                 ${CMAKE_CURRENT_SOURCE_DIR}/build/unitless_field.cc
+         COMMAND_EXPAND_LISTS)
+set_tests_properties(UnitsTest.ANumberWithoutAUnitDoesNotCompile PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "unitless_field.cc:8:[0-9]+: error: no match(ing function)? for call")
 
 # Every file a test writes is in a folder of its own (tests/support/test_dir.h): the lint
 # fails on a fixed path under the temporary folder, and is shown one to catch.

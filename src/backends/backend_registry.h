@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <type_traits>
 
 #include "backends/backend.h"
 #include "common/config.h"
@@ -31,27 +32,34 @@ class BackendRegistry {
 
   static Capabilities CapabilitiesOf(const std::string& name) {
     Capabilities c;
-    ((name == B::kName ? (c = B::kCapabilities, true) : false) || ...);
+    Dispatch(name, [&]<class E>(std::type_identity<E>) { c = E::kCapabilities; });
     return c;
   }
 
   static double WalkingFromS(const std::string& name, const Params& p) {
     double t = 0.0;
-    ((name == B::kName ? (t = B::WalkingFromS(p.template get<typename B::Params>()), true) : false) || ...);
+    Dispatch(name, [&]<class E>(std::type_identity<E>) { t = E::WalkingFromS(p.template get<typename E::Params>()); });
     return t;
   }
 
   static void Check(const std::string& name, Params& p, const CheckSetup& setup) {
-    ((name == B::kName ? (B::Check(p.template get<typename B::Params>(), setup), true) : false) || ...);
+    Dispatch(name, [&]<class E>(std::type_identity<E>) { E::Check(p.template get<typename E::Params>(), setup); });
   }
 
   static std::unique_ptr<control::Controller> Make(const std::string& name, const Params& p,
                                                    const BuildSetup& setup, control::CompensatorStack stack) {
     std::unique_ptr<control::Controller> out;
-    ((name == B::kName ? (out = B::Make(p.template get<typename B::Params>(), setup, std::move(stack)), true)
-                       : false) ||
-     ...);
+    Dispatch(name, [&]<class E>(std::type_identity<E>) {
+      out = E::Make(p.template get<typename E::Params>(), setup, std::move(stack));
+    });
     return out;
+  }
+
+ private:
+  // Calls f(std::type_identity<E>{}) for the entry E named `name`; false for none.
+  template <class F>
+  static bool Dispatch(const std::string& name, F&& f) {
+    return ((name == B::kName ? (f(std::type_identity<B>{}), true) : false) || ...);
   }
 };
 

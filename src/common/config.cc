@@ -65,14 +65,14 @@ T YamlReader::ReadScalar(const YAML::Node& n, const std::string& field,
                             : n.IsScalar() ? ", got '" + n.Scalar() + "'" : ""));
 }
 
-void YamlReader::operator()(const char* key, double& x, Range r) {
+void YamlReader::operator()(const char* key, double& x, Range r, const Unit&) {
   if (!Take(key)) return;
   const double v = ReadScalar<double>(node_[key], Path(key), "a number");
   CheckValue(source_, Path(key), v, r);
   x = v;
 }
 
-void YamlReader::operator()(const char* key, int& x, Range r) {
+void YamlReader::operator()(const char* key, int& x, Range r, const Unit&) {
   if (!Take(key)) return;
   const int v = ReadScalar<int>(node_[key], Path(key), "an integer in " + FormatRange(r));
   CheckValue(source_, Path(key), v, r);
@@ -97,7 +97,7 @@ void YamlReader::operator()(const char* key, std::string& x, const Choices& choi
   x = n.Scalar();
 }
 
-void YamlReader::operator()(const char* key, std::vector<double>& x, Range r) {
+void YamlReader::operator()(const char* key, std::vector<double>& x, Range r, const Unit&) {
   if (!Take(key)) return;
   ReadVector(key, x, r, 0);
 }

@@ -3,16 +3,17 @@
 // Every parameter struct lists its fields once, in a member template
 //
 //   template <class V> void Visit(V& v) {
-//     v("kp", kp, {0.0, 1e4});           // a number with its allowed closed range
+//     v("kp", kp, {0.0, 1e4}, kNewtonPerMeter);  // a number: its allowed closed range, its unit
 //     v("name", name);                   // a string
 //     v("gait", gait, kGaitNames);       // an enum, by the names of its values
 //     v.Section("swing", swing);         // a nested struct
 //   }
 //
-// and three visitors walk that list: YamlReader loads it strictly (an unknown key, a
+// and the visitors walk that list: YamlReader loads it strictly (an unknown key, a
 // wrong type, NaN or a value out of range is a ConfigError naming the file, the full
-// key path and the allowed range), YamlWriter saves it (the resolved scenario), and
-// CheckParams validates a struct built in code.
+// key path and the allowed range), YamlWriter saves it (the resolved scenario),
+// CheckParams validates a struct built in code, and the robot scaling multiplies each
+// number by its unit's factor (common/units.h). A number without a unit does not compile.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -25,6 +26,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "common/units.h"
 
 namespace mmc {
 
@@ -101,8 +104,8 @@ class YamlReader {
  public:
   YamlReader(YAML::Node node, std::string source, std::string prefix = "");
 
-  void operator()(const char* key, double& x, Range r);
-  void operator()(const char* key, int& x, Range r);
+  void operator()(const char* key, double& x, Range r, const Unit&);
+  void operator()(const char* key, int& x, Range r, const Unit&);
   void operator()(const char* key, std::uint64_t& x);
   void operator()(const char* key, bool& x);
   void operator()(const char* key, std::string& x, const Choices& choices = {});
@@ -112,11 +115,13 @@ class YamlReader {
     (*this)(key, name, ChoicesOf(names));
     x = ValueOf(name, names, Path(key));
   }
-  void operator()(const char* key, std::vector<double>& x, Range r);
+  void operator()(const char* key, std::vector<double>& x, Range r, const Unit&);
   // A list of names: each non-empty, none twice.
   void operator()(const char* key, std::vector<std::string>& x);
-  template <std::size_t N>
-  void operator()(const char* key, std::array<double, N>& x, Range r, const Labels& labels = {}) {
+  // A fixed-size list: one unit for all its entries, or one per entry.
+  template <std::size_t N, class U>
+    requires UnitOrUnits<U>
+  void operator()(const char* key, std::array<double, N>& x, Range r, const U&, const Labels& labels = {}) {
     std::vector<double> v(x.begin(), x.end());
     if (!Take(key)) return;
     ReadVector(key, v, r, N, labels);
@@ -124,7 +129,7 @@ class YamlReader {
   }
 
   template <class S>
-  void Section(const char* key, S& s) {
+  void Section(const char* key, S& s, const SectionUnits& = {}) {
     if (!Take(key)) return;
     YAML::Node child = node_[key];
     if (!child.IsMap() && !child.IsNull()) {
@@ -190,7 +195,7 @@ class YamlWriter {
     node_[key].SetStyle(YAML::EmitterStyle::Flow);
   }
   template <class S>
-  void Section(const char* key, S& s) {
+  void Section(const char* key, S& s, const SectionUnits& = {}) {
     YAML::Node child(YAML::NodeType::Map);
     YamlWriter sub(child);
     s.Visit(sub);
@@ -218,10 +223,10 @@ class ParamChecker {
   explicit ParamChecker(std::string source, std::string prefix = "")
       : source_(std::move(source)), prefix_(std::move(prefix)) {}
 
-  void operator()(const char* key, const double& x, Range r) {
+  void operator()(const char* key, const double& x, Range r, const Unit&) {
     CheckValue(source_, prefix_ + key, x, r);
   }
-  void operator()(const char* key, const int& x, Range r) {
+  void operator()(const char* key, const int& x, Range r, const Unit&) {
     CheckValue(source_, prefix_ + key, x, r);
   }
   void operator()(const char*, const std::uint64_t&) {}
@@ -231,16 +236,17 @@ class ParamChecker {
   void operator()(const char* key, const E& x, const Names<E, N>& names) {
     (*this)(key, std::string(NameOf(x, names)), ChoicesOf(names));
   }
-  void operator()(const char* key, const std::vector<double>& x, Range r) {
+  void operator()(const char* key, const std::vector<double>& x, Range r, const Unit&) {
     for (double e : x) CheckValue(source_, prefix_ + key, e, r);
   }
   void operator()(const char* key, const std::vector<std::string>& x);
-  template <std::size_t N>
-  void operator()(const char* key, const std::array<double, N>& x, Range r, const Labels& labels = {}) {
+  template <std::size_t N, class U>
+    requires UnitOrUnits<U>
+  void operator()(const char* key, const std::array<double, N>& x, Range r, const U&, const Labels& labels = {}) {
     for (std::size_t i = 0; i < N; ++i) CheckValue(source_, Entry(prefix_ + key, i, labels), x[i], r);
   }
   template <class S>
-  void Section(const char* key, S& s) {
+  void Section(const char* key, S& s, const SectionUnits& = {}) {
     ParamChecker sub(source_, prefix_ + key + ".");
     s.Visit(sub);
   }

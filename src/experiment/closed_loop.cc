@@ -12,7 +12,7 @@ namespace mmc::experiment {
 
 ClosedLoop::ClosedLoop(const Scenario& s)
     : scenario_(s),
-      nominal_(model::LoadRobot(s.robot, s.terrain)),
+      nominal_(CompiledRobot(s)),
       controller_model_(model::CopyModel(nominal_.model.get())),
       terrain_(s.terrain),
       plant_(nominal_.model.get(), robot_, s.load, s.actuator, s.plant, s.seed),

@@ -18,7 +18,8 @@ nlohmann::json Description(const model::RobotDescription& robot) {
       {"legs", robot_params.leg_names},
       {"stand_q_rad", robot_params.stand_q_rad},
       {"com_stand_B_m", {robot.com_stand_B.x(), robot.com_stand_B.y(), robot.com_stand_B.z()}},
-      {"inertia_stand_B_kg_m2", {{I(0, 0), I(0, 1), I(0, 2)}, {I(1, 0), I(1, 1), I(1, 2)}, {I(2, 0), I(2, 1), I(2, 2)}}},
+      {"inertia_stand_B_kg_m2",
+       {{I(0, 0), I(0, 1), I(0, 2)}, {I(1, 0), I(1, 1), I(1, 2)}, {I(2, 0), I(2, 1), I(2, 2)}}},
       {"mpc_mass_kg", robot.mpc_mass_kg},
       {"mpc_inertia_B_kg_m2", {robot.mpc_inertia_B.x(), robot.mpc_inertia_B.y(), robot.mpc_inertia_B.z()}},
       {"compensation_max_force_n", robot.compensation_max_force_n},
@@ -87,7 +88,7 @@ nlohmann::json Controller(const Scenario& s, const model::RobotParams& robot_par
 }  // namespace
 
 nlohmann::json RobotReport(const Scenario& s) {
-  const model::LoadedRobot loaded = model::LoadRobot(s.robot, s.terrain);
+  const model::LoadedRobot loaded = CompiledRobot(s);
   const mjModel* nominal = loaded.model.get();
   const model::RobotDescription& robot = loaded.robot;
   const model::RobotParams& robot_params = robot.params;

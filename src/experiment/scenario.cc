@@ -25,6 +25,13 @@ std::string ProfileNames() {
   return out;
 }
 
+// The terrain as text: what a compiled robot's scene was built from.
+std::string TerrainYaml(const model::TerrainParams& terrain) {
+  YAML::Emitter out;
+  out << SaveParams(terrain);
+  return out.c_str();
+}
+
 // A relative path names a file beside the scenario file.
 void ResolveBeside(const std::filesystem::path& dir, std::string* path) {
   if (!path->empty() && std::filesystem::path(*path).is_relative()) {
@@ -164,9 +171,11 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
     const model::RobotParams robot = model::LoadRobotParams(s.robot);
     if (!robot.scale_from.empty()) {
       const model::LoadedRobot reference = model::LoadRobot(robot.scale_from, s.terrain);
-      const model::LoadedRobot target = model::LoadRobot(s.robot, s.terrain);
-      ScaleScenario(SimilarityBetween(reference.robot, target.robot), &s);
+      auto target = std::make_shared<Scenario::Compiled>(
+          Scenario::Compiled{s.robot, TerrainYaml(s.terrain), model::LoadRobot(s.robot, s.terrain)});
+      ScaleScenario(SimilarityBetween(reference.robot, target->loaded.robot), &s);
       s.scale_to_robot = false;
+      s.compiled_robot = std::move(target);
     }
   }
   return s;
@@ -199,6 +208,14 @@ void SaveYaml(const YAML::Node& node, const std::string& path, const std::string
 }
 
 }  // namespace
+
+model::LoadedRobot CompiledRobot(const Scenario& s) {
+  const Scenario::Compiled* c = s.compiled_robot.get();
+  if (c && c->robot == s.robot && c->terrain == TerrainYaml(s.terrain)) {
+    return {model::CopyModel(c->loaded.model.get()), c->loaded.robot};
+  }
+  return model::LoadRobot(s.robot, s.terrain);
+}
 
 backends::Capabilities BackendCapabilities(const Scenario& s) {
   if (s.controller != ControllerType::kLocomotion) return {};

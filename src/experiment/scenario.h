@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,9 +29,9 @@ struct SafetyParams {
 
   template <class V>
   void Visit(V& v) {
-    v("max_tilt_deg", max_tilt_deg, Range{1.0, 180.0});
-    v("min_height_m", min_height_m, Range{0.0, 1.0});
-    v("arm_after_s", arm_after_s, Range{0.0, 1e4});
+    v("max_tilt_deg", max_tilt_deg, Range{1.0, 180.0}, kDegree);
+    v("min_height_m", min_height_m, Range{0.0, 1.0}, kMeter);
+    v("arm_after_s", arm_after_s, Range{0.0, 1e4}, kScheduleSecond);
   }
 };
 
@@ -63,11 +64,11 @@ struct LogParams {
 
   template <class V>
   void Visit(V& v) {
-    v("period_s", period_s, Range{1e-5, 10.0});
-    v("metrics_start_s", metrics_start_s, Range{0.0, 1e5});
-    v("window_settle_s", window_settle_s, Range{0.0, 1e5});
-    v("settle_band_deg", settle_band_deg, Range{0.0, 90.0});
-    v("settle_hold_s", settle_hold_s, Range{0.0, 1e5});
+    v("period_s", period_s, Range{1e-5, 10.0}, Fixed(kSecond, "the log's rate"));
+    v("metrics_start_s", metrics_start_s, Range{0.0, 1e5}, kScheduleSecond);
+    v("window_settle_s", window_settle_s, Range{0.0, 1e5}, kScheduleSecond);
+    v("settle_band_deg", settle_band_deg, Range{0.0, 90.0}, kDegree);
+    v("settle_hold_s", settle_hold_s, Range{0.0, 1e5}, Fixed(kSecond, "a measurement's definition"));
   }
 };
 
@@ -115,13 +116,20 @@ struct Scenario {
   double checkpoint_period_s = 0.0;
   // Where it was loaded from, for errors found after loading; not a field of the file.
   std::string source = "scenario";
+  // The robot as its scaling compiled it, which a run copies rather than compiling it
+  // again; null when the scenario was not scaled. Not a field of the file.
+  struct Compiled {
+    std::string robot, terrain;  // what it was compiled from: the path, the terrain's YAML
+    model::LoadedRobot loaded;
+  };
+  std::shared_ptr<const Compiled> compiled_robot;
 
   template <class V>
   void Visit(V& v) {
     v("name", name);
     v("profile", profile);
     v("seed", seed);
-    v("duration_s", duration_s, Range{0.0, 1e5});
+    v("duration_s", duration_s, Range{0.0, 1e5}, kScheduleSecond);
     v("robot", robot);
     v("scale_to_robot", scale_to_robot);
     v("controller", controller, kControllerTypeNames);
@@ -140,7 +148,7 @@ struct Scenario {
     v.Section("estimator", estimator);
     v.Section("safety", safety);
     v.Section("log", log);
-    v("checkpoint_period_s", checkpoint_period_s, Range{0.0, 1e6});
+    v("checkpoint_period_s", checkpoint_period_s, Range{0.0, 1e6}, kScheduleSecond);
   }
 };
 
@@ -154,6 +162,10 @@ Scenario ParseScenario(const std::string& text, const std::string& source,
 
 // The defaults with overrides only (for commands that need no scenario file).
 Scenario DefaultScenario(const std::vector<std::string>& overrides);
+
+// The scenario's robot compiled with its terrain: a copy of compiled_robot when that was
+// compiled for the same robot and terrain, else compiled now.
+model::LoadedRobot CompiledRobot(const Scenario& s);
 
 // The capabilities of the backend that runs the scenario's controller: a locomotion
 // backend's, or those of the project's own for the other controllers.

@@ -45,8 +45,8 @@ struct MitParams {
     v("robot_parameters", robot_parameters);
     v("user_parameters", user_parameters);
     v("mmc_parameters", mmc_parameters);
-    v("stand_at_s", stand_at_s, Range{0.0, 1e4});
-    v("walk_at_s", walk_at_s, Range{0.0, 1e4});
+    v("stand_at_s", stand_at_s, Range{0.0, 1e4}, kScheduleSecond);
+    v("walk_at_s", walk_at_s, Range{0.0, 1e4}, kScheduleSecond);
     v("quiet", quiet);
   }
 };

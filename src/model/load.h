@@ -23,11 +23,11 @@ struct LoadParams {
 
   template <class V>
   void Visit(V& v) {
-    v("front_leg_mass_scale", front_leg_mass_scale, Range{0.1, 10.0});
-    v("rear_leg_mass_scale", rear_leg_mass_scale, Range{0.1, 10.0});
-    v("leg_mass_scale", leg_mass_scale, Range{0.1, 10.0}, Labels{"FR", "FL", "HR", "HL"});
-    v("payload_kg", payload_kg, Range{0.0, 20.0});
-    v("payload_pos_m", payload_pos_m, Range{-0.5, 0.5});
+    v("front_leg_mass_scale", front_leg_mass_scale, Range{0.1, 10.0}, kUnitless);
+    v("rear_leg_mass_scale", rear_leg_mass_scale, Range{0.1, 10.0}, kUnitless);
+    v("leg_mass_scale", leg_mass_scale, Range{0.1, 10.0}, kUnitless, Labels{"FR", "FL", "HR", "HL"});
+    v("payload_kg", payload_kg, Range{0.0, 20.0}, Fixed(kKilogram, "the experiment's load, as stated"));
+    v("payload_pos_m", payload_pos_m, Range{-0.5, 0.5}, Fixed(kMeter, "the experiment's load, as stated"));
   }
 };
 
@@ -39,7 +39,7 @@ struct LoadEvent {
 
   template <class V>
   void Visit(V& v) {
-    v("t_s", t_s, Range{0.0, 1e5});
+    v("t_s", t_s, Range{0.0, 1e5}, kScheduleSecond);
     v.Section("load", load);
   }
 };

@@ -42,10 +42,10 @@ struct MotorParams {
   template <class V>
   void Visit(V& v) {
     v("model", model, kMotorModelTypeNames);
-    v("gear_ratio", gear_ratio, Range{0.1, 100.0});
-    v("kt", kt, Range{1e-4, 1.0});
-    v("resistance_ohm", resistance_ohm, Range{1e-4, 10.0});
-    v("battery_v", battery_v, Range{1.0, 1000.0});
+    v("gear_ratio", gear_ratio, Range{0.1, 100.0}, RobotFact(kUnitless));
+    v("kt", kt, Range{1e-4, 1.0}, RobotFact(Unit{0, 0, 0, 0, "N m/A"}));
+    v("resistance_ohm", resistance_ohm, Range{1e-4, 10.0}, RobotFact(Unit{0, 0, 0, 0, "ohm"}));
+    v("battery_v", battery_v, Range{1.0, 1000.0}, RobotFact(Unit{0, 0, 0, 0, "V"}));
   }
 };
 
@@ -122,19 +122,20 @@ struct RobotParams {
     v("touch_sensors", touch_sensors);
     v("imu_site", imu_site);
     v("position_actuators", position_actuators, kPositionActuatorsNames);
-    v("torque_limit_nm", torque_limit_nm, Range{1e-3, 1e5});
+    v("torque_limit_nm", torque_limit_nm, Range{1e-3, 1e5}, RobotFact(kNewtonMeter));
     v.Section("motor", motor);
-    v("stand_q_rad", stand_q_rad, Range{-3.2, 3.2});
+    v("stand_q_rad", stand_q_rad, Range{-3.2, 3.2}, RobotFact(kRadian));
     v("stand_keyframe", stand_keyframe);
-    v("body_height_m", body_height_m, Range{0.0, 2.0});
-    v("stand_leg_extension", stand_leg_extension, Range{0.2, 0.98});
-    v("stand_torque_share_max", stand_torque_share_max, Range{0.01, 1.0});
-    v("folded_q_rad", folded_q_rad, Range{-3.2, 3.2});
-    v("folded_height_m", folded_height_m, Range{0.0, 2.0});
-    v("mpc_mass_kg", mpc_mass_kg, Range{0.0, 1000.0});
-    v("mpc_inertia_kg_m2", mpc_inertia_kg_m2, Range{0.0, 1000.0});
-    v("compensation_max_force_n", compensation_max_force_n, Range{0.0, 1e5});
-    v("compensation_max_force_rate_n_per_s", compensation_max_force_rate_n_per_s, Range{0.0, 1e8});
+    v("body_height_m", body_height_m, Range{0.0, 2.0}, RobotFact(kMeter));
+    v("stand_leg_extension", stand_leg_extension, Range{0.2, 0.98}, RobotFact(kUnitless));
+    v("stand_torque_share_max", stand_torque_share_max, Range{0.01, 1.0}, RobotFact(kUnitless));
+    v("folded_q_rad", folded_q_rad, Range{-3.2, 3.2}, RobotFact(kRadian));
+    v("folded_height_m", folded_height_m, Range{0.0, 2.0}, RobotFact(kMeter));
+    v("mpc_mass_kg", mpc_mass_kg, Range{0.0, 1000.0}, RobotFact(kKilogram));
+    v("mpc_inertia_kg_m2", mpc_inertia_kg_m2, Range{0.0, 1000.0}, RobotFact(kKilogramMeterSquared));
+    v("compensation_max_force_n", compensation_max_force_n, Range{0.0, 1e5}, RobotFact(kNewton));
+    v("compensation_max_force_rate_n_per_s", compensation_max_force_rate_n_per_s, Range{0.0, 1e8},
+      RobotFact(kNewtonPerSecond));
     v("scale_from", scale_from);
   }
 };

@@ -24,9 +24,9 @@ struct GroundPatch {
 
   template <class V>
   void Visit(V& v) {
-    v("x_m", x_m, Range{-1000.0, 1000.0}, Labels{"from", "to"});
-    v("y_m", y_m, Range{-1000.0, 1000.0}, Labels{"from", "to"});
-    v("friction", friction, Range{0.01, 2.0});
+    v("x_m", x_m, Range{-1000.0, 1000.0}, kWorldMeter, Labels{"from", "to"});
+    v("y_m", y_m, Range{-1000.0, 1000.0}, kWorldMeter, Labels{"from", "to"});
+    v("friction", friction, Range{0.01, 2.0}, kUnitless);
   }
 };
 
@@ -45,11 +45,11 @@ struct TerrainParams {
   template <class V>
   void Visit(V& v) {
     v("type", type, kTerrainTypeNames);
-    v("friction", friction, Range{0.05, 2.0});
-    v("slope_deg", slope_deg, Range{0.0, 30.0});
-    v("slope_length_m", slope_length_m, Range{0.3, 20.0});
-    v("slope_count", slope_count, Range{1, 100});
-    v("run_in_m", run_in_m, Range{0.0, 50.0});
+    v("friction", friction, Range{0.05, 2.0}, kUnitless);
+    v("slope_deg", slope_deg, Range{0.0, 30.0}, kDegree);
+    v("slope_length_m", slope_length_m, Range{0.3, 20.0}, kWorldMeter);
+    v("slope_count", slope_count, Range{1, 100}, kCount);
+    v("run_in_m", run_in_m, Range{0.0, 50.0}, kWorldMeter);
     v.List("patches", patches);
   }
 };

@@ -104,38 +104,38 @@ struct MotorMapParams {
 
   template <class V>
   void Visit(V& v) {
-    v("rows", rows, Range{1, 1000});
-    v("cols", cols, Range{1, 1000});
-    v("n_in", n_in, Range{1, 64});  // the winner search keeps the input on the stack
-    v("n_out", n_out, Range{1, 256});
-    v("eta_in", eta_in, Range{0.0, 1.0});
-    v("eta_in_final", eta_in_final, Range{0.0, 1.0});
-    v("eta_out", eta_out, Range{0.0, 1.0});
-    v("eta_out_final", eta_out_final, Range{0.0, 1.0});
-    v("radius", radius, Range{0.0, 1000.0});
-    v("radius_final", radius_final, Range{0.0, 1000.0});
+    v("rows", rows, Range{1, 1000}, kCount);
+    v("cols", cols, Range{1, 1000}, kCount);
+    v("n_in", n_in, Range{1, 64}, kCount);  // the winner search keeps the input on the stack
+    v("n_out", n_out, Range{1, 256}, kCount);
+    v("eta_in", eta_in, Range{0.0, 1.0}, kUnitless);
+    v("eta_in_final", eta_in_final, Range{0.0, 1.0}, kUnitless);
+    v("eta_out", eta_out, Range{0.0, 1.0}, kUnitless);
+    v("eta_out_final", eta_out_final, Range{0.0, 1.0}, kUnitless);
+    v("radius", radius, Range{0.0, 1000.0}, kUnitless);
+    v("radius_final", radius_final, Range{0.0, 1000.0}, kUnitless);
     v("schedule", schedule, kScheduleNames);
     v("lattice_metric", lattice_metric, kLatticeMetricNames);
-    v("iterations_per_epoch", iterations_per_epoch, Range{1, 1e6});
-    v("epochs", epochs, Range{1, 1e8});
-    v("alpha", alpha, Range{0.0, 1e6});
-    v("eta_s", eta_s, Range{0.0, 1.0});
-    v("explore_ref_reward", explore_ref_reward, Range{0.0, 1e9});
+    v("iterations_per_epoch", iterations_per_epoch, Range{1, 1e6}, kCount);
+    v("epochs", epochs, Range{1, 1e8}, kCount);
+    v("alpha", alpha, Range{0.0, 1e6}, kOutputs);
+    v("eta_s", eta_s, Range{0.0, 1.0}, kUnitless);
+    v("explore_ref_reward", explore_ref_reward, Range{0.0, 1e9}, Fixed(kUnitless, "a reward, in its host's units"));
     v("antithetic", antithetic);
-    v("gain_min", gain_min, Range{0.0, 1.0});
-    v("sigma", sigma, Range{0.0, 1.0});
+    v("gain_min", gain_min, Range{0.0, 1.0}, kUnitless);
+    v("sigma", sigma, Range{0.0, 1.0}, kUnitless);
     v("baseline_update", baseline_update, kBaselineUpdateNames);
-    v("phase_bins", phase_bins, Range{0, 10000});
-    v("phase_rate", phase_rate, Range{0.0, 1.0});
-    v("input_scale", input_scale, Range{1e-9, 1e9});
-    v("input_init_lo", input_init_lo, Range{-1e9, 1e9});
-    v("input_init_hi", input_init_hi, Range{-1e9, 1e9});
-    v("output_init", output_init, Range{0.0, 1e6});
-    v("output_limit", output_limit, Range{0.0, 1e9});
-    v("floor_eta_in", floor_eta_in, Range{0.0, 1.0});
-    v("floor_eta_out", floor_eta_out, Range{0.0, 1.0});
-    v("floor_radius", floor_radius, Range{0.0, 1000.0});
-    v("floor_gain", floor_gain, Range{0.0, 1.0});
+    v("phase_bins", phase_bins, Range{0, 10000}, kCount);
+    v("phase_rate", phase_rate, Range{0.0, 1.0}, kUnitless);
+    v("input_scale", input_scale, Range{1e-9, 1e9}, kInputs);
+    v("input_init_lo", input_init_lo, Range{-1e9, 1e9}, kInputs);
+    v("input_init_hi", input_init_hi, Range{-1e9, 1e9}, kInputs);
+    v("output_init", output_init, Range{0.0, 1e6}, kOutputs);
+    v("output_limit", output_limit, Range{0.0, 1e9}, kOutputs);
+    v("floor_eta_in", floor_eta_in, Range{0.0, 1.0}, kUnitless);
+    v("floor_eta_out", floor_eta_out, Range{0.0, 1.0}, kUnitless);
+    v("floor_radius", floor_radius, Range{0.0, 1000.0}, kUnitless);
+    v("floor_gain", floor_gain, Range{0.0, 1.0}, kUnitless);
     v("seed", seed);
   }
 };

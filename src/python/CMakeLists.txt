@@ -7,7 +7,9 @@ endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
-pybind11_add_module(cheetah_mmc module.cc convert.cc simulation.cc motor_map_bindings.cc)
+# NO_EXTRAS: no link-time optimisation, which the instrumented (fuzz) build cannot link
+# across the module's files, and no stripping
+pybind11_add_module(cheetah_mmc NO_EXTRAS module.cc convert.cc simulation.cc motor_map_bindings.cc)
 mmc_layer(cheetah_mmc python)
 target_link_libraries(cheetah_mmc PRIVATE mmc_experiment mmc_motormap)
 set(MMC_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)

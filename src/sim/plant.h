@@ -28,9 +28,9 @@ struct MotorFault {
 
   template <class V>
   void Visit(V& v) {
-    v("joint", joint, Range{0, kNumJoints - 1});
-    v("torque_fraction", torque_fraction, Range{0.0, 1.0});
-    v("t_s", t_s, Range{0.0, 1e5});
+    v("joint", joint, Range{0, kNumJoints - 1}, kCount);
+    v("torque_fraction", torque_fraction, Range{0.0, 1.0}, kUnitless);
+    v("t_s", t_s, Range{0.0, 1e5}, kScheduleSecond);
   }
 };
 
@@ -46,9 +46,9 @@ struct PushEvent {
 
   template <class V>
   void Visit(V& v) {
-    v("t_s", t_s, Range{0.0, 1e5});
-    v("duration_s", duration_s, Range{1e-4, 100.0});
-    v("force_n", force_n, Range{-1e5, 1e5}, Labels{"x", "y", "z"});
+    v("t_s", t_s, Range{0.0, 1e5}, kScheduleSecond);
+    v("duration_s", duration_s, Range{1e-4, 100.0}, kScheduleSecond);
+    v("force_n", force_n, Range{-1e5, 1e5}, Fixed(kNewton, "the experiment's push, as stated"), Labels{"x", "y", "z"});
     v("frame", frame, kPushFrameNames);
   }
 };
@@ -91,19 +91,20 @@ struct PlantParams {
   template <class V>
   void Visit(V& v) {
     v("profile", profile, kPlantProfileNames);
-    v("physics_dt_s", physics_dt_s, Range{1e-5, 0.005});
-    v("contact_threshold_n", contact_threshold_n, Range{0.0, 100.0});
-    v("gyro_noise_rad_s", gyro_noise_rad_s, Range{0.0, 1.0});
-    v("accel_noise_mps2", accel_noise_mps2, Range{0.0, 10.0});
-    v("orientation_noise_rad", orientation_noise_rad, Range{0.0, 0.2});
-    v("gyro_bias_rad_s", gyro_bias_rad_s, Range{-0.5, 0.5}, Labels{"x", "y", "z"});
-    v("gyro_bias_walk_rad_s_per_sqrt_s", gyro_bias_walk_rad_s_per_sqrt_s, Range{0.0, 0.1});
-    v("imu_mount_rpy_rad", imu_mount_rpy_rad, Range{-0.2, 0.2}, Labels{"roll", "pitch", "yaw"});
-    v("encoder_counts_per_rev", encoder_counts_per_rev, Range{0.0, 1e9});
-    v("encoder_noise_rad", encoder_noise_rad, Range{0.0, 0.1});
-    v("encoder_rate_noise_rad_s", encoder_rate_noise_rad_s, Range{0.0, 10.0});
-    v("sensor_delay_steps", sensor_delay_steps, Range{0, 100});
-    v("actuation_delay_steps", actuation_delay_steps, Range{0, 100});
+    v("physics_dt_s", physics_dt_s, Range{1e-5, 0.005}, Fixed(kSecond, "the integrator's step"));
+    v("contact_threshold_n", contact_threshold_n, Range{0.0, 100.0}, kNewton);
+    v("gyro_noise_rad_s", gyro_noise_rad_s, Range{0.0, 1.0}, SensorSpec(kRadianPerSecond));
+    v("accel_noise_mps2", accel_noise_mps2, Range{0.0, 10.0}, SensorSpec(kMeterPerSecondSquared));
+    v("orientation_noise_rad", orientation_noise_rad, Range{0.0, 0.2}, SensorSpec(kRadian));
+    v("gyro_bias_rad_s", gyro_bias_rad_s, Range{-0.5, 0.5}, SensorSpec(kRadianPerSecond), Labels{"x", "y", "z"});
+    v("gyro_bias_walk_rad_s_per_sqrt_s", gyro_bias_walk_rad_s_per_sqrt_s, Range{0.0, 0.1},
+      SensorSpec(Unit{0, 0, -1.5, 0, "rad/s/sqrt(s)"}));
+    v("imu_mount_rpy_rad", imu_mount_rpy_rad, Range{-0.2, 0.2}, SensorSpec(kRadian), Labels{"roll", "pitch", "yaw"});
+    v("encoder_counts_per_rev", encoder_counts_per_rev, Range{0.0, 1e9}, SensorSpec(kCount));
+    v("encoder_noise_rad", encoder_noise_rad, Range{0.0, 0.1}, SensorSpec(kRadian));
+    v("encoder_rate_noise_rad_s", encoder_rate_noise_rad_s, Range{0.0, 10.0}, SensorSpec(kRadianPerSecond));
+    v("sensor_delay_steps", sensor_delay_steps, Range{0, 100}, SensorSpec(kCount));
+    v("actuation_delay_steps", actuation_delay_steps, Range{0, 100}, Fixed(kCount, "the motor boards'"));
     v.List("motor_faults", motor_faults);
   }
 
@@ -133,9 +134,10 @@ struct InitialPose {
   template <class V>
   void Visit(V& v) {
     v("posture", posture, kPostureNames);
-    v("p_WB_m", p_WB_m, Range{-100.0, 100.0});
-    v("rpy_rad", rpy_rad, Range{-3.2, 3.2});
-    v("leg_q_rad", leg_q_rad, Range{-3.2, 3.2});
+    v("p_WB_m", p_WB_m, Range{-100.0, 100.0},
+      Fixed(kMeter, "the experiment's start; a height of 0 is the posture's own"));
+    v("rpy_rad", rpy_rad, Range{-3.2, 3.2}, kRadian);
+    v("leg_q_rad", leg_q_rad, Range{-3.2, 3.2}, kRadian);
   }
 };
 

@@ -15,8 +15,8 @@ struct Inner {
   std::array<double, 3> axis = {0, 0, 1};
   template <class V>
   void Visit(V& v) {
-    v("gain", gain, Range{0.0, 10.0});
-    v("axis", axis, Range{-1.0, 1.0});
+    v("gain", gain, Range{0.0, 10.0}, kUnitless);
+    v("axis", axis, Range{-1.0, 1.0}, kUnitless);
   }
 };
 
@@ -28,7 +28,7 @@ struct Outer {
   Inner inner;
   template <class V>
   void Visit(V& v) {
-    v("count", count, Range{1, 5});
+    v("count", count, Range{1, 5}, kCount);
     v("flag", flag);
     v("mode", mode, Choices{"a", "b"});
     v("seed", seed);

@@ -27,12 +27,12 @@ struct AttitudePiParams {
   template <class V>
   void Visit(V& v) {
     v("enabled", enabled);
-    v("period_s", period_s, Range{1e-4, 1.0});
-    v("kp", kp, Range{0.0, 10.0});
-    v("ki_per_s", ki_per_s, Range{0.0, 100.0});
-    v("limit_deg", limit_deg, Range{0.0, 45.0});
-    v("roll_ref_deg", roll_ref_deg, Range{-45.0, 45.0});
-    v("pitch_ref_deg", pitch_ref_deg, Range{-45.0, 45.0});
+    v("period_s", period_s, Range{1e-4, 1.0}, kRateSecond);
+    v("kp", kp, Range{0.0, 10.0}, kUnitless);
+    v("ki_per_s", ki_per_s, Range{0.0, 100.0}, kPerSecond);
+    v("limit_deg", limit_deg, Range{0.0, 45.0}, kDegree);
+    v("roll_ref_deg", roll_ref_deg, Range{-45.0, 45.0}, kDegree);
+    v("pitch_ref_deg", pitch_ref_deg, Range{-45.0, 45.0}, kDegree);
   }
 };
 

@@ -30,8 +30,8 @@ struct ConstantForceParams {
   template <class V>
   void Visit(V& v) {
     v("enabled", enabled);
-    v("period_s", period_s, Range{1e-5, 1.0});
-    v("f_B_n", f_B_n, Range{-500.0, 500.0},
+    v("period_s", period_s, Range{1e-5, 1.0}, kRateSecond);
+    v("f_B_n", f_B_n, Range{-500.0, 500.0}, kNewton,
       Labels{"FR f_x", "FR f_y", "FR f_z", "FL f_x", "FL f_y", "FL f_z", "HR f_x", "HR f_y", "HR f_z", "HL f_x",
              "HL f_y", "HL f_z"});
     v("keep", keep, kKeepAxesNames);

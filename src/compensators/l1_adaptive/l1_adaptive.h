@@ -41,12 +41,12 @@ struct L1AdaptiveParams {
   template <class V>
   void Visit(V& v) {
     v("enabled", enabled);
-    v("period_s", period_s, Range{1e-4, 0.1});
-    v("predictor_pole_per_s", predictor_pole_per_s, Range{0.1, 1e4});
-    v("cutoff_angular_hz", cutoff_angular_hz, Range{0.01, 100.0});
-    v("cutoff_linear_hz", cutoff_linear_hz, Range{0.01, 100.0});
-    v("limit_angular_radps2", limit_angular_radps2, Range{0.0, 1e3});
-    v("limit_linear_mps2", limit_linear_mps2, Range{0.0, 100.0});
+    v("period_s", period_s, Range{1e-4, 0.1}, kRateSecond);
+    v("predictor_pole_per_s", predictor_pole_per_s, Range{0.1, 1e4}, kPerSecond);
+    v("cutoff_angular_hz", cutoff_angular_hz, Range{0.01, 100.0}, kHertz);
+    v("cutoff_linear_hz", cutoff_linear_hz, Range{0.01, 100.0}, kHertz);
+    v("limit_angular_radps2", limit_angular_radps2, Range{0.0, 1e3}, kRadianPerSecondSquared);
+    v("limit_linear_mps2", limit_linear_mps2, Range{0.0, 100.0}, kMeterPerSecondSquared);
     v("adapt_linear", adapt_linear);
   }
 };

@@ -21,10 +21,10 @@ struct MitIntegralParams {
   template <class V>
   void Visit(V& v) {
     v("enabled", enabled);
-    v("period_s", period_s, Range{1e-4, 1.0});
-    v("limit", limit, Range{0.0, 1.0});
-    v("min_vx_mps", min_vx_mps, Range{0.0, 10.0});
-    v("min_vy_mps", min_vy_mps, Range{0.0, 10.0});
+    v("period_s", period_s, Range{1e-4, 1.0}, kRateSecond);
+    v("limit", limit, Range{0.0, 1.0}, kSecondPerMeter);
+    v("min_vx_mps", min_vx_mps, Range{0.0, 10.0}, kMeterPerSecond);
+    v("min_vy_mps", min_vy_mps, Range{0.0, 10.0}, kMeterPerSecond);
   }
 };
 

@@ -147,25 +147,26 @@ struct AttitudeMotorMapParams {
     v("structure", structure, kMapStructureNames);
     v("output", output, kMapOutputNames);
     v("stance_projection", stance_projection, kStanceProjectionNames);
-    v("output_filter_cycles", output_filter_cycles, Range{0.0, 1000.0});
-    v("output_scale", output_scale, Range{-100.0, 100.0}, Labels{"f_x", "f_y", "f_z"});
-    v("output_legs", output_legs, Range{-100.0, 100.0}, Labels{"FR", "FL", "HR", "HL"});
-    v("torque_alpha_nm", torque_alpha_nm, Range{0.0, 1e4});
-    v("learn_period_s", learn_period_s, Range{1e-4, 1.0});
-    v("deploy_period_s", deploy_period_s, Range{1e-5, 1.0});
-    v("beta", beta, Range{0.0, 100.0});
-    v("pitch_ref_deg", pitch_ref_deg, Range{-45.0, 45.0});
-    v("roll_ref_deg", roll_ref_deg, Range{-45.0, 45.0});
-    v("excursion_deg", excursion_deg, Range{0.0, 45.0});
-    v("excursion_hold_s", excursion_hold_s, Range{1e-3, 1e3});
-    v("excursion_until_s", excursion_until_s, Range{0.0, 1e6});
-    v("max_force_n", max_force_n, Range{0.0, 1e4});
+    v("output_filter_cycles", output_filter_cycles, Range{0.0, 1000.0}, kUnitless);
+    v("output_scale", output_scale, Range{-100.0, 100.0}, kUnitless, Labels{"f_x", "f_y", "f_z"});
+    v("output_legs", output_legs, Range{-100.0, 100.0}, kUnitless, Labels{"FR", "FL", "HR", "HL"});
+    v("torque_alpha_nm", torque_alpha_nm, Range{0.0, 1e4}, kNewtonMeter);
+    v("learn_period_s", learn_period_s, Range{1e-4, 1.0}, Fixed(kSecond, "the paper's 100 Hz"));
+    v("deploy_period_s", deploy_period_s, Range{1e-5, 1.0}, Fixed(kSecond, "the paper's 10 kHz, whole physics steps"));
+    v("beta", beta, Range{0.0, 100.0}, Fixed(kSecondSquared, "the paper's reward, in deg and deg/s"));
+    v("pitch_ref_deg", pitch_ref_deg, Range{-45.0, 45.0}, kDegree);
+    v("roll_ref_deg", roll_ref_deg, Range{-45.0, 45.0}, kDegree);
+    v("excursion_deg", excursion_deg, Range{0.0, 45.0}, kDegree);
+    v("excursion_hold_s", excursion_hold_s, Range{1e-3, 1e3}, kScheduleSecond);
+    v("excursion_until_s", excursion_until_s, Range{0.0, 1e6}, kScheduleSecond);
+    v("max_force_n", max_force_n, Range{0.0, 1e4}, kNewton);
     v("mirror_symmetric", mirror_symmetric);
     v("enabled", enabled);
-    v("toggle_times_s", toggle_times_s, Range{0.0, 1e6});
+    v("toggle_times_s", toggle_times_s, Range{0.0, 1e6}, kScheduleSecond);
     v("load_file", load_file);
     v("save_file", save_file);
-    v.Section("map", map);
+    // the map's outputs are forces; its inputs are the paper's (deg, deg/s)
+    v.Section("map", map, SectionUnits{Fixed(kUnitless, "the paper's input space, deg and deg/s"), kNewton});
   }
 };
 

@@ -33,13 +33,13 @@ struct KalmanParams {
 
   template <class V>
   void Visit(V& v) {
-    v("sigma_position", sigma_position, Range{1e-6, 10.0});
-    v("sigma_acceleration", sigma_acceleration, Range{1e-6, 100.0});
-    v("sigma_foot", sigma_foot, Range{1e-6, 10.0});
-    v("sigma_kinematics", sigma_kinematics, Range{1e-6, 1.0});
-    v("sigma_velocity", sigma_velocity, Range{1e-6, 10.0});
-    v("sigma_height", sigma_height, Range{1e-6, 1.0});
-    v("swing_factor", swing_factor, Range{1.0, 1e8});
+    v("sigma_position", sigma_position, Range{1e-6, 10.0}, kMeterPerRootSecond);
+    v("sigma_acceleration", sigma_acceleration, Range{1e-6, 100.0}, kMeterPerSecondSquaredPerRootSecond);
+    v("sigma_foot", sigma_foot, Range{1e-6, 10.0}, kMeterPerRootSecond);
+    v("sigma_kinematics", sigma_kinematics, Range{1e-6, 1.0}, kMeter);
+    v("sigma_velocity", sigma_velocity, Range{1e-6, 10.0}, kMeterPerSecond);
+    v("sigma_height", sigma_height, Range{1e-6, 1.0}, kMeter);
+    v("swing_factor", swing_factor, Range{1.0, 1e8}, kUnitless);
   }
 };
 

@@ -22,9 +22,9 @@ struct Gait {
   template <class V>
   void Visit(V& v) {
     v("name", name);
-    v("period_s", period_s, Range{0.05, 5.0});
-    v("duty", duty, Range{0.05, 1.0});
-    v("offset", offset, Range{0.0, 1.0});
+    v("period_s", period_s, Range{0.05, 5.0}, kSecond);
+    v("duty", duty, Range{0.05, 1.0}, kUnitless);
+    v("offset", offset, Range{0.0, 1.0}, kUnitless);
   }
   template <class A>
   void State(A& ar) {

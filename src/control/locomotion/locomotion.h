@@ -42,11 +42,11 @@ struct VelocityCommand {
 
   template <class V>
   void Visit(V& v) {
-    v("vx_mps", vx_mps, Range{-3.0, 3.0});
-    v("vy_mps", vy_mps, Range{-2.0, 2.0});
-    v("yaw_rate", yaw_rate, Range{-3.0, 3.0});
-    v("start_s", start_s, Range{0.0, 1e4});
-    v("ramp_s", ramp_s, Range{0.0, 1e4});
+    v("vx_mps", vx_mps, Range{-3.0, 3.0}, Fixed(kMeterPerSecond, "the experiment's command"));
+    v("vy_mps", vy_mps, Range{-2.0, 2.0}, Fixed(kMeterPerSecond, "the experiment's command"));
+    v("yaw_rate", yaw_rate, Range{-3.0, 3.0}, Fixed(kRadianPerSecond, "the experiment's command"));
+    v("start_s", start_s, Range{0.0, 1e4}, kScheduleSecond);
+    v("ramp_s", ramp_s, Range{0.0, 1e4}, kScheduleSecond);
   }
   template <class A>
   void State(A& ar) {
@@ -73,12 +73,12 @@ struct LegGains {
 
   template <class V>
   void Visit(V& v) {
-    v("kp_joint", kp_joint, Range{0.0, 1000.0});
-    v("kd_joint", kd_joint, Range{0.0, 100.0});
-    v("kd_stance_cartesian", kd_stance_cartesian, Range{0.0, 1000.0});
+    v("kp_joint", kp_joint, Range{0.0, 1000.0}, kJointStiffness);
+    v("kd_joint", kd_joint, Range{0.0, 100.0}, kJointDamping);
+    v("kd_stance_cartesian", kd_stance_cartesian, Range{0.0, 1000.0}, kNewtonSecondPerMeter);
     v("stance_damping", stance_damping, kStanceDampingNames);
-    v("kp_swing_cartesian", kp_swing_cartesian, Range{0.0, 1e4});
-    v("kd_swing_cartesian", kd_swing_cartesian, Range{0.0, 1000.0});
+    v("kp_swing_cartesian", kp_swing_cartesian, Range{0.0, 1e4}, kNewtonPerMeter);
+    v("kd_swing_cartesian", kd_swing_cartesian, Range{0.0, 1000.0}, kNewtonSecondPerMeter);
   }
 };
 
@@ -108,10 +108,10 @@ struct LocomotionParams {
     v("backend", backend);
     v("mode", mode, kLocomotionModeNames);
     v("gait", gait, kGaitTypeNames);
-    v("gait_period_s", gait_period_s, Range{0.05, 5.0});
-    v("gait_duty", gait_duty, Range{0.05, 1.0});
-    v("command_filter", command_filter, Range{0.0, 1.0});
-    v("friction_mu", friction_mu, Range{0.05, 2.0});
+    v("gait_period_s", gait_period_s, Range{0.05, 5.0}, kSecond);
+    v("gait_duty", gait_duty, Range{0.05, 1.0}, kUnitless);
+    v("command_filter", command_filter, Range{0.0, 1.0}, Fixed(kUnitless, "per control period, a rate that is kept"));
+    v("friction_mu", friction_mu, Range{0.05, 2.0}, kUnitless);
     v.Section("command", command);
     v.Section("mpc", mpc);
     v.Section("swing", swing);

@@ -45,6 +45,13 @@ enum class LeverArms { kHeld, kPredicted };
 inline constexpr Names<LeverArms, 2> kLeverArmsNames = {{{LeverArms::kHeld, "held"},
                                                          {LeverArms::kPredicted, "predicted"}}};
 
+// The weights' units: the inverse square of each error's, rpy (rad), p (m), w (rad/s), v (m/s).
+inline const Units kMpcWeightUnits = {kUnitless,        kUnitless,        kUnitless,
+                                      kPerMeterSquared, kPerMeterSquared, kPerMeterSquared,
+                                      kSecondSquared,   kSecondSquared,   kSecondSquared,
+                                      kSecondSquaredPerMeterSquared, kSecondSquaredPerMeterSquared,
+                                      kSecondSquaredPerMeterSquared};
+
 struct MpcParams {
   double period_s = 0.026;   // dt_mpc: also the discretisation step
   int horizon = 10;
@@ -60,12 +67,12 @@ struct MpcParams {
 
   template <class V>
   void Visit(V& v) {
-    v("period_s", period_s, Range{0.001, 0.2});
-    v("horizon", horizon, Range{1, kMaxHorizon});
-    v("weights", weights, Range{0.0, 1e6});
-    v("alpha", alpha, Range{0.0, 1.0});
-    v("f_max_n", f_max_n, Range{1.0, 2000.0});
-    v("max_lead_m", max_lead_m, Range{0.0, 10.0});
+    v("period_s", period_s, Range{0.001, 0.2}, kSecond);
+    v("horizon", horizon, Range{1, kMaxHorizon}, kCount);
+    v("weights", weights, Range{0.0, 1e6}, kMpcWeightUnits);
+    v("alpha", alpha, Range{0.0, 1.0}, kPerNewtonSquared);
+    v("f_max_n", f_max_n, Range{1.0, 2000.0}, kNewton);
+    v("max_lead_m", max_lead_m, Range{0.0, 10.0}, kMeter);
     v("lever_arms", lever_arms, kLeverArmsNames);
   }
 };

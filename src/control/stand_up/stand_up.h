@@ -20,10 +20,10 @@ struct StandUpParams {
 
   template <class V>
   void Visit(V& v) {
-    v("period_s", period_s, Range{1e-4, 0.1});
-    v("kp", kp, Range{0.0, 1e5});
-    v("kd", kd, Range{0.0, 1e4});
-    v("rise_time_s", rise_time_s, Range{0.01, 60.0});
+    v("period_s", period_s, Range{1e-4, 0.1}, kRateSecond);
+    v("kp", kp, Range{0.0, 1e5}, kNewtonMeterPerRadian);
+    v("kd", kd, Range{0.0, 1e4}, kNewtonMeterSecondPerRadian);
+    v("rise_time_s", rise_time_s, Range{0.01, 60.0}, kSecond);
   }
 };
 

@@ -29,10 +29,10 @@ struct SwingParams {
 
   template <class V>
   void Visit(V& v) {
-    v("height_m", height_m, Range{0.0, 0.3});
-    v("k_v", k_v, Range{0.0, 1.0});
-    v("max_offset_m", max_offset_m, Range{0.0, 1.0});
-    v("hip_outward_m", hip_outward_m, Range{-0.2, 0.2});
+    v("height_m", height_m, Range{0.0, 0.3}, kMeter);
+    v("k_v", k_v, Range{0.0, 1.0}, kSecond);
+    v("max_offset_m", max_offset_m, Range{0.0, 1.0}, kMeter);
+    v("hip_outward_m", hip_outward_m, Range{-0.2, 0.2}, kMeter);
   }
 };
 

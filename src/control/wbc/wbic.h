@@ -53,16 +53,16 @@ struct WbicParams {
 
   template <class V>
   void Visit(V& v) {
-    v("period_s", period_s, Range{1e-4, 0.05});
-    v("kp_ori", kp_ori, Range{0.0, 1e4});
-    v("kd_ori", kd_ori, Range{0.0, 1e3});
-    v("kp_pos", kp_pos, Range{0.0, 1e4});
-    v("kd_pos", kd_pos, Range{0.0, 1e3});
-    v("kp_swing", kp_swing, Range{0.0, 1e5});
-    v("kd_swing", kd_swing, Range{0.0, 1e3});
-    v("w_base", w_base, Range{1e-6, 1e6});
-    v("w_force", w_force, Range{1e-6, 1e6});
-    v("fz_max_n", fz_max_n, Range{1.0, 1e5});
+    v("period_s", period_s, Range{1e-4, 0.05}, Fixed(kSecond, "the control rate, whole physics steps"));
+    v("kp_ori", kp_ori, Range{0.0, 1e4}, kPerSecondSquared);
+    v("kd_ori", kd_ori, Range{0.0, 1e3}, kPerSecond);
+    v("kp_pos", kp_pos, Range{0.0, 1e4}, kPerSecondSquared);
+    v("kd_pos", kd_pos, Range{0.0, 1e3}, kPerSecond);
+    v("kp_swing", kp_swing, Range{0.0, 1e5}, kPerSecondSquared);
+    v("kd_swing", kd_swing, Range{0.0, 1e3}, kPerSecond);
+    v("w_base", w_base, Range{1e-6, 1e6}, kPerAccelerationSquared);
+    v("w_force", w_force, Range{1e-6, 1e6}, kPerNewtonSquared);
+    v("fz_max_n", fz_max_n, Range{1.0, 1e5}, kNewton);
   }
 };
 
