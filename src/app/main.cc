@@ -171,6 +171,110 @@ int Render(const Scenario& s, const RenderOptions& o) {
   return ExitCode(driver.Run());
 }
 
+// The robot report as JSON; exit 2 if the robot cannot hold its stand pose, nominal or loaded.
+int Info(const Scenario& s) {
+  const nlohmann::json j = mmc::experiment::RobotReport(s);
+  std::cout << j.dump(2) << "\n";
+  const double worst = j["stand_torque_of_limit_max"];
+  if (worst > 1.0) {
+    std::cerr << "error: " << s.robot << ": the robot cannot stand: holding its stand pose needs "
+              << mmc::FormatNumber(100.0 * worst) << " % of the torque limit of joint '"
+              << j["stand_torque_worst_joint"].get<std::string>()
+              << "' (allowed range [0, 100] %); give a stand pose or body height it can hold, or "
+                 "stronger motors\n";
+    return 2;
+  }
+  const double loaded = j["stand_torque_loaded_of_limit_max"], share_max = j["stand_torque_share_max"];
+  if (loaded > share_max) {
+    std::string load;
+    for (const mmc::FieldDifference& f : mmc::DiffParams(mmc::SaveParams(mmc::model::LoadParams{}), mmc::SaveParams(s.load))) {
+      load += (load.empty() ? "" : ", ") + f.key + " " + f.b;
+    }
+    const double extension = j["stand_leg_extension_that_holds"];
+    std::cerr << "error: " << s.robot << ": with the load " << (load.empty() ? "none" : load)
+              << ", holding the stand pose needs " << mmc::FormatNumber(100.0 * loaded)
+              << " % of the torque limit of joint '" << j["stand_torque_loaded_worst_joint"].get<std::string>()
+              << "' (allowed range [0, " << mmc::FormatNumber(100.0 * share_max)
+              << "] %, the robot YAML's stand_torque_share_max); "
+              << (extension > 0.0 ? "the computed pose at stand_leg_extension " + mmc::FormatNumber(extension) +
+                                        " (with no stand_q_rad, body_height_m or stand_keyframe) keeps every "
+                                        "joint within it"
+                                  : std::string("no stand_leg_extension up to 0.95 does: give a stand pose it "
+                                                "can hold, or stronger motors"))
+              << "\n";
+    return 2;
+  }
+  return 0;
+}
+
+// A first word that is no option and no subcommand is said so, with the list.
+bool KnownSubcommand(CLI::App& app, const std::string& word) {
+  if (word.empty() || word[0] == '-') return true;
+  std::string names;
+  bool known = false;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+    known = known || sub->get_name() == word;
+  }
+  if (!known) {
+    std::cerr << "error: unknown subcommand '" << word << "'; the subcommands are " << names
+              << " (cheetah-mmc --help)\n";
+  }
+  return known;
+}
+
+// --snapshot's list of times, s.
+std::vector<double> SnapshotTimes(const std::string& text) {
+  std::vector<double> times;
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ',');) {
+    try {
+      times.push_back(std::stod(item));
+    } catch (const std::exception&) {
+      throw mmc::ConfigError("--snapshot: '" + item + "' is not a time in seconds");
+    }
+  }
+  return times;
+}
+
+// Runs s into out_dir (resume: continues the run there from its checkpoint), printing the
+// summary; the exit code of its end.
+int Run(const Scenario& s, const std::string& out_dir, bool quiet, bool resume = false) {
+  StopOnSignals();
+  ProgressObserver progress;
+  const auto r = resume ? mmc::experiment::ResumeScenario(s, out_dir, Progress(quiet, &progress))
+                        : mmc::experiment::RunScenario(s, out_dir, Progress(quiet, &progress));
+  std::cout << mmc::experiment::SummaryJson(s, r).dump(2) << "\nwrote " << std::filesystem::absolute(out_dir).string()
+            << "\n";
+  return ExitCode(r);
+}
+
+int RenderCommand(const Scenario& s, RenderOptions o, const std::string& snapshot_list) {
+  o.snapshots = SnapshotTimes(snapshot_list);
+  if (o.video.empty() && o.snapshots.empty()) throw mmc::ConfigError("render: give --video, --snapshot or both");
+  StopOnSignals();
+  return Render(s, o);
+}
+
+// The render subcommand, writing its options into the pointed-to values.
+CLI::App* AddRender(CLI::App& app, std::string* scenario_path, std::vector<std::string>* overrides, RenderOptions* o,
+                    std::string* snapshot_list) {
+  CLI::App* render = app.add_subcommand("render", "Render a scenario offscreen to MP4 and PNG snapshots "
+                                                   "(no display needed: run under xvfb-run -a)");
+  render->add_option("scenario", *scenario_path, "Scenario YAML file")->required();
+  render->add_option("--set", *overrides, "Override a scenario field (repeatable)")
+      ->type_name("KEY=VALUE");
+  render->add_option("--video", o->video, "MP4 file to write");
+  render->add_option("--snapshot", *snapshot_list, "Times in s for PNG snapshots, e.g. 1,2.5");
+  render->add_option("--camera", o->params.camera, "Camera: side, front, track or free")
+      ->check(CLI::IsMember({"side", "front", "track", "free"}));
+  render->add_option("--fps", o->fps, "Video frame rate")->check(CLI::Range(1.0, 240.0));
+  render->add_option("--width", o->params.width, "Frame width")->check(CLI::Range(16, 1280));
+  render->add_option("--height", o->params.height, "Frame height")->check(CLI::Range(16, 720));
+  render->add_option("--out", o->out_dir, "Folder for snapshots (default out/render)");
+  return render;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -204,34 +308,9 @@ int main(int argc, char** argv) {
 
   RenderOptions render_opt;
   std::string snapshot_list;
-  auto* render = app.add_subcommand("render", "Render a scenario offscreen to MP4 and PNG snapshots "
-                                              "(no display needed: run under xvfb-run -a)");
-  render->add_option("scenario", scenario_path, "Scenario YAML file")->required();
-  render->add_option("--set", overrides, "Override a scenario field (repeatable)")
-      ->type_name("KEY=VALUE");
-  render->add_option("--video", render_opt.video, "MP4 file to write");
-  render->add_option("--snapshot", snapshot_list, "Times in s for PNG snapshots, e.g. 1,2.5");
-  render->add_option("--camera", render_opt.params.camera, "Camera: side, front, track or free")
-      ->check(CLI::IsMember({"side", "front", "track", "free"}));
-  render->add_option("--fps", render_opt.fps, "Video frame rate")->check(CLI::Range(1.0, 240.0));
-  render->add_option("--width", render_opt.params.width, "Frame width")->check(CLI::Range(16, 1280));
-  render->add_option("--height", render_opt.params.height, "Frame height")->check(CLI::Range(16, 720));
-  render->add_option("--out", render_opt.out_dir, "Folder for snapshots (default out/render)");
+  CLI::App* render = AddRender(app, &scenario_path, &overrides, &render_opt, &snapshot_list);
 
-  // a first word that is no option and no subcommand: say so, with the list
-  if (argc > 1 && argv[1][0] != '-') {
-    std::string names;
-    bool known = false;
-    for (const CLI::App* sub : app.get_subcommands({})) {
-      names += (names.empty() ? "" : ", ") + sub->get_name();
-      known = known || sub->get_name() == argv[1];
-    }
-    if (!known) {
-      std::cerr << "error: unknown subcommand '" << argv[1] << "'; the subcommands are " << names
-                << " (cheetah-mmc --help)\n";
-      return 2;
-    }
-  }
+  if (argc > 1 && !KnownSubcommand(app, argv[1])) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -240,52 +319,15 @@ int main(int argc, char** argv) {
 
   try {
     if (*info) {
-      const Scenario s = info_scenario.empty() ? mmc::experiment::DefaultScenario(overrides)
-                                               : mmc::experiment::LoadScenario(info_scenario, overrides);
-      const nlohmann::json j = mmc::experiment::RobotReport(s);
-      std::cout << j.dump(2) << "\n";
-      const double worst = j["stand_torque_of_limit_max"];
-      if (worst > 1.0) {
-        std::cerr << "error: " << s.robot << ": the robot cannot stand: holding its stand pose needs "
-                  << mmc::FormatNumber(100.0 * worst) << " % of the torque limit of joint '"
-                  << j["stand_torque_worst_joint"].get<std::string>()
-                  << "' (allowed range [0, 100] %); give a stand pose or body height it can hold, or "
-                     "stronger motors\n";
-        return 2;
-      }
-      const double loaded = j["stand_torque_loaded_of_limit_max"], share_max = j["stand_torque_share_max"];
-      if (loaded > share_max) {
-        std::string load;
-        for (const mmc::FieldDifference& f : mmc::DiffParams(mmc::SaveParams(mmc::model::LoadParams{}), mmc::SaveParams(s.load))) {
-          load += (load.empty() ? "" : ", ") + f.key + " " + f.b;
-        }
-        const double extension = j["stand_leg_extension_that_holds"];
-        std::cerr << "error: " << s.robot << ": with the load " << (load.empty() ? "none" : load)
-                  << ", holding the stand pose needs " << mmc::FormatNumber(100.0 * loaded)
-                  << " % of the torque limit of joint '" << j["stand_torque_loaded_worst_joint"].get<std::string>()
-                  << "' (allowed range [0, " << mmc::FormatNumber(100.0 * share_max)
-                  << "] %, the robot YAML's stand_torque_share_max); "
-                  << (extension > 0.0 ? "the computed pose at stand_leg_extension " + mmc::FormatNumber(extension) +
-                                            " (with no stand_q_rad, body_height_m or stand_keyframe) keeps every "
-                                            "joint within it"
-                                      : std::string("no stand_leg_extension up to 0.95 does: give a stand pose it "
-                                                    "can hold, or stronger motors"))
-                  << "\n";
-        return 2;
-      }
-      return 0;
+      return Info(info_scenario.empty() ? mmc::experiment::DefaultScenario(overrides)
+                                        : mmc::experiment::LoadScenario(info_scenario, overrides));
     }
     if (*run && !resume_dir.empty()) {
       if (!scenario_path.empty() || !overrides.empty() || !out_dir.empty()) {
         throw mmc::ConfigError("--resume continues a run as it was: give no scenario, --set or --out");
       }
-      const Scenario s = mmc::experiment::LoadScenario(resume_dir + "/scenario.resolved.yaml", {});
-      StopOnSignals();
-      ProgressObserver progress;
-      const auto r = mmc::experiment::ResumeScenario(s, resume_dir, Progress(quiet, &progress));
-      std::cout << mmc::experiment::SummaryJson(s, r).dump(2) << "\nwrote "
-                << std::filesystem::absolute(resume_dir).string() << "\n";
-      return ExitCode(r);
+      return Run(mmc::experiment::LoadScenario(resume_dir + "/scenario.resolved.yaml", {}), resume_dir, quiet,
+                 true);
     }
     if (*run && scenario_path.empty()) throw mmc::ConfigError("run: give a scenario file, or --resume DIR");
     if (run->count("--out") > 0 && out_dir.empty()) {
@@ -293,29 +335,8 @@ int main(int argc, char** argv) {
     }
     const Scenario s = mmc::experiment::LoadScenario(scenario_path, overrides);
     if (*view) return mmc::app::RunViewer(s);
-    if (*render) {
-      std::stringstream list(snapshot_list);
-      for (std::string item; std::getline(list, item, ',');) {
-        try {
-          render_opt.snapshots.push_back(std::stod(item));
-        } catch (const std::exception&) {
-          throw mmc::ConfigError("--snapshot: '" + item + "' is not a time in seconds");
-        }
-      }
-      if (render_opt.video.empty() && render_opt.snapshots.empty()) {
-        throw mmc::ConfigError("render: give --video, --snapshot or both");
-      }
-      StopOnSignals();
-      return Render(s, render_opt);
-    }
-    if (out_dir.empty()) out_dir = "out/" + s.name;
-    StopOnSignals();
-    ProgressObserver progress;
-    const auto r = mmc::experiment::RunScenario(s, out_dir, Progress(quiet, &progress));
-    const auto summary = mmc::experiment::SummaryJson(s, r);
-    std::cout << summary.dump(2) << "\nwrote " << std::filesystem::absolute(out_dir).string()
-              << "\n";
-    return ExitCode(r);
+    if (*render) return RenderCommand(s, render_opt, snapshot_list);
+    return Run(s, out_dir.empty() ? "out/" + s.name : out_dir, quiet);
   } catch (const mmc::ConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
