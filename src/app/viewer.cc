@@ -200,6 +200,75 @@ std::string ViewerKeyHelp() {
   return s;
 }
 
+namespace {
+
+constexpr int kPlotPoints = 300;  // one every other frame: about 10 s at 60 frames a second
+
+// The overlay: time, attitude, speed, the compensator's state, the load.
+void DrawOverlay(const ViewerState& v, const mjrRect& view, const mjrContext* con) {
+  const experiment::ClosedLoop& sim = v.driver->sim();
+  const RobotState& s = sim.truth();
+  std::string map_state = "none";
+  for (const auto& p : sim.plugins()) {
+    if (const std::string status = p->Status(s.time_s); !status.empty()) map_state = std::string(p->name()) + ": " + status;
+  }
+  const experiment::RunResult& run = v.driver->result();
+  const std::string status = !run.fall_reason.empty() ? "FELL: " + run.fall_reason + " (Backspace resets)"
+                             : v.driver->ended() ? "ENDED (Backspace resets)"
+                             : v.paused          ? "PAUSED"
+                                                 : "";
+  char labels[512], values[512];
+  std::snprintf(labels, sizeof(labels), "time\npitch\nroll\nspeed\ncommand\ncompensator\nfront legs\n%s",
+                status.c_str());
+  std::snprintf(values, sizeof(values), "%.2f s\n%+.2f deg\n%+.2f deg\n%.2f m/s\n%.1f m/s\n%s\nx%.0f\n",
+                s.time_s, s.rpy.y() * kDegPerRad, s.rpy.x() * kDegPerRad, s.v_WB.x(),
+                v.command.vx_mps, map_state.c_str(), sim.plant().load().front_leg_mass_scale);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, view, labels, values, con);
+}
+
+// An empty plot of pitch against simulated time.
+void InitPitchPlot(mjvFigure* fig) {
+  std::snprintf(fig->title, sizeof(fig->title), "pitch [deg]");
+  std::snprintf(fig->xlabel, sizeof(fig->xlabel), "simulated time [s]");
+  std::snprintf(fig->xformat, sizeof(fig->xformat), "%%.1f");
+  fig->linepnt[0] = 0;
+  fig->flg_extend = 1;
+}
+
+// Steps the simulation by the wall time since *last (at most 50 ms a frame), or by one
+// control period on request while paused; physics steps of dt s.
+void Advance(ViewerState* v, std::chrono::steady_clock::time_point* last, double dt) {
+  const auto now = std::chrono::steady_clock::now();
+  double wall = std::min(0.05, std::chrono::duration<double>(now - *last).count());
+  *last = now;
+  if (v->paused) wall = v->step_once ? 0.002 : 0.0;
+  v->step_once = false;
+  for (int i = 0; i < static_cast<int>(wall / dt) && v->driver->Step(); ++i) {
+  }
+}
+
+// Adds a point to the live pitch plot, which shows the last kPlotPoints.
+void PlotPitch(double time_s, double pitch_deg, mjvFigure* fig) {
+  int& n = fig->linepnt[0];
+  float* xy = fig->linedata[0];
+  const auto t = static_cast<float>(time_s);
+  if (n > 0 && t < xy[2 * (n - 1)]) n = 0;  // a reset starts the plot over
+  if (n == 0 || t > xy[2 * (n - 1)]) {      // nothing new while paused
+    if (n == kPlotPoints) {                 // scroll: drop the oldest point
+      std::copy(xy + 2, xy + 2 * kPlotPoints, xy);
+      --n;
+    }
+    xy[2 * n] = t;
+    xy[2 * n + 1] = static_cast<float>(pitch_deg);
+    ++n;
+  }
+  // the x axis spans the points shown, in seconds
+  fig->range[0][0] = xy[0];
+  fig->range[0][1] = std::max(xy[2 * (n - 1)], xy[0] + 0.1f);
+}
+
+}  // namespace
+
 int RunViewer(const experiment::Scenario& scenario) {
   auto* w = static_cast<GLFWwindow*>(OpenGlWindow(
       1200, 800, true, "The viewer needs a display; `render` works offscreen under `xvfb-run -a`"));
@@ -233,12 +302,7 @@ int RunViewer(const experiment::Scenario& scenario) {
   mjv_makeScene(m, &scn, 4000);
   mjr_makeContext(m, &con, mjFONTSCALE_150);
   opt.flags[mjVIS_CONTACTFORCE] = 1;
-  std::snprintf(fig.title, sizeof(fig.title), "pitch [deg]");
-  std::snprintf(fig.xlabel, sizeof(fig.xlabel), "simulated time [s]");
-  std::snprintf(fig.xformat, sizeof(fig.xformat), "%%.1f");
-  fig.linepnt[0] = 0;
-  fig.flg_extend = 1;
-  const int history = 300;  // points, one every other frame: about 10 s at 60 frames a second
+  InitPitchPlot(&fig);
   const char* kCameras[] = {"track", "side", "front", "free"};
   int aimed = -1;
 
@@ -248,14 +312,7 @@ int RunViewer(const experiment::Scenario& scenario) {
   while (!glfwWindowShouldClose(w)) {
     for (ViewerAction a : v.pending) Apply(&v, a, w);
     v.pending.clear();
-    // advance in real time (at most 50 ms a frame), or one control period on request
-    const auto now = std::chrono::steady_clock::now();
-    double wall = std::min(0.05, std::chrono::duration<double>(now - last).count());
-    last = now;
-    if (v.paused) wall = v.step_once ? 0.002 : 0.0;
-    v.step_once = false;
-    for (int i = 0; i < static_cast<int>(wall / dt) && v.driver->Step(); ++i) {
-    }
+    Advance(&v, &last, dt);
     const experiment::ClosedLoop& sim = v.driver->sim();
     const RobotState& s = sim.truth();
     m = sim.plant().model();
@@ -275,43 +332,8 @@ int RunViewer(const experiment::Scenario& scenario) {
     const mjrRect view = {0, 0, width, height};
     mjr_render(view, &scn, &con);
 
-    // overlay: time, attitude, speed, the map's state, the load
-    std::string map_state = "none";
-    for (const auto& p : sim.plugins()) {
-      if (const std::string status = p->Status(s.time_s); !status.empty()) map_state = std::string(p->name()) + ": " + status;
-    }
-    const experiment::RunResult& run = v.driver->result();
-    const std::string status = !run.fall_reason.empty() ? "FELL: " + run.fall_reason + " (Backspace resets)"
-                               : v.driver->ended() ? "ENDED (Backspace resets)"
-                               : v.paused          ? "PAUSED"
-                                                   : "";
-    char labels[512], values[512];
-    std::snprintf(labels, sizeof(labels), "time\npitch\nroll\nspeed\ncommand\ncompensator\nfront legs\n%s",
-                  status.c_str());
-    std::snprintf(values, sizeof(values), "%.2f s\n%+.2f deg\n%+.2f deg\n%.2f m/s\n%.1f m/s\n%s\nx%.0f\n",
-                  s.time_s, s.rpy.y() * kDegPerRad, s.rpy.x() * kDegPerRad, s.v_WB.x(),
-                  v.command.vx_mps, map_state.c_str(), sim.plant().load().front_leg_mass_scale);
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, view, labels, values, &con);
-
-    // live pitch plot
-    if (frame++ % 2 == 0) {
-      int& n = fig.linepnt[0];
-      float* xy = fig.linedata[0];
-      const auto t = static_cast<float>(s.time_s);
-      if (n > 0 && t < xy[2 * (n - 1)]) n = 0;  // a reset starts the plot over
-      if (n == 0 || t > xy[2 * (n - 1)]) {      // nothing new while paused
-        if (n == history) {                     // scroll: drop the oldest point
-          std::copy(xy + 2, xy + 2 * history, xy);
-          --n;
-        }
-        xy[2 * n] = t;
-        xy[2 * n + 1] = static_cast<float>(s.rpy.y() * kDegPerRad);
-        ++n;
-      }
-      // the x axis spans the points shown, in seconds
-      fig.range[0][0] = xy[0];
-      fig.range[0][1] = std::max(xy[2 * (n - 1)], xy[0] + 0.1f);
-    }
+    DrawOverlay(v, view, &con);
+    if (frame++ % 2 == 0) PlotPitch(s.time_s, s.rpy.y() * kDegPerRad, &fig);
     const mjrRect plot = {width - width / 3, 0, width / 3, height / 4};
     mjr_figure(plot, &fig, &con);
     glfwSwapBuffers(w);

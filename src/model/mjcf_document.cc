@@ -4,34 +4,25 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
-#include <mutex>
-#include <set>
 #include <sstream>
+
+#include "model/mjcf_xml.h"
 
 namespace mmc::model {
 namespace fs = std::filesystem;
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 using tinyxml2::XMLNode;
+using mjcf::Attr;
+using mjcf::Describe;
+using mjcf::ForEach;
+using mjcf::kSourceAttr;
+using mjcf::NoteOnce;
+using mjcf::RewriteMuJoCo3;
 
 namespace {
 
-// Where an element came from, "file:line"; stripped before MuJoCo sees the text.
-constexpr const char* kSourceAttr = "mmc_source";
 constexpr int kMaxIncludeDepth = 16;
-
-std::string Attr(const XMLElement* e, const char* name) {
-  const char* v = e->Attribute(name);
-  return v ? v : "";
-}
-
-// Calls f on e and every element below it, parents first.
-template <class F>
-void ForEach(XMLElement* e, F&& f) {
-  f(e);
-  for (XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) ForEach(c, f);
-}
 
 bool ReadFile(const fs::path& p, std::string* bytes) {
   std::ifstream f(p, std::ios::binary);
@@ -40,25 +31,6 @@ bool ReadFile(const fs::path& p, std::string* bytes) {
   s << f.rdbuf();
   *bytes = s.str();
   return static_cast<bool>(f) || f.eof();
-}
-
-// Each MuJoCo 3 rewrite is announced once per file and process, with the place of its first
-// occurrence: a run loads its robot more than once (the controller's model, the plant's,
-// the robot it is scaled from).
-void NoteOnce(const std::string& file, const std::string& where, const std::string& what) {
-  static std::mutex mutex;
-  static std::set<std::string> seen;
-  const std::lock_guard<std::mutex> lock(mutex);
-  if (seen.insert(file + "\n" + what).second) std::cerr << "note: " << where << ": " << what << "\n";
-}
-
-// "file:line: <tag name="...">"
-std::string Describe(const XMLElement* e) {
-  std::string w = Attr(e, kSourceAttr);
-  w += ": <" + std::string(e->Name());
-  const std::string name = Attr(e, "name");
-  if (!name.empty()) w += " name=\"" + name + "\"";
-  return w + ">";
 }
 
 struct Loader {
@@ -183,123 +155,6 @@ void StageAssets(XMLElement* root, const fs::path& top_dir, std::map<std::string
     for (const char* a : {"meshdir", "texturedir", "assetdir"}) e->DeleteAttribute(a);
   });
 
-}
-
-// MuJoCo's default classes, to resolve an attribute as its compiler does: from the element
-// itself, else from its class (its own, else the nearest enclosing body's childclass, else
-// "main") and that class's ancestors.
-class DefaultClasses {
- public:
-  explicit DefaultClasses(XMLElement* root) {
-    ForEach(root, [&](XMLElement* e) {
-      if (std::strcmp(e->Name(), "default") != 0) return;
-      const XMLElement* parent = e->Parent()->ToElement();
-      const bool top = !parent || std::strcmp(parent->Name(), "default") != 0;
-      if (e->Attribute("class")) {
-        by_class_[Attr(e, "class")] = e;
-      } else if (top) {
-        by_class_["main"] = e;
-      }
-    });
-  }
-
-  // `attr` of `e` as the compiler resolves it; null if neither e nor its classes set it.
-  const char* Resolve(const XMLElement* e, const char* attr) const {
-    if (e->Attribute(attr)) return e->Attribute(attr);
-    std::string cls = Attr(e, "class");
-    for (const XMLNode* n = e->Parent(); cls.empty() && n && n->ToElement(); n = n->Parent()) {
-      if (std::strcmp(n->ToElement()->Name(), "body") == 0) cls = Attr(n->ToElement(), "childclass");
-    }
-    const auto found = by_class_.find(cls.empty() ? "main" : cls);
-    for (const XMLElement* d = found == by_class_.end() ? nullptr : found->second;
-         d && std::strcmp(d->Name(), "default") == 0; d = d->Parent()->ToElement()) {
-      const XMLElement* c = d->FirstChildElement(e->Name());
-      if (c && c->Attribute(attr)) return c->Attribute(attr);
-    }
-    return nullptr;
-  }
-
- private:
-  std::map<std::string, const XMLElement*> by_class_;
-};
-
-// MuJoCo 3 attributes that 2.2.2 rejects and that change nothing the controller or the
-// plant computes: dropped.
-struct Dropped {
-  const char* tag;
-  const char* attr;
-  const char* what;
-};
-constexpr Dropped kDropped[] = {
-    {"global", "ellipsoidinertia", "dropped <visual><global ellipsoidinertia> (MuJoCo 3; drawing only)"},
-    {"camera", "resolution", "dropped a camera's resolution (MuJoCo 3's camera sensor; rendering here sets its own size)"},
-    {"material", "metallic", "dropped a material's metallic (MuJoCo 3's physically based rendering)"},
-    {"material", "roughness", "dropped a material's roughness (MuJoCo 3's physically based rendering)"},
-    // a servo runs as a torque motor or is refused (MakeTorqueSources), so its MuJoCo 3 gains go
-    {"position", "kv", "dropped a position servo's kv (MuJoCo 3): servos run as torque motors or are refused"},
-    {"position", "dampratio", "dropped a position servo's dampratio (MuJoCo 3): servos run as torque motors or are refused"},
-    {"position", "inheritrange", "dropped a position servo's inheritrange (MuJoCo 3): servos run as torque motors or are refused"},
-};
-
-// Rewrites MuJoCo 3 syntax below `root` into 2.2.2's, each kind noted once on stderr. A
-// joint's actuatorfrcrange (which 2.2.2 has no field for) goes to `joint_force_ranges`, by
-// joint name, as the compiler would resolve it.
-void RewriteMuJoCo3(XMLDocument* doc, XMLElement* root, const std::string& path,
-                    std::map<std::string, std::array<double, 2>>* joint_force_ranges, Problems* problems) {
-  auto note = [&](const XMLElement* e, const std::string& what) { NoteOnce(path, Attr(e, kSourceAttr), what); };
-  const DefaultClasses classes(root);
-  const XMLElement* range_without_limited = nullptr;
-  std::vector<XMLElement*> compilers, with_force_range;
-  ForEach(root, [&](XMLElement* e) {
-    const std::string tag = e->Name();
-    if (tag == "compiler") compilers.push_back(e);
-    for (const auto& [range, limited] : {std::pair{"range", "limited"}, {"ctrlrange", "ctrllimited"},
-                                          {"forcerange", "forcelimited"}}) {
-      if (e->Attribute(range) && !e->Attribute(limited) && tag != "default" && !range_without_limited) {
-        range_without_limited = e;
-      }
-    }
-    if (tag == "option" && Attr(e, "integrator") == "implicitfast") {
-      e->SetAttribute("integrator", "implicit");
-      note(e, "integrator 'implicitfast' (MuJoCo 3) runs as 'implicit'");
-    }
-    for (const Dropped& d : kDropped) {
-      if (tag == d.tag && e->Attribute(d.attr)) {
-        e->DeleteAttribute(d.attr);
-        note(e, d.what);
-      }
-    }
-    if (tag == "joint" && !Attr(e, "name").empty()) {
-      const char* range = classes.Resolve(e, "actuatorfrcrange");
-      const char* limited = classes.Resolve(e, "actuatorfrclimited");
-      std::array<double, 2> r{};
-      if (range && !(limited && std::string(limited) == "false")) {
-        if (std::sscanf(range, "%lf %lf", &r[0], &r[1]) != 2 || !(r[0] <= 0.0 && r[1] >= 0.0)) {
-          problems->Add(Describe(e) + ": actuatorfrcrange '" + range + "' must be two numbers, lower <= 0 <= upper, N m");
-        } else {
-          (*joint_force_ranges)[Attr(e, "name")] = r;
-          note(e, "a joint's actuatorfrcrange (MuJoCo 3) limits its actuator's torque");
-        }
-      }
-    }
-    if (tag == "joint" && (e->Attribute("actuatorfrcrange") || e->Attribute("actuatorfrclimited"))) {
-      with_force_range.push_back(e);
-    }
-  });
-  for (XMLElement* e : with_force_range) {
-    e->DeleteAttribute("actuatorfrcrange");
-    e->DeleteAttribute("actuatorfrclimited");
-  }
-  if (range_without_limited) {
-    bool set = false;
-    for (XMLElement* c : compilers) set = set || c->Attribute("autolimits");
-    if (!set) {
-      XMLElement* c = compilers.empty() ? root->InsertFirstChild(doc->NewElement("compiler"))->ToElement()
-                                        : compilers.front();
-      c->SetAttribute("autolimits", "true");
-      note(range_without_limited, "a range without its 'limited' flag: compiler autolimits=\"true\", as in MuJoCo 3");
-    }
-  }
 }
 
 }  // namespace

@@ -183,11 +183,7 @@ void Wbic::AddTask(const Task& t) {
   N_dyn_.noalias() -= Jd_bar.lazyProduct(Jd);
 }
 
-void Wbic::Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out) {
-  Evaluate(s);
-  const Eigen::Map<const VecN> qvel(data_->qvel);
-
-  // contact: the first priority, whose null space the tasks live in
+int Wbic::ContactNullSpaces(const WbicCommand& cmd) {
   int nc = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) nc += cmd.stance[leg];
   Jc_.resize(3 * nc, kNv);
@@ -210,7 +206,11 @@ void Wbic::Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out) 
     const JacCt Jc_bar = MinvJt.lazyProduct(SymPinv<MatC>(JMJt));
     N_dyn_ -= Jc_bar.lazyProduct(Jc_);
   }
+  return nc;
+}
 
+void Wbic::AddTasks(const RobotState& s, const WbicCommand& cmd) {
+  const Eigen::Map<const VecN> qvel(data_->qvel);
   // body orientation: the error as a rotation vector in W
   const Eigen::AngleAxisd err(RotationFromRpy(cmd.rpy_des) * s.R_WB.transpose());
   Task ori = BodyTask(J_body_ori_);
@@ -235,6 +235,13 @@ void Wbic::Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out) 
     foot.xdd_cmd = target.a + params_.kp_swing * foot.e + params_.kd_swing * (target.v - v);
     AddTask(foot);
   }
+}
+
+void Wbic::Update(const RobotState& s, const WbicCommand& cmd, WbicOutput* out) {
+  Evaluate(s);
+  // contact: the first priority, whose null space the tasks live in
+  const int nc = ContactNullSpaces(cmd);
+  AddTasks(s, cmd);
 
   // QP: relax the base acceleration and the MPC forces so that the base rows of the
   // dynamics hold. Those rows, A d_fb - Jc_b^T d_f = rhs with A the base block of M, give

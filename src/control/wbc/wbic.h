@@ -138,6 +138,11 @@ class Wbic {
   Task FootTask(int leg) const;
   // Adds one task to both passes and updates the null-space projectors.
   void AddTask(const Task& t);
+  // The stance feet's contact Jacobian Jc and its null spaces, kinematic and dynamically
+  // consistent, which the tasks start from; the number of stance feet.
+  int ContactNullSpaces(const WbicCommand& cmd);
+  // The body orientation, body position and swing feet tasks, in that priority.
+  void AddTasks(const RobotState& s, const WbicCommand& cmd);
   // J X over the task's columns.
   template <class X>
   Eigen::Matrix<double, 3, X::ColsAtCompileTime> Times(const Task& t, const X& x) const;
