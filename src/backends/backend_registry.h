@@ -24,10 +24,8 @@ class BackendRegistry {
 
   // Throws ConfigError naming `field` and the allowed names unless `name` is an entry's.
   static void CheckName(const std::string& name, const std::string& source, const std::string& field) {
-    if (((name == B::kName) || ...)) return;
-    std::string allowed;
-    for (const std::string& n : Names()) allowed += (allowed.empty() ? "" : ", ") + n;
-    throw ConfigError(source + ": field '" + field + "' is '" + name + "', allowed values: " + allowed);
+    ParamChecker checker(source);
+    checker(field.c_str(), name, Names());
   }
 
   static Capabilities CapabilitiesOf(const std::string& name) {

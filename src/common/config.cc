@@ -224,6 +224,12 @@ void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& overrides)
   }
 }
 
+void ResolveBeside(const std::filesystem::path& dir, std::string* path) {
+  if (!path->empty() && std::filesystem::path(*path).is_relative()) {
+    *path = (dir / *path).lexically_normal().string();
+  }
+}
+
 std::string FileProblem(const std::string& path) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);

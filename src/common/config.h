@@ -19,6 +19,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <filesystem>
 #include <cstdint>
 #include <limits>
 #include <set>
@@ -300,6 +301,9 @@ std::vector<FieldDifference> DiffParams(const YAML::Node& a, const YAML::Node& b
 // Throws ConfigError on a malformed override. Unknown keys are caught later by the
 // strict reader, which names them.
 void ApplyOverrides(YAML::Node& root, const std::vector<std::string>& overrides);
+
+// A relative, non-empty *path names a file in `dir` (a scenario's folder): made absolute there.
+void ResolveBeside(const std::filesystem::path& dir, std::string* path);
 
 // Why the file at `path` cannot be read as a file ("no such file", "is a directory, not a
 // file", ...), or "" when it can.

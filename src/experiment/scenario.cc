@@ -32,13 +32,6 @@ std::string TerrainYaml(const model::TerrainParams& terrain) {
   return out.c_str();
 }
 
-// A relative path names a file beside the scenario file.
-void ResolveBeside(const std::filesystem::path& dir, std::string* path) {
-  if (!path->empty() && std::filesystem::path(*path).is_relative()) {
-    *path = (dir / *path).lexically_normal().string();
-  }
-}
-
 // `over` written onto a deep copy of `base`: maps merge key by key, anything else replaces.
 YAML::Node Merged(const YAML::Node& base, const YAML::Node& over) {
   if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);

@@ -40,7 +40,7 @@ void MitBackend::Check(Params& p, const CheckSetup& setup) {
                              std::pair{&p.user_parameters, "mit.user_parameters"},
                              std::pair{&p.mmc_parameters, "mit.mmc_parameters"}}) {
     if (file->empty()) continue;
-    if (std::filesystem::path(*file).is_relative()) *file = (setup.dir / *file).lexically_normal().string();
+    ResolveBeside(setup.dir, file);
     if (const std::string problem = FileProblem(*file); !problem.empty()) {
       throw ConfigError(setup.source + ": field '" + field + "': '" + *file + "' " + problem);
     }

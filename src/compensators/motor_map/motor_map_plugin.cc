@@ -73,11 +73,7 @@ std::string LoadDifference(const model::LoadParams& there, const model::LoadPara
 
 }  // namespace
 
-void MotorMapPlugin::ResolvePaths(Params& p, const std::filesystem::path& dir) {
-  if (!p.load_file.empty() && std::filesystem::path(p.load_file).is_relative()) {
-    p.load_file = (dir / p.load_file).lexically_normal().string();
-  }
-}
+void MotorMapPlugin::ResolvePaths(Params& p, const std::filesystem::path& dir) { ResolveBeside(dir, &p.load_file); }
 
 MotorMapPlugin::MotorMapPlugin(const Params& p, const RunSetup& setup)
     : params_(p),
