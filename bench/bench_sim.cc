@@ -4,14 +4,14 @@
 #include "common/clock.h"
 #include "model/robot_description.h"
 #include "model/scene.h"
-#include "sim/plant.h"
+#include "sim/mujoco_engine.h"
 
 namespace mmc {
 namespace {
 
 struct Standing {
   model::LoadedRobot nominal = model::LoadRobot(model::DefaultRobotPath(), {});
-  sim::Plant plant{nominal.model.get(), nominal.robot, {}, {}, sim::PlantParams{}};
+  sim::Plant plant = sim::MakeMujocoPlant(nominal.model.get(), nominal.robot, {}, {}, sim::PlantParams{});
   Standing() {
     sim::InitialPose pose;
     pose.p_WB_m = {0, 0, 0.3};

@@ -5,28 +5,19 @@
 
 #include <memory>
 #include <string>
-#include <type_traits>
 
 #include "backends/backend.h"
-#include "common/config.h"
 #include "common/sections.h"
 
 namespace mmc::backends {
 
 template <class... B>
-class BackendRegistry {
+class BackendRegistry : public NamedEntries<B...> {
+  using NamedEntries<B...>::Dispatch;
+
  public:
   // Every entry's section of the scenario, at its top level.
   using Params = SectionList<B...>;
-
-  // The names, in the list's order.
-  static Choices Names() { return {B::kName...}; }
-
-  // Throws ConfigError naming `field` and the allowed names unless `name` is an entry's.
-  static void CheckName(const std::string& name, const std::string& source, const std::string& field) {
-    ParamChecker checker(source);
-    checker(field.c_str(), name, Names());
-  }
 
   static Capabilities CapabilitiesOf(const std::string& name) {
     Capabilities c;
@@ -51,13 +42,6 @@ class BackendRegistry {
       out = E::Make(p.template get<typename E::Params>(), setup, std::move(stack));
     });
     return out;
-  }
-
- private:
-  // Calls f(std::type_identity<E>{}) for the entry E named `name`; false for none.
-  template <class F>
-  static bool Dispatch(const std::string& name, F&& f) {
-    return ((name == B::kName ? (f(std::type_identity<B>{}), true) : false) || ...);
   }
 };
 

@@ -1,9 +1,14 @@
-// The scenario sections of a list of registry entries (compensators, backends): each
-// entry E gives `using Params` (a struct with Visit) and `kSection`, its key at the
-// scenario's top level, or nullptr for an entry with no section of its own.
+// What registries of entries (compensators, backends, plants) share. Each entry E gives
+// `using Params` (a struct with Visit) and `kSection`, its key at the scenario's top
+// level, or nullptr for an entry with no section of its own; an entry chosen by name
+// gives `kName` too.
 #pragma once
 
+#include <string>
 #include <tuple>
+#include <type_traits>
+
+#include "common/config.h"
 
 namespace mmc {
 
@@ -28,6 +33,25 @@ struct SectionList {
   template <class Q, class V>
   void VisitOne(V& v) {
     if constexpr (Q::kSection != nullptr) v.Section(Q::kSection, get<typename Q::Params>());
+  }
+};
+
+// A list of entries chosen by name (backends, plants): the names and the dispatch.
+template <class... E>
+struct NamedEntries {
+  // The names, in the list's order.
+  static Choices Names() { return {E::kName...}; }
+
+  // Throws ConfigError naming `field` and the allowed names unless `name` is an entry's.
+  static void CheckName(const std::string& name, const std::string& source, const std::string& field) {
+    ParamChecker checker(source);
+    checker(field.c_str(), name, Names());
+  }
+
+  // Calls f(std::type_identity<Q>{}) for the entry Q named `name`; false for none.
+  template <class F>
+  static bool Dispatch(const std::string& name, F&& f) {
+    return ((name == E::kName ? (f(std::type_identity<E>{}), true) : false) || ...);
   }
 };
 

@@ -51,7 +51,7 @@ void PrepareOutputFolder(const std::string& dir) {
   std::filesystem::remove(probe, ec);
 }
 
-constexpr char kCheckpointMagic[] = "MMC-CHECKPOINT-4";
+constexpr char kCheckpointMagic[] = "MMC-CHECKPOINT-5";
 
 std::string ReadFile(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
@@ -254,8 +254,8 @@ RunResult Execute(const Scenario& s, const std::string& out_dir, bool resume,
   }
   // a stopped run can always be resumed; one that ended has nothing left to resume
   const bool interrupted = driver.result().status == RunStatus::kInterrupted;
-  // a backend whose state cannot be saved ends there
-  const bool resumable = BackendCapabilities(s).checkpointable;
+  // a backend or an engine whose state cannot be saved ends there
+  const bool resumable = BackendCapabilities(s).checkpointable && PlantCapabilities(s).checkpointable;
   if (!out_dir.empty() && interrupted && resumable) WriteCheckpoint(out_dir, driver, log->Flush());
   const RunResult result = driver.Finish();
   if (!out_dir.empty() && !interrupted) std::filesystem::remove(out_dir + "/checkpoint.bin");

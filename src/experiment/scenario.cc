@@ -108,6 +108,7 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
   Scenario s = LoadParams<Scenario>(root, source);
   s.source = source;
   backends::Registry::CheckName(s.locomotion.backend, source, "locomotion.backend");
+  plants::Registry::CheckName(s.plant.engine, source, "plant.engine");
   const backends::Capabilities backend = BackendCapabilities(s);
   // timed events in order: load events strictly (each replaces the one before), the
   // others may coincide
@@ -160,6 +161,14 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
     check.metrics_start_s = s.log.metrics_start_s;
     backends::Registry::Check(s.locomotion.backend, s.backends, check);
   }
+  plants::CheckSetup plant_check;
+  plant_check.source = source;
+  plant_check.dir = dir;
+  plant_check.robot = s.robot;
+  plant_check.plant = &s.plant;
+  plant_check.terrain = &s.terrain;
+  plant_check.checkpoint_period_s = s.checkpoint_period_s;
+  plants::Registry::Check(s.plant.engine, s.plants, plant_check);
   if (s.scale_to_robot) {
     const model::RobotParams robot = model::LoadRobotParams(s.robot);
     if (!robot.scale_from.empty()) {
@@ -214,6 +223,8 @@ backends::Capabilities BackendCapabilities(const Scenario& s) {
   if (s.controller != ControllerType::kLocomotion) return {};
   return backends::Registry::CapabilitiesOf(s.locomotion.backend);
 }
+
+plants::Capabilities PlantCapabilities(const Scenario& s) { return plants::Registry::CapabilitiesOf(s.plant.engine); }
 
 void SaveScenario(const Scenario& s, const std::string& path) {
   SaveYaml(SaveParams(s), path, "fully resolved scenario, as run");

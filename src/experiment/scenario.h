@@ -16,6 +16,7 @@
 #include "model/load.h"
 #include "model/robot_description.h"
 #include "model/scene.h"
+#include "plants/registry.h"
 #include "sim/actuator.h"
 #include "sim/plant.h"
 
@@ -106,6 +107,7 @@ struct Scenario {
   control::StandUpParams stand_up;
   control::LocomotionParams locomotion;
   backends::BackendParams backends;  // their sections (mit) sit at the top level
+  plants::PlantSections plants;      // the engines' own sections, at the top level too
   compensators::CompensatorParams compensators;  // their sections sit at the top level
   EstimatorParams estimator;
   SafetyParams safety;
@@ -144,6 +146,7 @@ struct Scenario {
     v.Section("stand_up", stand_up);
     v.Section("locomotion", locomotion);
     backends.Visit(v);
+    plants.Visit(v);
     compensators.Visit(v);
     v.Section("estimator", estimator);
     v.Section("safety", safety);
@@ -170,6 +173,9 @@ model::LoadedRobot CompiledRobot(const Scenario& s);
 // The capabilities of the backend that runs the scenario's controller: a locomotion
 // backend's, or those of the project's own for the other controllers.
 backends::Capabilities BackendCapabilities(const Scenario& s);
+
+// The capabilities of the engine under the scenario's plant (plant.engine).
+plants::Capabilities PlantCapabilities(const Scenario& s);
 
 // Writes the fully resolved scenario.
 void SaveScenario(const Scenario& s, const std::string& path);

@@ -1,20 +1,22 @@
-// The simulated robot: MuJoCo with the load applied and the motor model in the loop.
-// The plant owns its own copy of the model; the nominal model it was made from is
-// left untouched, for the controller.
+// The simulated robot: a physics engine (sim/engine.h; MuJoCo, or another that
+// `plant.engine` names) with the load applied and the motors in the loop, and around it
+// what a real robot adds between its controller and its body: the delays, the sensors'
+// noise, bias, mounting and resolution, and weak motors.
 #pragma once
 
 #include <cstdint>
 
+#include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "common/robot_state.h"
 #include "common/sensors.h"
 #include "common/state_io.h"
 #include "model/load.h"
-#include "model/mujoco_ptr.h"
-#include "model/robot_index.h"
-#include "sim/actuator.h"
+#include "model/robot_description.h"
+#include "sim/engine.h"
 
 namespace mmc::sim {
 
@@ -64,7 +66,9 @@ inline constexpr Names<PlantProfile, 2> kPlantProfileNames = {
 // kalman, or the mit backend's own), never through the ground truth.
 struct PlantParams {
   PlantProfile profile = PlantProfile::kIdeal;
-  double physics_dt_s = 0.0005;      // MuJoCo step, s
+  // the physics: a name of the plants' registry (plants/registry.h), which checks it
+  std::string engine = "mujoco";
+  double physics_dt_s = 0.0005;      // the engine's step, s
   double contact_threshold_n = 1.0;  // foot touch force above which the foot is in contact
   // white noise on the IMU readings (standard deviations); the seed is the scenario's
   double gyro_noise_rad_s = 0.0;
@@ -91,6 +95,7 @@ struct PlantParams {
   template <class V>
   void Visit(V& v) {
     v("profile", profile, kPlantProfileNames);
+    v("engine", engine);
     v("physics_dt_s", physics_dt_s, Range{1e-5, 0.005}, Fixed(kSecond, "the integrator's step"));
     v("contact_threshold_n", contact_threshold_n, Range{0.0, 100.0}, kNewton);
     v("gyro_noise_rad_s", gyro_noise_rad_s, Range{0.0, 1.0}, SensorSpec(kRadianPerSecond));
@@ -143,9 +148,10 @@ struct InitialPose {
 
 class Plant {
  public:
-  // `robot` describes `nominal` and must outlive the plant.
-  Plant(const mjModel* nominal, const model::RobotDescription& robot, const model::LoadParams& load,
-        const ActuatorParams& actuator, const PlantParams& params, std::uint64_t seed = 1);
+  // The engine that `plant.engine` names (plants/registry.h makes it); `robot` describes
+  // the robot it steps and must outlive the plant. The seed is the noises'.
+  Plant(std::unique_ptr<Engine> engine, const model::RobotDescription& robot, const model::LoadParams& load,
+        const PlantParams& params, std::uint64_t seed = 1);
 
   // Throws ConfigError unless leg_q_rad has 0, 3 or 12 angles.
   void Reset(const InitialPose& pose);
@@ -158,81 +164,52 @@ class Plant {
   // Joint torques to request from the motors until the next command, N m.
   void SetTorqueCommand(const Vec12& tau_cmd) { tau_cmd_ = tau_cmd; }
 
-  // One physics step: the motor model turns the command into torques, then MuJoCo
-  // integrates. Afterwards the kinematics match the new state.
+  // One physics step: the command as actuation_delay_steps steps ago, through the
+  // engine's motor model and the motor faults, then the engine's dynamics.
   void Step();
 
   // The true state, in the conventions of RobotState.
   void ReadState(RobotState* state) const;
 
-  // The sensors: MuJoCo's IMU sensors, encoders and touch as they were
-  // sensor_delay_steps steps ago, with the configured bias, mounting, quantisation and
-  // noise.
+  // The sensors: the engine's IMU, encoders and touch as they were sensor_delay_steps
+  // steps ago, with the configured bias, mounting, quantisation and noise.
   void ReadSensors(SensorData* sensors);
 
   // A force on the torso at its centre of mass, N in W, until changed (a push).
-  void SetPush(const Vec3& f_W);
+  void SetPush(const Vec3& f_W) { engine_->SetPush(f_W); }
 
-  // Exact simulated time: steps x dt, not MuJoCo's accumulated sum.
+  // Exact simulated time: steps x dt, not an accumulated sum.
   double time() const { return static_cast<double>(steps_) * params_.physics_dt_s; }
-  const Vec12& applied_torque() const { return tau_applied_; }
+  const Vec12& applied_torque() const { return engine_->applied_torque(); }
   // The ground's force on the robot over the last step, N, in W, and its moment about
   // the robot's whole-body centre of mass, N m, in W: the truth that a single-rigid-body
-  // plan is checked against (sum r_i x f_i of all contacts).
-  const Vec3& ground_force_W() const { return ground_force_W_; }
-  const Vec3& ground_moment_W() const { return ground_moment_W_; }
-  const model::RobotIndex& index() const { return index_; }
-  const mjModel* model() const { return model_.get(); }
-  const mjData* data() const { return data_.get(); }
-  // For MuJoCo's visualiser, which writes scratch fields; never for stepping.
-  mjData* data_for_rendering() { return data_.get(); }
+  // plan is checked against.
+  const Vec3& ground_force_W() const { return engine_->ground_force_W(); }
+  const Vec3& ground_moment_W() const { return engine_->ground_moment_W(); }
+  const model::RobotIndex& index() const { return robot_->index; }
+  // The MuJoCo model and data that show the plant (Engine::model).
+  const mjModel* model() const { return engine_->model(); }
+  const mjData* data() const { return engine_->data(); }
+  mjData* data_for_rendering() { return engine_->data_for_rendering(); }
   const PlantParams& params() const { return params_; }
 
-  // Its state for a checkpoint: the load; MuJoCo's state as mj_step2 needs it (time,
-  // qpos as step1 last received it, qvel, act, ctrl, applied forces, the constraint
-  // solver's warm start) and the sensors, whose acceleration-stage values (touch,
-  // accelerometer) step1 does not recompute; the motor and noise state. Restore
-  // re-applies the load and reruns step1, which then normalises the same quaternion
-  // the same way (normalising twice can move its last bit).
+  // Its state for a checkpoint: the load, the engine's state, the clock, the command,
+  // the noises' generator and the delay lines.
   void SaveState(StateWriter& w) const;
   void RestoreState(StateReader& r);
 
  private:
-  void SumGroundWrench();
-  // What the sensors read now, before bias, mounting, quantisation and noise.
-  struct RawSensors {
-    Quat q_WB = Quat::Identity();
-    Vec3 gyro = Vec3::Zero(), accel = Vec3::Zero();
-    Vec12 q = Vec12::Zero(), qd = Vec12::Zero(), tau = Vec12::Zero();
-    std::array<bool, kNumLegs> contact{};
-
-    template <class A>
-    void State(A& ar) {
-      ar(q_WB)(gyro)(accel)(q)(qd)(tau)(contact);
-    }
-  };
-  RawSensors Raw() const;
   // The share of joint k's torque its motor delivers now (motor_faults), 1 for a healthy one.
   double TorqueFraction(int k) const;
   // the delay lines' first entries: the state as it is now, the command zero
   void FillDelayLines();
-  // step1 on the current state, keeping qpos as step1 received it for a checkpoint
-  void Step1();
 
+  std::unique_ptr<Engine> engine_;
   const model::RobotDescription* robot_;
-  model::ModelPtr model_;
-  model::ModelPtr unloaded_;  // the nominal masses, to start each load from
   model::LoadParams load_;
-  model::DataPtr data_;
-  model::DataPtr load_data_;  // mj_setConst's workspace for load changes
-  Eigen::VectorXd qpos_step1_in_;  // qpos before step1 normalised its quaternions, nq
-  model::RobotIndex index_;
-  ActuatorModel actuator_;
   PlantParams params_;
   std::int64_t steps_ = 0;
   Vec12 tau_cmd_ = Vec12::Zero();
-  Vec12 tau_applied_ = Vec12::Zero();
-  Vec3 ground_force_W_ = Vec3::Zero(), ground_moment_W_ = Vec3::Zero();
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   Vec3 gyro_walk_ = Vec3::Zero();  // the gyro bias's random walk, rad/s

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/plant.h"
+#include "sim/mujoco_engine.h"
 #include "support/robot.h"
 
 namespace mmc::control {
@@ -97,7 +97,7 @@ TEST(KalmanTest, ConvergesToTheTruthFromAWrongStart) {
   sim::PlantParams pp;
   pp.gyro_noise_rad_s = 0.01;
   pp.accel_noise_mps2 = 0.1;
-  sim::Plant plant(mc.model.get(), mc.robot, {}, {}, pp, 7);
+  sim::Plant plant = sim::MakeMujocoPlant(mc.model.get(), mc.robot, {}, {}, pp, 7);
   sim::InitialPose pose;
   pose.p_WB_m = {0.3, -0.2, 0.31};
   plant.Reset(pose);

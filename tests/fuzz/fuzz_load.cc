@@ -14,7 +14,7 @@
 #include "model/load.h"
 #include "model/robot_description.h"
 #include "model/scene.h"
-#include "sim/plant.h"
+#include "sim/mujoco_engine.h"
 
 namespace {
 
@@ -48,8 +48,8 @@ const mmc::model::LoadedRobot& Robot() {
 
 // One plant for every input: loads change as they do during a run, without allocating.
 mmc::sim::Plant& ThePlant() {
-  static mmc::sim::Plant plant(Robot().model.get(), Robot().robot, mmc::model::LoadParams{},
-                               mmc::sim::ActuatorParams{}, mmc::sim::PlantParams{});
+  static mmc::sim::Plant plant = mmc::sim::MakeMujocoPlant(
+      Robot().model.get(), Robot().robot, mmc::model::LoadParams{}, mmc::sim::ActuatorParams{}, mmc::sim::PlantParams{});
   return plant;
 }
 

@@ -1,4 +1,4 @@
-#include "sim/plant.h"
+#include "sim/mujoco_engine.h"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +18,7 @@ class PlantTest : public testing::Test {
 
 TEST_F(PlantTest, StateIsConsistentAcrossFrames) {
   PlantParams pp;
-  Plant plant(nominal_, robot_, {}, {}, pp);
+  Plant plant = MakeMujocoPlant(nominal_, robot_, {}, {}, pp);
   InitialPose pose;
   pose.p_WB_m = {0.3, -0.2, 0.6};
   pose.rpy_rad = {0.1, -0.2, 0.7};
@@ -39,7 +39,7 @@ TEST_F(PlantTest, StateIsConsistentAcrossFrames) {
 }
 
 TEST_F(PlantTest, FeetReportContactWhenStanding) {
-  Plant plant(nominal_, robot_, {}, {}, PlantParams{});
+  Plant plant = MakeMujocoPlant(nominal_, robot_, {}, {}, PlantParams{});
   InitialPose pose;
   pose.p_WB_m = {0, 0, 0.31};
   plant.Reset(pose);
@@ -65,11 +65,11 @@ TEST_F(PlantTest, FeetReportContactWhenStanding) {
 TEST_F(PlantTest, PhysicsStepIsConfigurable) {
   PlantParams pp;
   pp.physics_dt_s = 0.0001;
-  Plant plant(nominal_, robot_, {}, {}, pp);
+  Plant plant = MakeMujocoPlant(nominal_, robot_, {}, {}, pp);
   EXPECT_DOUBLE_EQ(plant.model()->opt.timestep, 0.0001);
   EXPECT_DOUBLE_EQ(nominal_->opt.timestep, 0.0005);  // the nominal model is untouched
   pp.physics_dt_s = 0.1;
-  EXPECT_THROW(Plant(nominal_, robot_, {}, {}, pp), ConfigError);
+  EXPECT_THROW(MakeMujocoPlant(nominal_, robot_, {}, {}, pp), ConfigError);
 }
 
 }  // namespace
@@ -79,7 +79,7 @@ namespace mmc::sim {
 namespace {
 
 TEST_F(PlantTest, LoadChangesAtRunTimeAndComesBack) {
-  Plant plant(nominal_, robot_, {}, {}, PlantParams{});
+  Plant plant = MakeMujocoPlant(nominal_, robot_, {}, {}, PlantParams{});
   const model::RobotIndex& idx = plant.index();
   for (int i = 0; i < 100; ++i) plant.Step();
   const double z = plant.data()->qpos[2];
@@ -135,7 +135,7 @@ class PlantFaultTest : public PlantTest {
 TEST_F(PlantFaultTest, ASensorDelayReadsTheStateThatManyStepsAgo) {
   PlantParams p;
   p.sensor_delay_steps = 3;
-  Plant plant(nominal_, robot_, {}, {}, p);
+  Plant plant = MakeMujocoPlant(nominal_, robot_, {}, {}, p);
   const Flight f = Fly(plant, 50, tau_);
   for (int i = 3; i < 50; ++i) {
     EXPECT_EQ(f.read[i].q, f.truth[i - 3].q) << i;
@@ -148,8 +148,8 @@ TEST_F(PlantFaultTest, ASensorDelayReadsTheStateThatManyStepsAgo) {
 TEST_F(PlantFaultTest, AnActuationDelayAppliesEachCommandThatManyStepsLate) {
   PlantParams p;
   p.actuation_delay_steps = 4;
-  Plant plant(nominal_, robot_, {}, {}, p);
-  Plant prompt(nominal_, robot_, {}, {}, PlantParams{});
+  Plant plant = MakeMujocoPlant(nominal_, robot_, {}, {}, p);
+  Plant prompt = MakeMujocoPlant(nominal_, robot_, {}, {}, PlantParams{});
   const Flight late = Fly(plant, 40, tau_), now = Fly(prompt, 40, tau_);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(late.applied[i], Vec12::Zero()) << i;
   // the motor model's back-EMF differs with the state, so the torques agree within it
@@ -159,7 +159,7 @@ TEST_F(PlantFaultTest, AnActuationDelayAppliesEachCommandThatManyStepsLate) {
 TEST_F(PlantFaultTest, AMountingErrorTurnsWhatTheImuReads) {
   PlantParams p;
   p.imu_mount_rpy_rad = {0.0, 0.05, 0.0};  // pitched 0.05 rad on the torso
-  Plant plant(nominal_, robot_, {}, {}, p);
+  Plant plant = MakeMujocoPlant(nominal_, robot_, {}, {}, p);
   const Flight f = Fly(plant, 20, tau_);
   for (int i = 0; i < 20; ++i) {
     const Mat3 R_BI = f.truth[i].R_WB.transpose() * f.read[i].q_WB.toRotationMatrix();
@@ -173,7 +173,7 @@ TEST_F(PlantFaultTest, AMountingErrorTurnsWhatTheImuReads) {
 TEST_F(PlantFaultTest, TheGyroBiasAndItsRandomWalkAddToTheRate) {
   PlantParams p;
   p.gyro_bias_rad_s = {0.02, -0.01, 0.0};
-  Plant biased(nominal_, robot_, {}, {}, p);
+  Plant biased = MakeMujocoPlant(nominal_, robot_, {}, {}, p);
   const Flight f = Fly(biased, 20, tau_);
   for (int i = 0; i < 20; ++i) {
     EXPECT_LT((f.read[i].gyro_B - f.truth[i].w_B - Vec3(0.02, -0.01, 0.0)).norm(), 1e-12) << i;
@@ -181,7 +181,7 @@ TEST_F(PlantFaultTest, TheGyroBiasAndItsRandomWalkAddToTheRate) {
   // a walk of 0.01 rad/s/sqrt(s): after 2 s each axis has drifted by about 0.014 rad/s
   p.gyro_bias_rad_s = {0.0, 0.0, 0.0};
   p.gyro_bias_walk_rad_s_per_sqrt_s = 0.01;
-  Plant walking(nominal_, robot_, {}, {}, p, 7);
+  Plant walking = MakeMujocoPlant(nominal_, robot_, {}, {}, p, 7);
   const Flight w = Fly(walking, 4000, Vec12::Zero());
   const Vec3 drift = w.read.back().gyro_B - w.truth.back().w_B;
   const double rms = std::sqrt(drift.squaredNorm() / 3.0);
@@ -195,7 +195,7 @@ TEST_F(PlantFaultTest, TheGyroBiasAndItsRandomWalkAddToTheRate) {
 TEST_F(PlantFaultTest, EncodersReadWholeCounts) {
   PlantParams p;
   p.encoder_counts_per_rev = 4096.0;
-  Plant plant(nominal_, robot_, {}, {}, p);
+  Plant plant = MakeMujocoPlant(nominal_, robot_, {}, {}, p);
   const Flight f = Fly(plant, 50, tau_);
   const double count = 2.0 * M_PI / 4096.0;
   double largest_error = 0.0;
@@ -213,8 +213,8 @@ TEST_F(PlantFaultTest, EncodersReadWholeCounts) {
 TEST_F(PlantFaultTest, AWeakMotorDeliversItsFractionFromItsTime) {
   PlantParams p;
   p.motor_faults = {MotorFault{5, 0.4, 0.01}};  // FL knee, from 20 steps on
-  Plant weak(nominal_, robot_, {}, {}, p);
-  Plant healthy(nominal_, robot_, {}, {}, PlantParams{});
+  Plant weak = MakeMujocoPlant(nominal_, robot_, {}, {}, p);
+  Plant healthy = MakeMujocoPlant(nominal_, robot_, {}, {}, PlantParams{});
   const Flight w = Fly(weak, 40, tau_), h = Fly(healthy, 40, tau_);
   for (int i = 0; i < 20; ++i) EXPECT_EQ(w.applied[i], h.applied[i]) << i;
   for (int i = 25; i < 40; ++i) {
@@ -225,7 +225,7 @@ TEST_F(PlantFaultTest, AWeakMotorDeliversItsFractionFromItsTime) {
 }
 
 TEST_F(PlantFaultTest, APushChangesTheTorsosMomentumByItsImpulse) {
-  Plant plant(nominal_, robot_, {}, {}, PlantParams{});
+  Plant plant = MakeMujocoPlant(nominal_, robot_, {}, {}, PlantParams{});
   InitialPose pose;
   pose.p_WB_m = {0.0, 0.0, 2.0};
   plant.Reset(pose);
