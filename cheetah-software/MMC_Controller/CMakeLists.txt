@@ -2,6 +2,7 @@
 # (beside MIT_Controller, which it extends and whose sources it compiles unchanged):
 #   mmc_ctrl         the robot's executable: MIT's controller with the motor map beside it
 #   mmc_mit_bridge   (MMC_SIM_BRIDGE=ON) the library cheetah-mmc's simulation steps
+#   mmc_mit_plant    (MMC_SIM_BRIDGE=ON) MIT's simulator dynamics, cheetah-mmc's `mit` plant
 # MMC_SOURCE_DIR is a cheetah-mmc checkout: the map is compiled from its src/.
 if(NOT MMC_SOURCE_DIR)
   message(FATAL_ERROR "MMC_Controller: configure with -DMMC_SOURCE_DIR=<a cheetah-mmc checkout>")
@@ -38,4 +39,8 @@ target_link_libraries(mmc_ctrl mmc_mit_controller mmc_map_core)
 if(MMC_SIM_BRIDGE)
   add_library(mmc_mit_bridge SHARED sim_bridge.cpp)
   target_link_libraries(mmc_mit_bridge PUBLIC mmc_mit_controller)
+  # MIT's simulator dynamics alone, for cheetah-mmc's `mit` plant
+  add_library(mmc_mit_plant SHARED sim_plant.cpp)
+  target_include_directories(mmc_mit_plant PRIVATE ${mit_includes})
+  target_link_libraries(mmc_mit_plant PUBLIC biomimetics)
 endif()

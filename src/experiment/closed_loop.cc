@@ -12,13 +12,12 @@ namespace mmc::experiment {
 
 namespace {
 
-std::unique_ptr<sim::Engine> MakeEngine(const Scenario& s, const model::LoadedRobot& nominal,
-                                        const model::TerrainProfile& terrain) {
+std::unique_ptr<sim::Engine> MakeEngine(const Scenario& s, const model::LoadedRobot& nominal) {
   plants::BuildSetup setup;
   setup.source = s.source;
   setup.nominal = nominal.model.get();
   setup.robot = &nominal.robot;
-  setup.terrain = &terrain;
+  setup.terrain = &s.terrain;
   setup.load = &s.load;
   setup.actuator = &s.actuator;
   setup.plant = &s.plant;
@@ -33,7 +32,7 @@ ClosedLoop::ClosedLoop(const Scenario& s)
       nominal_(CompiledRobot(s)),
       controller_model_(model::CopyModel(nominal_.model.get())),
       terrain_(s.terrain),
-      plant_(MakeEngine(s, nominal_, terrain_), robot_, s.load, s.plant, s.seed),
+      plant_(MakeEngine(s, nominal_), robot_, s.load, s.plant, s.seed),
       clock_(s.plant.physics_dt_s) {
   CheckParams(scenario_, s.source);
   for (const compensators::EnabledCompensator& c : compensators::Registry::Enabled(s.compensators)) {

@@ -166,6 +166,7 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
   plant_check.dir = dir;
   plant_check.robot = s.robot;
   plant_check.plant = &s.plant;
+  plant_check.actuator = &s.actuator;
   plant_check.terrain = &s.terrain;
   plant_check.checkpoint_period_s = s.checkpoint_period_s;
   plants::Registry::Check(s.plant.engine, s.plants, plant_check);

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "mit/conventions.h"
 #include "mit/stack_hook.h"
 #include "sim_bridge.h"
 
@@ -53,15 +54,8 @@ class MitLocomotion final : public control::Controller {
         stack_(std::move(stack)),
         body_(control::BodyModelFor(robot, loco.friction_mu)),
         hook_(&stack_, &body_, kSameLegs),
-        tick_rate_("mit controller_dt", kMitTickS, physics_dt_s) {
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      Vec3 p_BF;
-      Mat3 J;
-      robot.legs[leg].FootPositionAndJacobian(Vec3::Zero(), &p_BF, &J);
-      sign_[3 * leg] = J(1, 0) >= 0.0 ? 1.0 : -1.0;
-      sign_[3 * leg + 1] = J(0, 1) >= 0.0 ? 1.0 : -1.0;
-      sign_[3 * leg + 2] = J(0, 2) >= 0.0 ? 1.0 : -1.0;
-    }
+        tick_rate_("mit controller_dt", kMitTickS, physics_dt_s),
+        sign_(JointSigns(robot)) {
     mmc_cs::BridgeConfig c;
     c.robot_parameters = OrDefault(p.robot_parameters, "mini-cheetah-defaults.yaml");
     c.user_parameters = OrDefault(p.user_parameters, "mc-mit-ctrl-user-parameters.yaml");
@@ -176,7 +170,7 @@ class MitLocomotion final : public control::Controller {
   StackHook hook_;
   std::unique_ptr<mmc_cs::Bridge> bridge_;
   Rate tick_rate_;
-  std::array<double, 12> sign_{};        // q_mit = sign q, per joint in our order
+  Vec12 sign_;                           // q_mit = sign q, per joint in our order
   std::array<float, 12> q_des_{}, qd_des_{}, kp_{}, kd_{}, tau_ff_{};  // MIT's order
   std::array<int, kNumLegs> flags_{};
   RobotState estimate_;

@@ -8,10 +8,7 @@
 //   every step: the motor boards' law on the last command, for leg i joint j
 //     tau_mit = flag_i (kp (q_des - q) + kd (qd_des - qd) + tau_ff),
 //   then tau = s_j,i tau_mit in our convention (the plant's actuators clamp it).
-// Joint signs s (q_mit = s q) are read from the description: at q = 0, Cheetah-Software's
-// abad turns about +x and its hip and knee about -y, so s = sign(J_y,abad), sign(J_x,hip),
-// sign(J_x,knee) of the leg's Jacobian J = d p_BF / d q there (both zero legs point down).
-// The description's leg order (FR, FL, HR, HL, by the hips) is MIT's.
+// Joint signs s (q_mit = s q) are read from the description (mit/conventions.h).
 //
 // The control mode follows the scenario's clock: 0 (passive; MIT's start-up fold) before
 // stand_at_s, 6 (recovery stand) before walk_at_s, 4 (locomotion) after. The velocity

@@ -1,5 +1,7 @@
 #include "model/load.h"
 
+#include <algorithm>
+
 #include <Eigen/Eigenvalues>
 
 #include "common/types.h"
@@ -61,8 +63,7 @@ void ApplyLoad(const LoadParams& load, const RobotDescription& robot, mjModel* p
   CheckParams(load, "load");
   const RobotIndex& index = robot.index;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const double scale = (robot.front[leg] > 0 ? load.front_leg_mass_scale : load.rear_leg_mass_scale) *
-                         load.leg_mass_scale[leg];
+    const double scale = LegScale(load, robot, leg);
     for (int body : index.link_body[leg]) ScaleBody(plant, body, scale);
   }
   if (load.payload_kg > 0) {
@@ -76,6 +77,23 @@ void ApplyLoad(const LoadParams& load, const RobotDescription& robot, mjModel* p
     scratch = own.get();
   }
   mj_setConst(plant, scratch);
+}
+
+double LegScale(const LoadParams& load, const RobotDescription& robot, int leg) {
+  return (robot.front[leg] > 0 ? load.front_leg_mass_scale : load.rear_leg_mass_scale) * load.leg_mass_scale[leg];
+}
+
+void ReapplyLoad(const LoadParams& load, const RobotDescription& robot, const mjModel* u, mjModel* m,
+                 mjData* scratch) {
+  // every inertial quantity ApplyLoad may change; the model's layout is unchanged
+  std::copy(u->body_mass, u->body_mass + m->nbody, m->body_mass);
+  std::copy(u->body_inertia, u->body_inertia + 3 * m->nbody, m->body_inertia);
+  std::copy(u->body_ipos, u->body_ipos + 3 * m->nbody, m->body_ipos);
+  std::copy(u->body_iquat, u->body_iquat + 4 * m->nbody, m->body_iquat);
+  std::copy(u->body_sameframe, u->body_sameframe + m->nbody, m->body_sameframe);
+  std::copy(u->geom_sameframe, u->geom_sameframe + m->ngeom, m->geom_sameframe);
+  std::copy(u->site_sameframe, u->site_sameframe + m->nsite, m->site_sameframe);
+  ApplyLoad(load, robot, m, scratch);
 }
 
 double LegLinkMass(const mjModel* m, const RobotIndex& index, int leg) {

@@ -53,6 +53,14 @@ struct LoadEvent {
 void ApplyLoad(const LoadParams& load, const RobotDescription& robot, mjModel* plant,
                mjData* scratch = nullptr);
 
+// The scale of leg `leg`'s links under `load`: the front or rear scale times the leg's own.
+double LegScale(const LoadParams& load, const RobotDescription& robot, int leg);
+
+// Puts `plant`'s inertial quantities back to `unloaded`'s (a model of the same layout),
+// then applies `load` (ApplyLoad): a load that changes at run time.
+void ReapplyLoad(const LoadParams& load, const RobotDescription& robot, const mjModel* unloaded, mjModel* plant,
+                 mjData* scratch);
+
 // Mass in kg of one leg's three links (ab/ad, hip, knee), rotors excluded.
 double LegLinkMass(const mjModel* m, const RobotIndex& index, int leg);
 

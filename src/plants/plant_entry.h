@@ -39,6 +39,7 @@ struct CheckSetup {
   std::filesystem::path dir;
   std::string robot;   // the robot description, an absolute path
   const sim::PlantParams* plant = nullptr;
+  const sim::ActuatorParams* actuator = nullptr;
   const model::TerrainParams* terrain = nullptr;
   double checkpoint_period_s = 0.0;
 };
@@ -48,7 +49,7 @@ struct BuildSetup {
   std::string source;
   const mjModel* nominal = nullptr;  // the robot's model as written, compiled on the terrain
   const model::RobotDescription* robot = nullptr;
-  const model::TerrainProfile* terrain = nullptr;
+  const model::TerrainParams* terrain = nullptr;
   const model::LoadParams* load = nullptr;  // at t = 0
   const sim::ActuatorParams* actuator = nullptr;
   const sim::PlantParams* plant = nullptr;

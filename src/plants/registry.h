@@ -3,12 +3,14 @@
 // here.
 #pragma once
 
+#include "plants/mit/mit_plant.h"
 #include "plants/mujoco/mujoco_plant.h"
 #include "plants/plant_registry.h"
 
 namespace mmc::plants {
 
-using Registry = PlantRegistry<MujocoPlant>;
+using Registry = PlantRegistry<MujocoPlant,
+                               MitPlant>;
 using PlantSections = Registry::Params;
 
 }  // namespace mmc::plants

@@ -25,18 +25,8 @@ MujocoEngine::MujocoEngine(const mjModel* nominal, const model::RobotDescription
 }
 
 void MujocoEngine::SetLoad(const model::LoadParams& load) {
-  // restore every inertial quantity, then load again; the model's layout is unchanged
-  mjModel* m = model_.get();
-  const mjModel* u = unloaded_.get();
-  std::copy(u->body_mass, u->body_mass + m->nbody, m->body_mass);
-  std::copy(u->body_inertia, u->body_inertia + 3 * m->nbody, m->body_inertia);
-  std::copy(u->body_ipos, u->body_ipos + 3 * m->nbody, m->body_ipos);
-  std::copy(u->body_iquat, u->body_iquat + 4 * m->nbody, m->body_iquat);
-  std::copy(u->body_sameframe, u->body_sameframe + m->nbody, m->body_sameframe);
-  std::copy(u->geom_sameframe, u->geom_sameframe + m->ngeom, m->geom_sameframe);
-  std::copy(u->site_sameframe, u->site_sameframe + m->nsite, m->site_sameframe);
-  model::ApplyLoad(load, *robot_, m, load_data_.get());
-  m->opt.timestep = physics_dt_s_;
+  model::ReapplyLoad(load, *robot_, unloaded_.get(), model_.get(), load_data_.get());
+  model_->opt.timestep = physics_dt_s_;
 }
 
 namespace {

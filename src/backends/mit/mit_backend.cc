@@ -1,11 +1,10 @@
 #include "backends/mit/mit_backend.h"
 
 #include <cmath>
-#include <filesystem>
 #include <utility>
 
 #include "common/config.h"
-#include "model/robot_params.h"
+#include "mit/conventions.h"
 
 namespace mmc::backends {
 
@@ -45,7 +44,7 @@ void MitBackend::Check(Params& p, const CheckSetup& setup) {
       throw ConfigError(setup.source + ": field '" + field + "': '" + *file + "' " + problem);
     }
   }
-  if (std::filesystem::weakly_canonical(setup.robot) != std::filesystem::weakly_canonical(model::DefaultRobotPath())) {
+  if (!mit::IsMitsRobot(setup.robot)) {
     throw ConfigError(setup.source + ": field 'robot' must be the shipped Mini Cheetah with locomotion.backend: mit "
                       "(MIT's controller carries the Mini Cheetah's own model)");
   }

@@ -1,0 +1,58 @@
+# Two controllers on two plants: ours (MPC-WBIC, the tuned profile) and MIT's
+# Cheetah-Software controller (locomotion.backend: mit), each on MuJoCo and on MIT's own
+# simulator dynamics (plant.engine: mit), each with its own state estimator, physics at
+# 0.5 ms. The front legs' mass doubled, in place and at 1 m/s: without a map, and with the
+# pitch map and the attitude map learned in place for 100 s beside that controller on that
+# plant (the paper's 4.5 -> -0.1 deg and 5 -> 0.7 +- 0.5 deg). The unloaded trot at four
+# speeds. Needs the cheetah-mmc of a build with MMC_CHEETAH_SOFTWARE=ON:
+#   CHEETAH_MMC_CLI=build-mit/bin/cheetah-mmc python3 scripts/sweep.py run experiments/sweeps/plants.yaml
+# Its tables are declared below; scripts/results.py renders them into docs/MIT_BACKEND.md.
+name: plants
+seeds: 10
+defs:
+  ours: &ours [profile=tuned, estimator.type=kalman, plant.physics_dt_s=0.0005, motor_map.deploy_period_s=0.0005]
+  on: &on [motor_map.enabled=true, "motor_map.toggle_times_s=[]"]
+  off: &off [motor_map.mode=off]
+  att: &att [motor_map.axes=roll_pitch]
+  nominal: &nominal [load.front_leg_mass_scale=1]
+  ours_walk: &ours_walk [*ours, log.metrics_start_s=4]
+  mit_walk: &mit_walk [log.metrics_start_s=12]
+grid:
+  plant.engine: [mujoco, mit]
+points:
+  # learning in place, front legs x2
+  - {name: ours_learn, scenario: ../paper/learn_in_place.yaml, set: [*ours]}
+  - {name: ours_learn_att, scenario: ../paper/learn_in_place.yaml, set: [*ours, *att]}
+  - {name: mit_learn, scenario: ../mit/learn_in_place.yaml}
+  - {name: mit_learn_att, scenario: ../mit/learn_in_place.yaml, set: [*att]}
+  # in place, front legs x2
+  - {name: ours_inplace_mpc, scenario: ../paper/test_in_place.yaml, seeds: [1, 2, 3], set: [*ours, log.metrics_start_s=5, *off]}
+  - {name: ours_inplace_map, scenario: ../paper/test_in_place.yaml,
+     set: [*ours, log.metrics_start_s=5, *on, "motor_map.load_file={point:ours_learn}/map.bin"]}
+  - {name: ours_inplace_att, scenario: ../paper/test_in_place.yaml,
+     set: [*ours, log.metrics_start_s=5, *on, *att, "motor_map.load_file={point:ours_learn_att}/map.bin"]}
+  - {name: mit_inplace_mpc, scenario: ../mit/test_in_place.yaml, seeds: [1, 2, 3], set: [*off]}
+  - {name: mit_inplace_map, scenario: ../mit/test_in_place.yaml,
+     set: [*on, "motor_map.load_file={point:mit_learn}/map.bin"]}
+  - {name: mit_inplace_att, scenario: ../mit/test_in_place.yaml,
+     set: [*on, *att, "motor_map.load_file={point:mit_learn_att}/map.bin"]}
+  # 1 m/s, front legs x2, the maps learned in place
+  - {name: ours_walk_mpc, scenario: ../paper/walk_1mps.yaml, seeds: [1, 2, 3], set: [*ours_walk, *off]}
+  - {name: ours_walk_map, scenario: ../paper/walk_1mps.yaml,
+     set: [*ours_walk, *on, "motor_map.load_file={point:ours_learn}/map.bin"]}
+  - {name: ours_walk_att, scenario: ../paper/walk_1mps.yaml,
+     set: [*ours_walk, *on, *att, "motor_map.load_file={point:ours_learn_att}/map.bin"]}
+  - {name: mit_walk_mpc, scenario: ../mit/walk_1mps.yaml, seeds: [1, 2, 3], set: [*mit_walk, *off]}
+  - {name: mit_walk_map, scenario: ../mit/walk_1mps.yaml,
+     set: [*mit_walk, *on, "motor_map.load_file={point:mit_learn}/map.bin"]}
+  - {name: mit_walk_att, scenario: ../mit/walk_1mps.yaml,
+     set: [*mit_walk, *on, *att, "motor_map.load_file={point:mit_learn_att}/map.bin"]}
+  # the unloaded trot at 0, 0.5, 1 and 1.5 m/s
+  - {name: ours_speed_0, scenario: ../paper/walk_1mps.yaml, seeds: [1], set: [*ours_walk, *off, *nominal, locomotion.command.vx_mps=0]}
+  - {name: ours_speed_0.5, scenario: ../paper/walk_1mps.yaml, seeds: [1], set: [*ours_walk, *off, *nominal, locomotion.command.vx_mps=0.5]}
+  - {name: ours_speed_1, scenario: ../paper/walk_1mps.yaml, seeds: [1], set: [*ours_walk, *off, *nominal, locomotion.command.vx_mps=1]}
+  - {name: ours_speed_1.5, scenario: ../paper/walk_1mps.yaml, seeds: [1], set: [*ours_walk, *off, *nominal, locomotion.command.vx_mps=1.5]}
+  - {name: mit_speed_0, scenario: ../mit/walk_1mps.yaml, seeds: [1], set: [*mit_walk, *off, *nominal, locomotion.command.vx_mps=0]}
+  - {name: mit_speed_0.5, scenario: ../mit/walk_1mps.yaml, seeds: [1], set: [*mit_walk, *off, *nominal, locomotion.command.vx_mps=0.5]}
+  - {name: mit_speed_1, scenario: ../mit/walk_1mps.yaml, seeds: [1], set: [*mit_walk, *off, *nominal, locomotion.command.vx_mps=1]}
+  - {name: mit_speed_1.5, scenario: ../mit/walk_1mps.yaml, seeds: [1], set: [*mit_walk, *off, *nominal, locomotion.command.vx_mps=1.5]}
