@@ -26,6 +26,8 @@ import sys
 import pandas as pd
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sweeplib import tables as declared  # noqa: E402  (this folder's scripts)
+from sweeplib.spec import load_spec  # noqa: E402
 from evidence import column, completed, falls, fmt, fmt_stats, number, stats  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -47,6 +49,21 @@ SWEEPS = {
     "adaptation_mit": "sweeps/adaptation_mit",
     "faults": "sweeps/faults",
 }
+
+
+def declared_sweeps():
+    """The sweeps whose specs declare their tables (scripts/sweeplib/tables.py): name -> the spec's
+    tables; each runs in out/sweeps/NAME."""
+    out = {}
+    for path in sorted(glob.glob(os.path.join(ROOT, "experiments", "sweeps", "*.yaml"))):
+        spec = load_spec(path)
+        if spec.tables:
+            out[spec.name] = spec.tables
+    return out
+
+
+DECLARED = declared_sweeps()
+SWEEPS.update({name: f"sweeps/{name}" for name in DECLARED})
 # the columns a snapshot keeps
 KEEP = re.compile(r"^(point|name|seed|status|grid\..*|steady\..*|windows\.\d+\..*|motor_map\..*|"
                   r"(load|push)_events\.\d+\..*|motor_faults\.\d+\..*|terrain_passes\.\d+\..*|safety\..*|mpc_failures|wbic_failures|"
@@ -1290,6 +1307,10 @@ def render(d):
     f.table("adaptation.readme", adaptation_readme(d))
     f.table("adaptation_mit", adaptation_mit(d, f)[2:])
     f.table("faults.readme", faults_readme(d))
+    for name, tables in DECLARED.items():
+        if d.has(name):
+            for t in tables:
+                f.table(t["name"], declared.render(t, d.frames[name]))
     headline(d, f)
     return f, "\n".join(results).rstrip("\n") + "\n"
 

@@ -1,5 +1,6 @@
 #include "sim_plant.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -38,6 +39,14 @@ class MitPlant final : public Plant {
     imu_ = std::make_unique<ImuSimulator<double>>(imu_settings_, c.seed);
     if (model_._nGroundContact > PlantState::kMaxContacts) throw std::runtime_error("too many contact points");
     sim_.addCollisionPlane(c.friction, c.restitution, 0.0);
+    for (const PlantBox& b : c.boxes) {
+      // the box's axes in the world's, as its columns
+      const double ca = std::cos(b.angle_y), sa = std::sin(b.angle_y);
+      Mat3<double> R;
+      R << ca, 0, sa, 0, 1, 0, -sa, 0, ca;
+      sim_.addCollisionBox(c.friction, c.restitution, b.size[0], b.size[1], b.size[2],
+                           Vec3<double>(b.center[0], b.center[1], b.center[2]), R);
+    }
     // MIT's sim sets the homing spring every step; it starts uninitialised, and stays off
     RobotHomingInfo<double> homing{};
     homing.active_flag = false;

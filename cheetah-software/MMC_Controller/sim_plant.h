@@ -11,13 +11,23 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace mmc_cs {
 
+// A box of the ground beside the plane at height 0: its centre (m), its full sizes along
+// its own axes (m) and its turn about the world's y axis (rad).
+struct PlantBox {
+  double center[3] = {};
+  double size[3] = {};
+  double angle_y = 0.0;
+};
+
 struct PlantConfig {
   double dt_s = 0.0005;      // one dynamics step
-  double friction = 0.8;     // the ground plane's Coulomb friction
+  double friction = 0.8;     // the ground's Coulomb friction
   double restitution = 0.0;  // and its restitution
+  std::vector<PlantBox> boxes;
   // the IMU's noise: each reading gets uniform noise in [-a, a] (MIT's vectornav_imu_*)
   double gyro_noise = 0.0, accel_noise = 0.0, quat_noise = 0.0;
   std::uint64_t seed = 0;    // the IMU noise's generator

@@ -56,3 +56,70 @@ points:
   - {name: mit_speed_0.5, scenario: ../mit/walk_1mps.yaml, seeds: [1], set: [*mit_walk, *off, *nominal, locomotion.command.vx_mps=0.5]}
   - {name: mit_speed_1, scenario: ../mit/walk_1mps.yaml, seeds: [1], set: [*mit_walk, *off, *nominal, locomotion.command.vx_mps=1]}
   - {name: mit_speed_1.5, scenario: ../mit/walk_1mps.yaml, seeds: [1], set: [*mit_walk, *off, *nominal, locomotion.command.vx_mps=1.5]}
+tables:
+  - name: plants.inplace
+    caption: "In place, front legs x2: the last 25 s of the test run (MIT's stack from 10 s), each map learned
+      beside that controller on that plant; 10 seeds for a map, 3 without (mean ± sd over seeds). The
+      learning columns are the map's learning run, its last 20 s. Paper: MIT's controller on MIT's simulator."
+    across: &plants {axis: plant.engine, head: plant, labels: {mujoco: MuJoCo, mit: "MIT's simulator"}}
+    rows:
+      - {label: "ours alone", point: ours_inplace_mpc}
+      - {label: "ours + pitch map", point: ours_inplace_map, base: ours_inplace_mpc, learn: ours_learn}
+      - {label: "ours + attitude map", point: ours_inplace_att, base: ours_inplace_mpc, learn: ours_learn_att}
+      - {label: "MIT's alone", point: mit_inplace_mpc, paper: "4.5"}
+      - {label: "MIT's + pitch map", point: mit_inplace_map, base: mit_inplace_mpc, learn: mit_learn, paper: "-0.1"}
+      - {label: "MIT's + attitude map", point: mit_inplace_att, base: mit_inplace_mpc, learn: mit_learn_att}
+    columns:
+      - {head: plant, value: across}
+      - {head: "controller, map", value: label}
+      - {head: "abs(mean pitch) [deg]", value: abs, metric: steady.mean_pitch_deg}
+      - {head: paper, value: text, of: paper}
+      - {head: cut, value: cut, metric: steady.mean_pitch_deg, base: base}
+      - {head: "RMS attitude error [deg]", value: stats, metric: steady.rms_attitude_deg}
+      - {head: "roll ripple [deg]", value: stats, metric: steady.ripple_roll_deg}
+      - {head: "peak abs(roll) [deg]", value: stats, metric: steady.peak_abs_roll_deg}
+      - {head: falls, value: falls}
+      - {head: "learning: roll sd [deg]", value: stats, metric: steady.std_roll_deg, of: learn}
+      - {head: "learning: falls", value: falls, of: learn}
+  - name: plants.walk
+    caption: "At 1 m/s, front legs x2: the last 8 s (ours) and 16 s (MIT's), the maps learned in place; the
+      paper's 5 -> 0.7 ± 0.5 deg is MIT's controller on MIT's simulator."
+    across: *plants
+    rows:
+      - {label: "ours alone", point: ours_walk_mpc}
+      - {label: "ours + pitch map", point: ours_walk_map, base: ours_walk_mpc}
+      - {label: "ours + attitude map", point: ours_walk_att, base: ours_walk_mpc}
+      - {label: "MIT's alone", point: mit_walk_mpc, paper: "5"}
+      - {label: "MIT's + pitch map", point: mit_walk_map, base: mit_walk_mpc, paper: "0.7 ± 0.5"}
+      - {label: "MIT's + attitude map", point: mit_walk_att, base: mit_walk_mpc}
+    columns:
+      - {head: plant, value: across}
+      - {head: "controller, map", value: label}
+      - {head: "abs(mean pitch) [deg]", value: abs, metric: steady.mean_pitch_deg}
+      - {head: paper, value: text, of: paper}
+      - {head: cut, value: cut, metric: steady.mean_pitch_deg, base: base}
+      - {head: "RMS attitude error [deg]", value: stats, metric: steady.rms_attitude_deg}
+      - {head: "roll ripple [deg]", value: stats, metric: steady.ripple_roll_deg}
+      - {head: "peak abs(roll) [deg]", value: stats, metric: steady.peak_abs_roll_deg}
+      - {head: "mean vx [m/s]", value: stats, metric: steady.mean_vx_mps}
+      - {head: falls, value: falls}
+  - name: plants.speeds
+    caption: "Unloaded, each controller alone, one run: the last 8 s (ours) and 16 s (MIT's)."
+    across: *plants
+    rows:
+      - {label: "ours, 0 m/s", point: ours_speed_0}
+      - {label: "ours, 0.5 m/s", point: ours_speed_0.5}
+      - {label: "ours, 1 m/s", point: ours_speed_1}
+      - {label: "ours, 1.5 m/s", point: ours_speed_1.5}
+      - {label: "MIT's, 0 m/s", point: mit_speed_0}
+      - {label: "MIT's, 0.5 m/s", point: mit_speed_0.5}
+      - {label: "MIT's, 1 m/s", point: mit_speed_1}
+      - {label: "MIT's, 1.5 m/s", point: mit_speed_1.5}
+    columns:
+      - {head: plant, value: across}
+      - {head: "controller, command", value: label}
+      - {head: "mean vx [m/s]", value: stats, metric: steady.mean_vx_mps, digits: 3}
+      - {head: "mean pitch [deg]", value: stats, metric: steady.mean_pitch_deg}
+      - {head: "RMS attitude error [deg]", value: stats, metric: steady.rms_attitude_deg}
+      - {head: "peak abs(roll) [deg]", value: stats, metric: steady.peak_abs_roll_deg}
+      - {head: falls, value: falls}

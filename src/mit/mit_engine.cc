@@ -23,7 +23,16 @@ class MitEngine final : public sim::Engine {
         load_data_(model::MakeData(display_.get())) {
     mmc_cs::PlantConfig c;
     c.dt_s = s.physics_dt_s;
-    c.friction = s.friction;
+    c.friction = s.terrain->friction;
+    for (const model::GroundBox& b : model::SlopeBoxes(*s.terrain)) {
+      mmc_cs::PlantBox box;
+      for (int k = 0; k < 3; ++k) {
+        box.center[k] = b.center_m[k];
+        box.size[k] = 2.0 * b.half_size_m[k];
+      }
+      box.angle_y = b.angle_y_rad;
+      c.boxes.push_back(box);
+    }
     c.restitution = p.restitution;
     c.gyro_noise = p.imu_gyro_noise_rad_s;
     c.accel_noise = p.imu_accel_noise_mps2;

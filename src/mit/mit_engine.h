@@ -2,7 +2,7 @@
 // DynamicsSimulator on its own Mini Cheetah model, with its spine boards, actuator model
 // and VectorNav IMU simulator, stepped through the plant bridge (MMC_Controller/sim_plant.h)
 // in Cheetah-Software's joint convention (mit/conventions.h). Its ground is a plane with the
-// scenario's friction. It shows itself as the robot's MJCF, loaded the same way and posed
+// scenario's friction, and the slopes' boxes of model::SlopeBoxes. It shows itself as the robot's MJCF, loaded the same way and posed
 // in its state; that model's centre of mass is the one the ground's moment is taken about.
 #pragma once
 
@@ -15,6 +15,7 @@
 #include "common/config.h"
 #include "model/load.h"
 #include "model/robot_description.h"
+#include "model/scene.h"
 #include "sim/engine.h"
 
 namespace mmc::mit {
@@ -44,7 +45,7 @@ struct MitEngineSetup {
   const model::LoadParams* load = nullptr;
   double physics_dt_s = 0.0005;
   double contact_threshold_n = 1.0;  // a foot is in contact above this normal force, N
-  double friction = 0.8;
+  const model::TerrainParams* terrain = nullptr;  // the ground: its friction and slopes
   std::uint64_t seed = 1;            // the IMU noise's
 };
 

@@ -24,6 +24,27 @@ Segment SlopeSegment(const TerrainParams& t, int i) {
 
 }  // namespace
 
+std::vector<GroundBox> SlopeBoxes(const TerrainParams& t) {
+  std::vector<GroundBox> out;
+  if (t.type != TerrainType::kSlopes) return out;
+  for (int i = 0; i < t.slope_count; ++i) {
+    const Segment s = SlopeSegment(t, i);
+    // a box whose top face is the segment: rotate about y, then sink it by half its
+    // thickness along the face normal
+    const double dx = s.x1 - s.x0, dz = s.z1 - s.z0;
+    const double len = std::hypot(dx, dz);
+    // a positive rotation about +y tips +x down, so the uphill angle enters negated
+    const double angle = std::atan2(dz, dx);
+    const double nx = -std::sin(angle), nz = std::cos(angle);
+    GroundBox b;
+    b.center_m = {0.5 * (s.x0 + s.x1) - nx * 0.5 * kSlopeThickness, 0.0,
+                  0.5 * (s.z0 + s.z1) - nz * 0.5 * kSlopeThickness};
+    b.half_size_m = {0.5 * len, 2.0, 0.5 * kSlopeThickness};
+    b.angle_y_rad = -angle;
+    out.push_back(b);
+  }
+  return out;
+}
 
 std::string BuildSceneXml(const TerrainParams& t, const std::string& robot_file) {
   std::ostringstream x;
@@ -45,22 +66,13 @@ std::string BuildSceneXml(const TerrainParams& t, const std::string& robot_file)
     << "    <light pos=\"0 0 3\" dir=\"0 0 -1\" directional=\"true\"/>\n"
     << "    <geom name=\"floor\" class=\"ground\" type=\"plane\" size=\"0 0 0.05\" "
        "material=\"grid\"/>\n";
-  if (t.type == TerrainType::kSlopes) {
-    for (int i = 0; i < t.slope_count; ++i) {
-      const Segment s = SlopeSegment(t, i);
-      // a box whose top face is the segment: rotate about y, then sink it by half its
-      // thickness along the face normal
-      const double dx = s.x1 - s.x0, dz = s.z1 - s.z0;
-      const double len = std::hypot(dx, dz);
-      // a positive rotation about +y tips +x down, so the uphill angle enters negated
-      const double angle = std::atan2(dz, dx);
-      const double nx = -std::sin(angle), nz = std::cos(angle);
-      const double cx = 0.5 * (s.x0 + s.x1) - nx * 0.5 * kSlopeThickness;
-      const double cz = 0.5 * (s.z0 + s.z1) - nz * 0.5 * kSlopeThickness;
-      x << "    <geom name=\"slope" << i << "\" class=\"ground\" type=\"box\" material=\"slope\" "
-        << "size=\"" << 0.5 * len << " 2 " << 0.5 * kSlopeThickness << "\" pos=\"" << cx
-        << " 0 " << cz << "\" axisangle=\"0 1 0 " << -angle << "\"/>\n";
-    }
+  const std::vector<GroundBox> slopes = SlopeBoxes(t);
+  for (std::size_t i = 0; i < slopes.size(); ++i) {
+    const GroundBox& b = slopes[i];
+    x << "    <geom name=\"slope" << i << "\" class=\"ground\" type=\"box\" material=\"slope\" "
+      << "size=\"" << b.half_size_m[0] << " " << b.half_size_m[1] << " " << b.half_size_m[2] << "\" pos=\""
+      << b.center_m[0] << " " << b.center_m[1] << " " << b.center_m[2] << "\" axisangle=\"0 1 0 " << b.angle_y_rad
+      << "\"/>\n";
   }
   for (std::size_t i = 0; i < t.patches.size(); ++i) {
     // a slab whose top is kPatchHeight above the floor: the feet on it touch it alone, and

@@ -58,6 +58,18 @@ struct TerrainParams {
 // flat ground: for slopes, before the first slope or after the last.
 void CheckPatches(const TerrainParams& terrain, const std::string& source);
 
+// A box of the ground: its centre in W (m), its half sizes along its own axes (m), and its
+// turn about the world's y axis (rad; positive tips its +x end down).
+struct GroundBox {
+  std::array<double, 3> center_m{};
+  std::array<double, 3> half_size_m{};
+  double angle_y_rad = 0.0;
+};
+
+// The slopes' boxes (none on flat ground): each one's top face is one segment of the
+// TerrainProfile, so every engine builds the same ground.
+std::vector<GroundBox> SlopeBoxes(const TerrainParams& terrain);
+
 // The MJCF text of a scene that includes `robot_file` (a name in the same directory).
 std::string BuildSceneXml(const TerrainParams& terrain, const std::string& robot_file);
 

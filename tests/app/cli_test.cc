@@ -321,6 +321,19 @@ TEST(CliTest, TheMitBackendInABuildWithoutItSaysHowToBuildIt) {
   EXPECT_FALSE(std::filesystem::exists(dir / "run/summary.json"));
 }
 
+TEST(CliTest, MitsPlantInABuildWithoutItSaysHowToBuildIt) {
+#ifdef MMC_HAVE_CHEETAH_SOFTWARE
+  GTEST_SKIP() << "this build has MIT's plant: tests/mit/mit_backend_test.cc runs it";
+#endif
+  const TestDir dir;
+  const Output o = RunCli("run " + mmc::DataPath("experiments/trot_in_place.yaml") +
+                          " --set plant.engine=mit --quiet --out " + dir / "run");
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_NE(o.text.find("field 'plant.engine': 'mit' needs a build with MIT's Cheetah-Software"), std::string::npos)
+      << o.text;
+  EXPECT_FALSE(std::filesystem::exists(dir / "run/summary.json"));
+}
+
 TEST(CliTest, BadInputIsExitTwoWithTheInputNamed) {
   const TestDir test_dir;
   const std::string& dir = test_dir.path();
@@ -367,6 +380,12 @@ TEST(CliTest, BadInputIsExitTwoWithTheInputNamed) {
        "field 'attitude_pi.enabled' switches on attitude_pi, which needs the planner's reference"},
       {"run " + trot + " --set locomotion.backend=drake",
        "field 'locomotion.backend' is 'drake', allowed values: ours, mit"},
+      {"run " + trot + " --set plant.engine=bullet", "field 'plant.engine' is 'bullet', allowed values: mujoco, mit"},
+      {"run " + trot + " --set plant.engine=mit --set robot=" + mmc::DataPath("models/test_quadruped/robot.yaml"),
+       "field 'robot' must be the shipped Mini Cheetah (MIT's simulator carries its own model of it) with "
+       "plant.engine: mit"},
+      {"run " + trot + " --set plant.engine=mit --set checkpoint_period_s=1",
+       "field 'checkpoint_period_s' must be 0 (MIT's simulator cannot be saved) with plant.engine: mit"},
   };
   for (const auto& c : cases) {
     const Output o = RunCli(c.args);

@@ -1,6 +1,7 @@
 // MIT's Cheetah-Software controller on our plant, through MMC_Controller (a build with
 // MMC_CHEETAH_SOFTWARE=ON): it stands up, trots and walks at the commanded speed, the motor
 // map learns beside it through the hook alone, and what needs our controller is refused.
+// Then both controllers on MIT's simulator dynamics (plant.engine: mit).
 // The backend runs once per process: ctest runs each test in its own, and a test of two
 // runs starts them through the CLI.
 #include <gtest/gtest.h>
@@ -102,6 +103,44 @@ TEST(MitBackendTest, CompensatorsThatNeedOurControllersInsidesAreRefused) {
       EXPECT_NE(std::string(e.what()).find("per-leg forces only"), std::string::npos) << e.what();
     }
   }
+}
+
+// MIT's simulator dynamics as the plant (plant.engine: mit), under each controller.
+TEST(MitPlantLoopTest, OurControllerTrotsOnMitsPlant) {
+  const RunResult r = RunScenario(
+      LoadScenario(DataPath("experiments/trot_in_place.yaml"), {"plant.engine=mit", "duration_s=10"}), "");
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_reason;
+  // measured over [5, 10) s: mean pitch 0.09 deg, roll sd 0.03 deg, torso 0.275 m up
+  EXPECT_LT(std::abs(r.steady.attitude.pitch().mean()), 0.3);
+  EXPECT_LT(r.steady.attitude.roll().stddev(), 0.1);
+  EXPECT_GT(r.steady.height_m.mean(), 0.24);
+}
+
+TEST(MitPlantLoopTest, MitsControllerWalksOnMitsPlantAtTheCommandedSpeed) {
+  const RunResult r = RunScenario(
+      Mit("walk_1mps.yaml", {"plant.engine=mit", "duration_s=18", "log.metrics_start_s=12",
+                             "load.front_leg_mass_scale=1", "motor_map.mode=off"}),
+      "");
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fall_reason;
+  // measured: 1.01 m/s for 1 commanded, mean pitch 0.29 deg, roll sd 0.92 deg
+  EXPECT_NEAR(r.steady.vx_mps.mean(), 1.0, 0.05);
+  EXPECT_LT(std::abs(r.steady.attitude.pitch().mean()), 1.0);
+  EXPECT_LT(r.steady.attitude.roll().stddev(), 3.0);
+}
+
+TEST(MitPlantLoopTest, TheSameScenarioGivesTheSameSummary) {
+  // MIT's controller on MIT's plant with its IMU's noise, front legs x2, twice
+  const mmc::testing::TestDir test_dir;
+  const std::string sets = "--set plant.engine=mit --set duration_s=13 --set load.front_leg_mass_scale=2";
+  nlohmann::json a = RunCli("trot_in_place.yaml", sets, test_dir.path() + "/a");
+  nlohmann::json b = RunCli("trot_in_place.yaml", sets, test_dir.path() + "/b");
+  ASSERT_EQ(a["status"], "completed");
+  for (auto* j : {&a, &b}) {
+    j->erase("wall_time_s");
+    j->erase("real_time_factor");
+  }
+  EXPECT_EQ(a.dump(), b.dump());
+  EXPECT_GT(a["steady"]["mean_pitch_deg"].get<double>(), 3.0);  // it leans: the load reached the plant
 }
 
 }  // namespace

@@ -15,12 +15,14 @@ namespace {
 
 class MitPlantTest : public testing::Test {
  protected:
-  sim::Plant Make(const model::LoadParams& load = {}, mit::MitPlantParams p = QuietImu()) {
+  sim::Plant Make(const model::LoadParams& load = {}, const model::TerrainParams& terrain = {},
+                  mit::MitPlantParams p = QuietImu()) {
     mit::MitEngineSetup s;
     s.source = "test";
     s.nominal = robot_.model.get();
     s.robot = &robot_.robot;
     s.load = &load;
+    s.terrain = &terrain;
     return sim::Plant(mit::MakeMitEngine(p, s), robot_.robot, load, sim::PlantParams{});
   }
   static mit::MitPlantParams QuietImu() {
@@ -95,6 +97,34 @@ TEST_F(MitPlantTest, StandsOnItsGroundUnderAJointPd) {
   EXPECT_NEAR(plant.ground_force_W().z(), 8.912 * 9.81, 3.0);
   EXPECT_NEAR(accel_z, 9.81, 0.05);
   EXPECT_LT(sensors.q_WB.angularDistance(s.q_WB), 1e-6);
+}
+
+TEST_F(MitPlantTest, ItsSlopesAreWhereTheTerrainProfilePutsThem) {
+  model::TerrainParams terrain;
+  terrain.type = model::TerrainType::kSlopes;
+  const model::TerrainProfile profile(terrain);
+  sim::Plant plant = Make({}, terrain);
+  // half way up the first slope, nose up with it
+  sim::InitialPose pose;
+  const double x = terrain.run_in_m + 0.5 * terrain.slope_length_m;
+  pose.p_WB_m = {x, 0.0, profile.Height(x) + 0.32};
+  pose.rpy_rad = {0.0, -terrain.slope_deg * M_PI / 180.0, 0.0};
+  plant.Reset(pose);
+  RobotState s;
+  for (int i = 0; i < 4000; ++i) {  // 2 s
+    plant.ReadState(&s);
+    plant.SetTorqueCommand(StandTorque(s));
+    plant.Step();
+  }
+  plant.ReadState(&s);
+  double worst = 0.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    EXPECT_TRUE(s.contact[leg]) << leg;
+    worst = std::max(worst, std::abs(s.p_WF[leg].z() - profile.Height(s.p_WF[leg].x())));
+  }
+  RecordProperty("foot_above_ground_m", std::to_string(worst));
+  EXPECT_LT(worst, 0.005);
+  EXPECT_LT(s.v_WB.norm(), 0.01);  // held by friction, not sliding down
 }
 
 }  // namespace

@@ -98,7 +98,7 @@ bad_spec table_absolute "$(printf 'name: bad\n%s\ntable_absolute: yes please\n' 
 /usr/bin/python3 - "$root/scripts" <<'PY'
 import sys
 sys.path.insert(0, sys.argv[1])
-from sweep import cuts
+from sweeplib.aggregation import cuts
 rows = [{"name": "mpc", "grid.load": "1", "m": 2.0}, {"name": "mpc", "grid.load": "2", "m": -4.0},
         {"name": "mpc", "grid.load": "2", "m": -6.0}, {"name": "map", "grid.load": "1", "m": -0.5},
         {"name": "map", "grid.load": "2", "m": 1.0}, {"name": "map", "grid.load": "2", "m": None}]

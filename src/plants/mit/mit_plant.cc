@@ -14,7 +14,6 @@ void MitPlant::Check(Params&, const CheckSetup& setup) {
   if (!mit::IsMitsRobot(setup.robot)) {
     refuse("robot", "must be the shipped Mini Cheetah (MIT's simulator carries its own model of it)");
   }
-  if (setup.terrain->type != model::TerrainType::kFlat) refuse("terrain.type", "must be flat (MIT's ground is one plane)");
   if (!setup.terrain->patches.empty()) refuse("terrain.patches", "must be empty (MIT's ground has one friction)");
   if (!setup.actuator->enabled) refuse("actuator.enabled", "must be true (MIT's actuator model is part of its plant)");
   if (setup.checkpoint_period_s > 0.0) refuse("checkpoint_period_s", "must be 0 (MIT's simulator cannot be saved)");
@@ -28,7 +27,7 @@ std::unique_ptr<sim::Engine> MitPlant::Make(const Params& p, const BuildSetup& s
   s.load = setup.load;
   s.physics_dt_s = setup.plant->physics_dt_s;
   s.contact_threshold_n = setup.plant->contact_threshold_n;
-  s.friction = setup.terrain->friction;
+  s.terrain = setup.terrain;
   s.seed = setup.seed;
   return mit::MakeMitEngine(p, s);
 }

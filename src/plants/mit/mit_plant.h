@@ -1,6 +1,6 @@
 // The `mit` plant: MIT's simulator dynamics (mit/mit_engine.h), the simulator the paper's
 // figures come from. It carries MIT's own Mini Cheetah model, so it runs the shipped Mini
-// Cheetah only; its ground is one plane, so flat terrain without patches; its motors are
+// Cheetah only; its ground has one friction, so no patches; its motors are
 // MIT's actuator model, so the motor model stays on; its contact solver's state cannot be
 // saved, so no checkpoints. Each is refused when the scenario is loaded. Its section is
 // the scenario's `mit_plant`.
