@@ -1310,7 +1310,10 @@ def render(d):
     for name, tables in DECLARED.items():
         if d.has(name):
             for t in tables:
-                f.table(t["name"], declared.render(t, d.frames[name]))
+                lines, quotes = declared.render(t, d.frames[name])
+                f.table(t["name"], lines)
+                for key, text in quotes.items():
+                    f.quote(key, text)
     headline(d, f)
     return f, "\n".join(results).rstrip("\n") + "\n"
 

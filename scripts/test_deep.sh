@@ -24,7 +24,7 @@ echo "== the mit backend (MIT's Cheetah-Software) =="
 cheetah_source="${MMC_SHARED_DIR:-$root/../shared}/third_party/cheetah-software"
 if [[ -d "$cheetah_source" || "${CI:-}" == true ]]; then
   MMC_MIT_BUILD_DIR="$root/build" bash "$root/scripts/build_mit.sh" cheetah-mmc cheetah_mmc mit_test \
-    mit_backend_test mit_bridge_test
+    mit_backend_test mit_bridge_test mit_plant_test
   (cd "$root/build" && ctest --output-on-failure --no-tests=error -L mit)
 else
   echo "SKIPPED: no Cheetah-Software source at $cheetah_source (set MMC_SHARED_DIR)"

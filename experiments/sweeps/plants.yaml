@@ -72,15 +72,16 @@ tables:
     columns:
       - {head: plant, value: across}
       - {head: "controller, map", value: label}
-      - {head: "abs(mean pitch) [deg]", value: abs, metric: steady.mean_pitch_deg}
+      - {head: "abs(mean pitch) [deg]", value: abs, metric: steady.mean_pitch_deg, key: pitch}
       - {head: paper, value: text, of: paper}
-      - {head: cut, value: cut, metric: steady.mean_pitch_deg, base: base}
-      - {head: "RMS attitude error [deg]", value: stats, metric: steady.rms_attitude_deg}
+      - {head: cut, value: cut, metric: steady.mean_pitch_deg, base: base, key: cut}
+      - {head: "RMS attitude error [deg]", value: stats, metric: steady.rms_attitude_deg, key: rms}
+      - {head: "roll sd [deg]", value: stats, metric: steady.std_roll_deg, key: roll_sd}
       - {head: "roll ripple [deg]", value: stats, metric: steady.ripple_roll_deg}
       - {head: "peak abs(roll) [deg]", value: stats, metric: steady.peak_abs_roll_deg}
-      - {head: falls, value: falls}
-      - {head: "learning: roll sd [deg]", value: stats, metric: steady.std_roll_deg, of: learn}
-      - {head: "learning: falls", value: falls, of: learn}
+      - {head: falls, value: falls, key: falls}
+      - {head: "learning: roll sd [deg]", value: stats, metric: steady.std_roll_deg, of: learn, key: learn_roll_sd}
+      - {head: "learning: falls", value: falls, of: learn, key: learn_falls}
   - name: plants.walk
     caption: "At 1 m/s, front legs x2: the last 8 s (ours) and 16 s (MIT's), the maps learned in place; the
       paper's 5 -> 0.7 ± 0.5 deg is MIT's controller on MIT's simulator."
@@ -95,14 +96,14 @@ tables:
     columns:
       - {head: plant, value: across}
       - {head: "controller, map", value: label}
-      - {head: "abs(mean pitch) [deg]", value: abs, metric: steady.mean_pitch_deg}
+      - {head: "abs(mean pitch) [deg]", value: abs, metric: steady.mean_pitch_deg, key: pitch}
       - {head: paper, value: text, of: paper}
-      - {head: cut, value: cut, metric: steady.mean_pitch_deg, base: base}
-      - {head: "RMS attitude error [deg]", value: stats, metric: steady.rms_attitude_deg}
+      - {head: cut, value: cut, metric: steady.mean_pitch_deg, base: base, key: cut}
+      - {head: "RMS attitude error [deg]", value: stats, metric: steady.rms_attitude_deg, key: rms}
       - {head: "roll ripple [deg]", value: stats, metric: steady.ripple_roll_deg}
       - {head: "peak abs(roll) [deg]", value: stats, metric: steady.peak_abs_roll_deg}
-      - {head: "mean vx [m/s]", value: stats, metric: steady.mean_vx_mps}
-      - {head: falls, value: falls}
+      - {head: "mean vx [m/s]", value: stats, metric: steady.mean_vx_mps, key: vx}
+      - {head: falls, value: falls, key: falls}
   - name: plants.speeds
     caption: "Unloaded, each controller alone, one run: the last 8 s (ours) and 16 s (MIT's)."
     across: *plants
@@ -118,8 +119,24 @@ tables:
     columns:
       - {head: plant, value: across}
       - {head: "controller, command", value: label}
-      - {head: "mean vx [m/s]", value: stats, metric: steady.mean_vx_mps, digits: 3}
-      - {head: "mean pitch [deg]", value: stats, metric: steady.mean_pitch_deg}
+      - {head: "mean vx [m/s]", value: stats, metric: steady.mean_vx_mps, digits: 3, key: vx}
+      - {head: "mean pitch [deg]", value: stats, metric: steady.mean_pitch_deg, key: pitch}
       - {head: "RMS attitude error [deg]", value: stats, metric: steady.rms_attitude_deg}
       - {head: "peak abs(roll) [deg]", value: stats, metric: steady.peak_abs_roll_deg}
-      - {head: falls, value: falls}
+      - {head: falls, value: falls, key: falls}
+  - name: plants.readme
+    across: *plants
+    rows:
+      - {label: "ours alone", point: ours_inplace_mpc, walk: ours_walk_mpc}
+      - {label: "ours + pitch map", point: ours_inplace_map, walk: ours_walk_map}
+      - {label: "MIT's alone", point: mit_inplace_mpc, walk: mit_walk_mpc, paper: "4.5 / 5"}
+      - {label: "MIT's + pitch map", point: mit_inplace_map, walk: mit_walk_map, paper: "-0.1 / 0.7 ± 0.5"}
+    columns:
+      - {head: plant, value: across}
+      - {head: "controller, front legs x2", value: label}
+      - {head: "in place: abs(mean pitch) [deg]", value: abs, metric: steady.mean_pitch_deg}
+      - {head: "1 m/s: abs(mean pitch)", value: abs, metric: steady.mean_pitch_deg, of: walk}
+      - {head: "paper", value: text, of: paper}
+      - {head: "in place: RMS attitude error", value: stats, metric: steady.rms_attitude_deg}
+      - {head: "1 m/s: RMS attitude error", value: stats, metric: steady.rms_attitude_deg, of: walk}
+      - {head: "falls in place", value: falls}

@@ -12,13 +12,15 @@ A declaration:
       rows:
         - {label: TEXT, point: POINT, ROLE: POINT or TEXT, ...}
       columns:
-        - {head: TEXT, value: KIND, metric: KEY, of: ROLE, base: ROLE, digits: N}
+        - {head: TEXT, value: KIND, metric: KEY, of: ROLE, base: ROLE, digits: N, key: KEY}
 
 Column kinds: label (the row's label), across (the axis value's label), seeds (runs
 that completed), falls, stats (mean ± sd over the completed runs), abs (the same of each
 run's magnitude), cut (100 (1 - mean|m| / mean|m_base|) against the point the row names
 under `base`), text (the row's field `of`, as written). A statistic reads the row's
-`point`, or the point it names under `of`.
+`point`, or the point it names under `of`. A column with a `key` lends each of its cells
+to the prose, as the figure NAME.VALUE.POINT.KEY (VALUE the `across` value, if any):
+<!--f:...--> and <!--/f--> around it in a document.
 """
 import math
 
@@ -26,7 +28,7 @@ from evidence import column, completed, falls, fmt, fmt_stats, stats
 
 KINDS = ("label", "across", "seeds", "falls", "stats", "abs", "cut", "text")
 TABLE_KEYS = {"name", "caption", "across", "rows", "columns"}
-COLUMN_KEYS = {"head", "value", "metric", "of", "base", "digits"}
+COLUMN_KEYS = {"head", "value", "metric", "of", "base", "digits", "key"}
 ACROSS_KEYS = {"axis", "head", "labels"}
 
 
@@ -93,6 +95,8 @@ def check(tables, points, axes):
                 _text(c.get("of"), f"{cf}.of")
             elif "of" in c:
                 roles.add(_text(c["of"], f"{cf}.of"))
+            if "key" in c:
+                _text(c["key"], f"{cf}.key")
             digits = c.get("digits", 2)
             if not isinstance(digits, int) or isinstance(digits, bool) or not 0 <= digits <= 6:
                 raise TableError(f"{cf}.digits", f"is {digits!r}, allowed: 0 to 6")
@@ -136,12 +140,14 @@ def _cell(c, r, runs, across_label):
 
 
 def render(table, frame):
-    """The table's Markdown lines from a sweep's rows (a DataFrame)."""
+    """The table's Markdown lines from a sweep's rows (a DataFrame), and its quoted
+    figures by key."""
     across = table.get("across")
     values = list(across["labels"].items()) if across else [(None, None)]
     heads = [c["head"] for c in table["columns"]]
     lines = ([table["caption"], ""] if "caption" in table else []) + \
         ["| " + " | ".join(heads) + " |", "|" + "---|" * len(heads)]
+    quotes = {}
     for value, label in values:
         def runs(point, value=value):
             if point is None:
@@ -153,5 +159,8 @@ def render(table, frame):
         for r in table["rows"]:
             if runs(r["point"]) is None:
                 continue
-            lines.append("| " + " | ".join(_cell(c, r, runs, label) for c in table["columns"]) + " |")
-    return lines
+            cells = [_cell(c, r, runs, label) for c in table["columns"]]
+            lines.append("| " + " | ".join(cells) + " |")
+            prefix = ".".join([table["name"]] + ([str(value)] if across else []) + [r["point"]])
+            quotes.update({f"{prefix}.{c['key']}": cell for c, cell in zip(table["columns"], cells) if "key" in c})
+    return lines, quotes

@@ -95,6 +95,32 @@ YAML::Node WithPlantProfile(const YAML::Node& root, const std::string& source) {
   return out;
 }
 
+// What the scenario's backend (for the locomotion controller) and plant engine refuse.
+void CheckEntries(const std::string& source, const std::filesystem::path& dir, Scenario* scenario) {
+  Scenario& s = *scenario;
+  if (s.controller == ControllerType::kLocomotion) {
+    backends::CheckSetup check;
+    check.source = source;
+    check.dir = dir;
+    check.robot = s.robot;
+    check.locomotion = &s.locomotion;
+    check.controller_knows_load = s.controller_knows_load;
+    check.checkpoint_period_s = s.checkpoint_period_s;
+    check.safety_arm_after_s = s.safety.arm_after_s;
+    check.metrics_start_s = s.log.metrics_start_s;
+    backends::Registry::Check(s.locomotion.backend, s.backends, check);
+  }
+  plants::CheckSetup check;
+  check.source = source;
+  check.dir = dir;
+  check.robot = s.robot;
+  check.plant = &s.plant;
+  check.actuator = &s.actuator;
+  check.terrain = &s.terrain;
+  check.checkpoint_period_s = s.checkpoint_period_s;
+  plants::Registry::Check(s.plant.engine, s.plants, check);
+}
+
 Scenario FromYaml(YAML::Node root, const std::string& source,
                   const std::vector<std::string>& overrides, const std::filesystem::path& dir) {
   if (root.IsNull()) {
@@ -149,27 +175,7 @@ Scenario FromYaml(YAML::Node root, const std::string& source,
   if (const std::string problem = FileProblem(s.robot); !problem.empty()) {
     throw ConfigError(source + ": field 'robot': '" + s.robot + "' " + problem);
   }
-  if (s.controller == ControllerType::kLocomotion) {
-    backends::CheckSetup check;
-    check.source = source;
-    check.dir = dir;
-    check.robot = s.robot;
-    check.locomotion = &s.locomotion;
-    check.controller_knows_load = s.controller_knows_load;
-    check.checkpoint_period_s = s.checkpoint_period_s;
-    check.safety_arm_after_s = s.safety.arm_after_s;
-    check.metrics_start_s = s.log.metrics_start_s;
-    backends::Registry::Check(s.locomotion.backend, s.backends, check);
-  }
-  plants::CheckSetup plant_check;
-  plant_check.source = source;
-  plant_check.dir = dir;
-  plant_check.robot = s.robot;
-  plant_check.plant = &s.plant;
-  plant_check.actuator = &s.actuator;
-  plant_check.terrain = &s.terrain;
-  plant_check.checkpoint_period_s = s.checkpoint_period_s;
-  plants::Registry::Check(s.plant.engine, s.plants, plant_check);
+  CheckEntries(source, dir, &s);
   if (s.scale_to_robot) {
     const model::RobotParams robot = model::LoadRobotParams(s.robot);
     if (!robot.scale_from.empty()) {

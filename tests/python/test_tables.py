@@ -26,7 +26,7 @@ TABLE = {
     "columns": [{"head": "engine", "value": "across"}, {"head": "what", "value": "label"},
                 {"head": "abs(m)", "value": "abs", "metric": "steady.m"},
                 {"head": "m", "value": "stats", "metric": "steady.m", "digits": 1},
-                {"head": "cut", "value": "cut", "metric": "steady.m", "base": "base"},
+                {"head": "cut", "value": "cut", "metric": "steady.m", "base": "base", "key": "cut"},
                 {"head": "paper", "value": "text", "of": "paper"},
                 {"head": "falls", "value": "falls"}],
 }
@@ -34,7 +34,7 @@ TABLE = {
 
 def test_a_declared_table_renders_each_axis_value_in_the_labels_order():
     tables.check([TABLE], ["alone", "map"], ["engine"])
-    lines = tables.render(TABLE, RUNS)
+    lines, quotes = tables.render(TABLE, RUNS)
     assert lines[0] == "| engine | what | abs(m) | m | cut | paper | falls |"
     assert lines[2:] == [
         "| B | alone | 2.00 | -2.0 | - | 4.5 | 0 of 1 |",
@@ -44,3 +44,5 @@ def test_a_declared_table_renders_each_axis_value_in_the_labels_order():
         # |-0.2| and |0.6| average 0.4: a cut of 90% from 4; their plain mean is 0.2 ± 0.57
         "| A | with the map | 0.40 ± 0.28 | 0.2 ± 0.6 | 90% | - | 0 of 2 |",
     ]
+    # a column with a key lends its cells to the prose
+    assert quotes == {"t.b.alone.cut": "-", "t.b.map.cut": "75%", "t.a.alone.cut": "-", "t.a.map.cut": "90%"}
