@@ -3,8 +3,9 @@
 # simulator dynamics (plant.engine: mit), each with its own state estimator, physics at
 # 0.5 ms. The front legs' mass doubled, in place and at 1 m/s: without a map, and with the
 # pitch map and the attitude map learned in place for 100 s beside that controller on that
-# plant (the paper's 4.5 -> -0.1 deg and 5 -> 0.7 +- 0.5 deg). The unloaded trot at four
-# speeds. Needs the cheetah-mmc of a build with MMC_CHEETAH_SOFTWARE=ON:
+# plant (the paper's 4.5 -> -0.1 deg and 5 -> 0.7 +- 0.5 deg), and beside MIT's the pitch
+# map in the recommended never-ending setting. The unloaded trot at four speeds. Needs the
+# cheetah-mmc of a build with MMC_CHEETAH_SOFTWARE=ON:
 #   CHEETAH_MMC_CLI=build-mit/bin/cheetah-mmc python3 scripts/sweep.py run experiments/sweeps/plants.yaml
 # Its tables are declared below; scripts/results.py renders them into docs/MIT_BACKEND.md.
 name: plants
@@ -17,6 +18,7 @@ defs:
   nominal: &nominal [load.front_leg_mass_scale=1]
   ours_walk: &ours_walk [*ours, log.metrics_start_s=4]
   mit_walk: &mit_walk [log.metrics_start_s=12]
+  ne: &ne [profile=never_ending]
 grid:
   plant.engine: [mujoco, mit]
 points:
@@ -47,6 +49,14 @@ points:
      set: [*mit_walk, *on, "motor_map.load_file={point:mit_learn}/map.bin"]}
   - {name: mit_walk_att, scenario: ../mit/walk_1mps.yaml,
      set: [*mit_walk, *on, *att, "motor_map.load_file={point:mit_learn_att}/map.bin"]}
+  # the pitch map beside MIT's controller in the recommended never-ending setting (the
+  # profile never_ending: exploration scaled to the error, antithetic, the stance
+  # projection without lateral forces), learned in place and deployed as the others
+  - {name: mit_learn_ne, scenario: ../mit/learn_in_place.yaml, set: [*ne]}
+  - {name: mit_inplace_ne, scenario: ../mit/test_in_place.yaml,
+     set: [*ne, *on, "motor_map.load_file={point:mit_learn_ne}/map.bin"]}
+  - {name: mit_walk_ne, scenario: ../mit/walk_1mps.yaml,
+     set: [*ne, *mit_walk, *on, "motor_map.load_file={point:mit_learn_ne}/map.bin"]}
   # the unloaded trot at 0, 0.5, 1 and 1.5 m/s
   - {name: ours_speed_0, scenario: ../paper/walk_1mps.yaml, seeds: [1], set: [*ours_walk, *off, *nominal, locomotion.command.vx_mps=0]}
   - {name: ours_speed_0.5, scenario: ../paper/walk_1mps.yaml, seeds: [1], set: [*ours_walk, *off, *nominal, locomotion.command.vx_mps=0.5]}
@@ -69,6 +79,8 @@ tables:
       - {label: "MIT's alone", point: mit_inplace_mpc, paper: "4.5"}
       - {label: "MIT's + pitch map", point: mit_inplace_map, base: mit_inplace_mpc, learn: mit_learn, paper: "-0.1"}
       - {label: "MIT's + attitude map", point: mit_inplace_att, base: mit_inplace_mpc, learn: mit_learn_att}
+      - {label: "MIT's + pitch map, never-ending setting", point: mit_inplace_ne, base: mit_inplace_mpc,
+         learn: mit_learn_ne}
     columns:
       - {head: plant, value: across}
       - {head: "controller, map", value: label}
@@ -78,7 +90,7 @@ tables:
       - {head: "RMS attitude error [deg]", value: stats, metric: steady.rms_attitude_deg, key: rms}
       - {head: "roll sd [deg]", value: stats, metric: steady.std_roll_deg, key: roll_sd}
       - {head: "roll ripple [deg]", value: stats, metric: steady.ripple_roll_deg}
-      - {head: "peak abs(roll) [deg]", value: stats, metric: steady.peak_abs_roll_deg}
+      - {head: "peak abs(roll) [deg]", value: stats, metric: steady.peak_abs_roll_deg, key: peak_roll}
       - {head: falls, value: falls, key: falls}
       - {head: "learning: roll sd [deg]", value: stats, metric: steady.std_roll_deg, of: learn, key: learn_roll_sd}
       - {head: "learning: falls", value: falls, of: learn, key: learn_falls}
@@ -93,6 +105,7 @@ tables:
       - {label: "MIT's alone", point: mit_walk_mpc, paper: "5"}
       - {label: "MIT's + pitch map", point: mit_walk_map, base: mit_walk_mpc, paper: "0.7 ± 0.5"}
       - {label: "MIT's + attitude map", point: mit_walk_att, base: mit_walk_mpc}
+      - {label: "MIT's + pitch map, never-ending setting", point: mit_walk_ne, base: mit_walk_mpc}
     columns:
       - {head: plant, value: across}
       - {head: "controller, map", value: label}
@@ -131,6 +144,7 @@ tables:
       - {label: "ours + pitch map", point: ours_inplace_map, walk: ours_walk_map}
       - {label: "MIT's alone", point: mit_inplace_mpc, walk: mit_walk_mpc, paper: "4.5 / 5"}
       - {label: "MIT's + pitch map", point: mit_inplace_map, walk: mit_walk_map, paper: "-0.1 / 0.7 ± 0.5"}
+      - {label: "MIT's + pitch map, never-ending setting", point: mit_inplace_ne, walk: mit_walk_ne}
     columns:
       - {head: plant, value: across}
       - {head: "controller, front legs x2", value: label}
