@@ -114,7 +114,6 @@ void CheckEntries(const std::string& source, const std::filesystem::path& dir, S
   check.source = source;
   check.dir = dir;
   check.robot = s.robot;
-  check.plant = &s.plant;
   check.actuator = &s.actuator;
   check.terrain = &s.terrain;
   check.checkpoint_period_s = s.checkpoint_period_s;

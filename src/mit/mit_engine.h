@@ -2,8 +2,9 @@
 // DynamicsSimulator on its own Mini Cheetah model, with its spine boards, actuator model
 // and VectorNav IMU simulator, stepped through the plant bridge (MMC_Controller/sim_plant.h)
 // in Cheetah-Software's joint convention (mit/conventions.h). Its ground is a plane with the
-// scenario's friction, and the slopes' boxes of model::SlopeBoxes. It shows itself as the robot's MJCF, loaded the same way and posed
-// in its state; that model's centre of mass is the one the ground's moment is taken about.
+// scenario's friction, and the slopes' boxes of model::SlopeBoxes. It shows itself as the
+// robot's MJCF, loaded the same way and posed in its state; that model's centre of mass is
+// the one the ground's moment is taken about.
 #pragma once
 
 #include <cstdint>

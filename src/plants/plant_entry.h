@@ -38,7 +38,6 @@ struct CheckSetup {
   std::string source;  // names the scenario in errors
   std::filesystem::path dir;
   std::string robot;   // the robot description, an absolute path
-  const sim::PlantParams* plant = nullptr;
   const sim::ActuatorParams* actuator = nullptr;
   const model::TerrainParams* terrain = nullptr;
   double checkpoint_period_s = 0.0;

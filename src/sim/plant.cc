@@ -1,6 +1,5 @@
 #include "sim/plant.h"
 
-#include <algorithm>
 #include <cmath>
 #include <utility>
 
