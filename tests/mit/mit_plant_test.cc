@@ -55,8 +55,10 @@ TEST_F(MitPlantTest, ItsFeetAreWhereTheDescriptionPutsThem) {
     robot_.robot.legs[leg].FootPositionAndJacobian(s.q.segment<3>(3 * leg), &p_BF, &J);
     worst = std::max(worst, (s.p_WF[leg] - (s.p_WB + s.R_WB * p_BF)).norm());
   }
-  RecordProperty("foot_offset_m", std::to_string(worst));
-  EXPECT_LT(worst, 0.01);
+  // measured: below 1e-12 m; the MJCF is MIT's geometry, and a joint with the wrong sign
+  // puts its foot centimetres away
+  RecordProperty("foot_offset_um", std::to_string(worst * 1e6));
+  EXPECT_LT(worst, 1e-9);
 }
 
 TEST_F(MitPlantTest, ItsMassIsTheMjcfsAndALoadAddsToIt) {
@@ -90,7 +92,7 @@ TEST_F(MitPlantTest, StandsOnItsGroundUnderAJointPd) {
   }
   plant.ReadState(&s);
   RecordProperty("height_m", std::to_string(s.p_WB.z()));
-  EXPECT_GT(s.p_WB.z(), 0.2);
+  EXPECT_NEAR(s.p_WB.z(), 0.274, 0.01);  // measured 0.2738 m
   EXPECT_LT(s.v_WB.norm(), 0.01);
   for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(s.contact[leg]) << leg;
   // the ground carries the weight; the IMU reads +g up and the torso's orientation
@@ -122,8 +124,8 @@ TEST_F(MitPlantTest, ItsSlopesAreWhereTheTerrainProfilePutsThem) {
     EXPECT_TRUE(s.contact[leg]) << leg;
     worst = std::max(worst, std::abs(s.p_WF[leg].z() - profile.Height(s.p_WF[leg].x())));
   }
-  RecordProperty("foot_above_ground_m", std::to_string(worst));
-  EXPECT_LT(worst, 0.005);
+  RecordProperty("foot_above_ground_um", std::to_string(worst * 1e6));
+  EXPECT_LT(worst, 1e-4);  // measured 22 um
   EXPECT_LT(s.v_WB.norm(), 0.01);  // held by friction, not sliding down
 }
 
