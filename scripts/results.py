@@ -756,15 +756,6 @@ def mit_side_by_side(d, f):
                               fmt_stats(column(ok, "steady.ripple_roll_deg")),
                               fmt_stats(column(ok, "steady.peak_abs_roll_deg")), falls(r)]))
             f.quote(f"mit.late.{key}.{m}.falls", str(falls(r)))
-    short = header(["front legs x2 (deg)", "paper", "ours alone", "ours + pitch map", "MIT's alone",
-                    "MIT's + pitch map"])
-    for key, label, paper in (("inplace", "in place", "4.5 -> -0.1"), ("walk", "1 m/s", "5 -> 0.7 ± 0.5")):
-        for metric, name, absolute, quoted in (("mean_pitch_deg", "abs(mean pitch)", True, paper),
-                                               ("rms_attitude_deg", "RMS attitude error", False, "-")):
-            short.append(row([f"{label}: {name}", quoted] + [
-                fmt_stats(column(completed(rows(f"{s}_{key}_{m}")), "steady." + metric), absolute=absolute)
-                for s, m in (("ours", "mpc"), ("ours", "map"), ("mit", "mpc"), ("mit", "map"))]))
-    f.table("mit.readme", short)
     speeds = ["0", "0.5", "1", "1.5"]
     lines += ["", "Unloaded, each stack alone: mean pitch [deg] (mean vx [m/s]), the last 8 s (ours) and 16 s "
               "(MIT's) of the run:", ""] + header(["stack"] + [f"{v} m/s" for v in speeds])
