@@ -31,7 +31,8 @@ class MitPlant final : public Plant {
         unloaded_(model_._Ibody),
         actuators_(quadruped_.buildActuatorModels()),
         sim_(model_, false),
-        tau_(12) {
+        tau_(12),
+        forces_(model_._nDof, SVec<double>::Zero()) {
     // the IMU simulator reads its noise levels once, when it is made
     imu_settings_.vectornav_imu_gyro_noise = static_cast<float>(c.gyro_noise);
     imu_settings_.vectornav_imu_accelerometer_noise = static_cast<float>(c.accel_noise);
@@ -109,13 +110,13 @@ class MitPlant final : public Plant {
       }
     }
     // a spatial force in the world frame, about the world's origin, cleared by each step
-    vectorAligned<SVec<double>> forces(model_._nDof, SVec<double>::Zero());
     const Vec3<double> f(push_W[0], push_W[1], push_W[2]);
+    forces_[kTorso].setZero();
     if (!f.isZero()) {
       const Vec3<double> com = model_.getPosition(kTorso, model_._Ibody[kTorso].getCOM());
-      forces[kTorso] = forceToSpatialForce(f, com);
+      forces_[kTorso] = forceToSpatialForce(f, com);
     }
-    sim_.setAllExternalForces(forces);
+    sim_.setAllExternalForces(forces_);
     sim_.step(config_.dt_s, tau_, 0.0, 0.0);
     Read(false);
   }
@@ -188,6 +189,7 @@ class MitPlant final : public Plant {
   SpiCommand spi_command_{};
   SpiData spi_data_{};
   DVec<double> tau_;
+  vectorAligned<SVec<double>> forces_;  // the push, on the torso alone
   VectorNavData vectornav_;
   PlantState state_;
   PlantImu imu_data_;

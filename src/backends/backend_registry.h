@@ -19,20 +19,10 @@ class BackendRegistry : public NamedEntries<B...> {
   // Every entry's section of the scenario, at its top level.
   using Params = SectionList<B...>;
 
-  static Capabilities CapabilitiesOf(const std::string& name) {
-    Capabilities c;
-    Dispatch(name, [&]<class E>(std::type_identity<E>) { c = E::kCapabilities; });
-    return c;
-  }
-
   static double WalkingFromS(const std::string& name, const Params& p) {
     double t = 0.0;
     Dispatch(name, [&]<class E>(std::type_identity<E>) { t = E::WalkingFromS(p.template get<typename E::Params>()); });
     return t;
-  }
-
-  static void Check(const std::string& name, Params& p, const CheckSetup& setup) {
-    Dispatch(name, [&]<class E>(std::type_identity<E>) { E::Check(p.template get<typename E::Params>(), setup); });
   }
 
   static std::unique_ptr<control::Controller> Make(const std::string& name, const Params& p,

@@ -36,7 +36,8 @@ struct SectionList {
   }
 };
 
-// A list of entries chosen by name (backends, plants): the names and the dispatch.
+// A list of entries chosen by name (backends, plants): the names, the dispatch, and what
+// every such entry gives: its capabilities (kCapabilities) and its checks (Check).
 template <class... E>
 struct NamedEntries {
   // The names, in the list's order.
@@ -52,6 +53,19 @@ struct NamedEntries {
   template <class F>
   static bool Dispatch(const std::string& name, F&& f) {
     return ((name == E::kName ? (f(std::type_identity<E>{}), true) : false) || ...);
+  }
+
+  // The kCapabilities of the entry named `name`, or default ones for none.
+  static auto CapabilitiesOf(const std::string& name) {
+    std::common_type_t<std::remove_cv_t<decltype(E::kCapabilities)>...> c{};
+    Dispatch(name, [&]<class Q>(std::type_identity<Q>) { c = Q::kCapabilities; });
+    return c;
+  }
+
+  // Q::Check(its section of `sections`, setup) for the entry Q named `name`.
+  template <class Setup>
+  static void Check(const std::string& name, SectionList<E...>& sections, const Setup& setup) {
+    Dispatch(name, [&]<class Q>(std::type_identity<Q>) { Q::Check(sections.template get<typename Q::Params>(), setup); });
   }
 };
 

@@ -137,13 +137,7 @@ class MitEngine final : public sim::Engine {
   // The robot's MJCF posed in the state: its kinematics and centres of mass.
   void Show() {
     mjData* d = display_data_.get();
-    double* qpos = d->qpos + index_.root_qpos;
-    for (int k = 0; k < 3; ++k) qpos[k] = state_.p_WB[k];
-    qpos[3] = state_.q_WB.w();
-    qpos[4] = state_.q_WB.x();
-    qpos[5] = state_.q_WB.y();
-    qpos[6] = state_.q_WB.z();
-    for (int k = 0; k < kNumJoints; ++k) d->qpos[index_.qpos_adr[k]] = state_.q[k];
+    index_.WritePose(state_.p_WB, state_.q_WB, state_.q, d->qpos);
     mj_kinematics(display_.get(), d);
     mj_comPos(display_.get(), d);
   }

@@ -81,6 +81,16 @@ double ActuatorTorqueLimit(const mjModel* m, int a) {
   return std::abs(m->actuator_gear[6 * a]) * force;
 }
 
+void RobotIndex::WritePose(const Vec3& p_WB, const Quat& q_WB, const Vec12& q, double* qpos) const {
+  double* root = qpos + root_qpos;
+  for (int k = 0; k < 3; ++k) root[k] = p_WB[k];
+  root[3] = q_WB.w();
+  root[4] = q_WB.x();
+  root[5] = q_WB.y();
+  root[6] = q_WB.z();
+  for (int k = 0; k < kNumJoints; ++k) qpos[qpos_adr[k]] = q[k];
+}
+
 namespace {
 
 // The free joint and the torso; false if the model has no single free joint.

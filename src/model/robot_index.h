@@ -31,6 +31,10 @@ struct RobotIndex {
 
   // The same index with its legs in another order: leg i of the result is leg order[i].
   RobotIndex Reordered(const std::array<int, kNumLegs>& order) const;
+
+  // Writes a pose into the model's qpos (nq numbers): the torso at p_WB (m, in W) turned
+  // by q_WB, the joints at q (rad, legs in this index's order).
+  void WritePose(const Vec3& p_WB, const Quat& q_WB, const Vec12& q, double* qpos) const;
 };
 
 // What the controller needs and the MJCF lacks: sites at the feet and the IMU, and the

@@ -19,16 +19,6 @@ class PlantRegistry : public NamedEntries<P...> {
   // Every entry's section of the scenario, at its top level.
   using Params = SectionList<P...>;
 
-  static Capabilities CapabilitiesOf(const std::string& name) {
-    Capabilities c;
-    Dispatch(name, [&]<class E>(std::type_identity<E>) { c = E::kCapabilities; });
-    return c;
-  }
-
-  static void Check(const std::string& name, Params& p, const CheckSetup& setup) {
-    Dispatch(name, [&]<class E>(std::type_identity<E>) { E::Check(p.template get<typename E::Params>(), setup); });
-  }
-
   static std::unique_ptr<sim::Engine> Make(const std::string& name, const Params& p, const BuildSetup& setup) {
     std::unique_ptr<sim::Engine> out;
     Dispatch(name, [&]<class E>(std::type_identity<E>) { out = E::Make(p.template get<typename E::Params>(), setup); });

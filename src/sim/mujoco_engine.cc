@@ -76,13 +76,7 @@ void MujocoEngine::RestoreState(StateReader& r) {
 
 void MujocoEngine::Reset(const Vec3& p_WB, const Quat& q_WB, const Vec12& q) {
   mj_resetData(model_.get(), data_.get());
-  double* qpos = data_->qpos + index_.root_qpos;
-  for (int k = 0; k < 3; ++k) qpos[k] = p_WB[k];
-  qpos[3] = q_WB.w();
-  qpos[4] = q_WB.x();
-  qpos[5] = q_WB.y();
-  qpos[6] = q_WB.z();
-  for (int k = 0; k < kNumJoints; ++k) data_->qpos[index_.qpos_adr[k]] = q[k];
+  index_.WritePose(p_WB, q_WB, q, data_->qpos);
   tau_applied_.setZero();
   ground_force_W_.setZero();
   ground_moment_W_.setZero();

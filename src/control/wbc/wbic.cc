@@ -85,14 +85,10 @@ Wbic::Wbic(const mjModel* nominal, const model::RobotDescription& robot, const W
 
 void Wbic::Evaluate(const RobotState& s) {
   mjData* d = data_.get();
-  double* qpos = d->qpos + index_->root_qpos;
+  index_->WritePose(s.p_WB, s.q_WB, s.q, d->qpos);
   double* qvel = d->qvel + index_->root_dof;
-  for (int k = 0; k < 3; ++k) qpos[k] = s.p_WB[k], qvel[k] = s.v_WB[k], qvel[3 + k] = s.w_B[k];
-  qpos[3] = s.q_WB.w(), qpos[4] = s.q_WB.x(), qpos[5] = s.q_WB.y(), qpos[6] = s.q_WB.z();
-  for (int k = 0; k < kNumJoints; ++k) {
-    d->qpos[index_->qpos_adr[k]] = s.q[k];
-    d->qvel[index_->dof_adr[k]] = s.qd[k];
-  }
+  for (int k = 0; k < 3; ++k) qvel[k] = s.v_WB[k], qvel[3 + k] = s.w_B[k];
+  for (int k = 0; k < kNumJoints; ++k) d->qvel[index_->dof_adr[k]] = s.qd[k];
   // the pieces of mj_forward the dynamics need: no collision, no constraint
   mj_kinematics(model_, d);
   mj_comPos(model_, d);
