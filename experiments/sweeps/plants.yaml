@@ -153,4 +153,7 @@ tables:
       - {head: "paper", value: text, of: paper}
       - {head: "in place: RMS attitude error", value: stats, metric: steady.rms_attitude_deg}
       - {head: "1 m/s: RMS attitude error", value: stats, metric: steady.rms_attitude_deg, of: walk}
+      - {head: "in place: peak abs(roll)", value: stats, metric: steady.peak_abs_roll_deg}
+      - {head: "1 m/s: peak abs(roll)", value: stats, metric: steady.peak_abs_roll_deg, of: walk}
       - {head: "falls in place", value: falls}
+      - {head: "falls at 1 m/s", value: falls, of: walk}
