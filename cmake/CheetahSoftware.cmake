@@ -33,6 +33,8 @@ if(MMC_HAVE_CHEETAH_SOFTWARE)
   set(MMC_CHEETAH_TREE ${cs_dir}/src)
   set(cs_bridge ${cs_dir}/build/user/MMC_Controller/libmmc_mit_bridge.so)
   set(cs_plant ${cs_dir}/build/user/MMC_Controller/libmmc_mit_plant.so)
+  set(cs_host ${cs_dir}/build/user/MMC_Controller/libmmc_mit_host.so)
+  set(MMC_CTRL_EXECUTABLE ${cs_dir}/build/user/MMC_Controller/mmc_ctrl)
   ExternalProject_Add(cheetah_software
     PREFIX ${cs_dir}
     STAMP_DIR ${cs_dir}/stamp
@@ -43,14 +45,17 @@ if(MMC_HAVE_CHEETAH_SOFTWARE)
     DOWNLOAD_COMMAND ${CMAKE_COMMAND} -DSOURCE=${MMC_CHEETAH_SOURCE} -DDEST=${MMC_CHEETAH_TREE}
                      -DMMC=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cheetah-software/prepare.cmake
     CMAKE_ARGS -DNO_SIM=ON -DMMC_SIM_BRIDGE=ON -DMMC_SOURCE_DIR=${PROJECT_SOURCE_DIR}
-    BUILD_COMMAND $(MAKE) mmc_mit_bridge mmc_mit_plant mmc_ctrl
+    BUILD_COMMAND $(MAKE) mmc_mit_bridge mmc_mit_plant mmc_mit_host mmc_ctrl
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
-    BUILD_BYPRODUCTS ${cs_bridge} ${cs_plant})
+    BUILD_BYPRODUCTS ${cs_bridge} ${cs_plant} ${cs_host} ${MMC_CTRL_EXECUTABLE})
   add_library(mmc_cheetah_bridge SHARED IMPORTED GLOBAL)
   set_target_properties(mmc_cheetah_bridge PROPERTIES IMPORTED_LOCATION ${cs_bridge})
   add_dependencies(mmc_cheetah_bridge cheetah_software)
   add_library(mmc_cheetah_plant SHARED IMPORTED GLOBAL)
   set_target_properties(mmc_cheetah_plant PROPERTIES IMPORTED_LOCATION ${cs_plant})
   add_dependencies(mmc_cheetah_plant cheetah_software)
+  add_library(mmc_cheetah_host SHARED IMPORTED GLOBAL)
+  set_target_properties(mmc_cheetah_host PROPERTIES IMPORTED_LOCATION ${cs_host})
+  add_dependencies(mmc_cheetah_host cheetah_software)
 endif()

@@ -184,8 +184,10 @@ if(MMC_PYTHON)
   add_test(NAME python_test COMMAND ${pytest} -m "not slow and not mit")
   add_test(NAME python_slow_test COMMAND ${pytest} -m "slow and not mit")
   if(MMC_HAVE_CHEETAH_SOFTWARE)
+    # the bench's host holds MIT's shared memory, whose name is fixed: one test at a time
     add_test(NAME python_mit_test COMMAND ${pytest} -m mit)
-    set_tests_properties(python_mit_test PROPERTIES ENVIRONMENT "${python_env}" LABELS mit)
+    set_tests_properties(python_mit_test PROPERTIES ENVIRONMENT "${python_env};MMC_CTRL=${MMC_CTRL_EXECUTABLE}"
+                         LABELS mit RESOURCE_LOCK mit_shared_memory)
   endif()
   add_test(NAME python_example_toy_plant
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/toy_plant.py)

@@ -3,6 +3,8 @@
 #   mmc_ctrl         the robot's executable: MIT's controller with the motor map beside it
 #   mmc_mit_bridge   (MMC_SIM_BRIDGE=ON) the library cheetah-mmc's simulation steps
 #   mmc_mit_plant    (MMC_SIM_BRIDGE=ON) MIT's simulator dynamics, cheetah-mmc's `mit` plant
+#   mmc_mit_host     (MMC_SIM_BRIDGE=ON) the simulator's side of MIT's shared memory, which
+#                    drives an mmc_ctrl in its own process (backend `mit_ctrl`)
 # MMC_SOURCE_DIR is a cheetah-mmc checkout: the map is compiled from its src/.
 if(NOT MMC_SOURCE_DIR)
   message(FATAL_ERROR "MMC_Controller: configure with -DMMC_SOURCE_DIR=<a cheetah-mmc checkout>")
@@ -43,4 +45,7 @@ if(MMC_SIM_BRIDGE)
   add_library(mmc_mit_plant SHARED sim_plant.cpp)
   target_include_directories(mmc_mit_plant PRIVATE ${mit_includes})
   target_link_libraries(mmc_mit_plant PUBLIC biomimetics)
+  add_library(mmc_mit_host SHARED sim_host.cpp)
+  target_include_directories(mmc_mit_host PRIVATE ${mit_includes})
+  target_link_libraries(mmc_mit_host PUBLIC biomimetics pthread)
 endif()

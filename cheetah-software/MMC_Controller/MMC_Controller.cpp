@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "map_display.h"
+
 MMC_Controller::MMC_Controller(mmc_cs::LegForceHook* hook) : MIT_Controller(), hook_(hook) {}
 
 bool MMC_Controller::inLocomotion() const {
@@ -63,4 +65,5 @@ void MMC_Controller::runController() {
       _legController->commands[leg].forceFeedForward[i] += static_cast<float>(f_B_[leg][i]);
     }
   }
+  if (_visualizationData) mmc_cs::DrawMapForces(in_, f_B_, _visualizationData);
 }

@@ -7,7 +7,8 @@
 //
 // Switch: the map acts while mmc_enable is 1 and it has not been switched off. The
 // gamepad's B switches it off at once (the forces drop to zero that tick); A back on,
-// from a reset of the hook. Outside locomotion it never acts.
+// from a reset of the hook. Outside locomotion it never acts. While it acts, its forces are
+// drawn for MIT's simulator (map_display.h).
 #pragma once
 
 #include "MIT_Controller.hpp"

@@ -25,9 +25,9 @@ class MMC_Parameters : public ControlParameters {
   // 1: the stance projection and the one-cycle output filter; 0: the paper's rule
   DECLARE_PARAMETER(double, mmc_recommended);
   DECLARE_PARAMETER(double, mmc_seed);
-  // 1: start from config/mmc-map.bin; 0: a fresh map
+  // 1: start from the map file (mmc_ctrl's --map); 0: a fresh map
   DECLARE_PARAMETER(double, mmc_load_map);
-  // while learning, how often the map is saved to config/mmc-map.bin, s (0: never)
+  // while learning, how often the map is saved to the map file, s (0: only when it stops)
   DECLARE_PARAMETER(double, mmc_save_period_s);
   // the safety stage on the applied force of each leg: its norm, N, and its rate, N/s
   DECLARE_PARAMETER(double, mmc_max_force_n);

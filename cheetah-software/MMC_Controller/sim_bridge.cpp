@@ -3,51 +3,15 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <stdexcept>
 
 #include "MMC_Controller.hpp"
 #include "RobotRunner.h"
 #include "Utilities/PeriodicTask.h"
+#include "sim_messages.h"
 
 namespace mmc_cs {
 namespace {
-
-// Loads `file` into `p` and checks that every parameter was set. Cheetah-Software reports
-// a missing collection name, a foreign collection or an unknown key by throwing.
-void LoadParameters(ControlParameters* p, const std::string& file) {
-  try {
-    p->initializeFromYamlFile(file);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(file + ": not a valid parameter file for this controller (" + std::string(e.what()) + ")");
-  }
-  if (!p->isFullyInitialized()) {
-    throw std::runtime_error(file + ": parameters not set: " + p->generateUnitializedList());
-  }
-}
-
-// While alive, points stdout at `null_fd` (none for -1): Cheetah-Software reports its
-// state changes there, where the simulation writes its own results.
-class QuietStdout {
- public:
-  explicit QuietStdout(int null_fd) {
-    if (null_fd < 0) return;
-    std::fflush(stdout);
-    saved_ = dup(STDOUT_FILENO);
-    if (saved_ < 0 || dup2(null_fd, STDOUT_FILENO) < 0) throw std::runtime_error("cannot redirect stdout");
-  }
-  ~QuietStdout() {
-    if (saved_ < 0) return;
-    std::fflush(stdout);
-    dup2(saved_, STDOUT_FILENO);
-    close(saved_);
-  }
-  QuietStdout(const QuietStdout&) = delete;
-  QuietStdout& operator=(const QuietStdout&) = delete;
-
- private:
-  int saved_ = -1;
-};
 
 class SimBridge final : public Bridge {
  public:
@@ -76,31 +40,7 @@ class SimBridge final : public Bridge {
   }
 
   void Step(const BridgeInput& in, BridgeCommand* out) override {
-    for (int leg = 0; leg < 4; ++leg) {
-      spi_data_.q_abad[leg] = in.q[3 * leg];
-      spi_data_.q_hip[leg] = in.q[3 * leg + 1];
-      spi_data_.q_knee[leg] = in.q[3 * leg + 2];
-      spi_data_.qd_abad[leg] = in.qd[3 * leg];
-      spi_data_.qd_hip[leg] = in.qd[3 * leg + 1];
-      spi_data_.qd_knee[leg] = in.qd[3 * leg + 2];
-      spi_data_.flags[leg] = 1;
-    }
-    for (int i = 0; i < 4; ++i) imu_.quat[i] = in.quat_xyzw[i];
-    for (int i = 0; i < 3; ++i) {
-      imu_.gyro[i] = in.gyro_B[i];
-      imu_.accelerometer[i] = in.accel_B[i];
-      cheater_.position[i] = in.p_W[i];
-      cheater_.vBody[i] = in.v_B[i];
-      cheater_.omegaBody[i] = in.w_B[i];
-      cheater_.acceleration[i] = in.accel_B[i];
-    }
-    // CheaterState's orientation is (w, x, y, z)
-    cheater_.orientation << in.quat_xyzw[3], in.quat_xyzw[0], in.quat_xyzw[1], in.quat_xyzw[2];
-    // a gamepad's x axes point right: leftward and counter-clockwise are negative there
-    gamepad_.leftStickAnalog << -in.v_cmd[1], in.v_cmd[0];
-    gamepad_.rightStickAnalog << -in.v_cmd[2], 0.f;
-    gamepad_.a = !in.map_off;
-    gamepad_.b = in.map_off;
+    ToMessages(in, &spi_data_, &imu_, &cheater_, &gamepad_);
     robot_params_.control_mode = in.control_mode;
 
     {
@@ -108,21 +48,7 @@ class SimBridge final : public Bridge {
       runner_->run();
     }
 
-    for (int leg = 0; leg < 4; ++leg) {
-      const float* q_des[3] = {spi_command_.q_des_abad, spi_command_.q_des_hip, spi_command_.q_des_knee};
-      const float* qd_des[3] = {spi_command_.qd_des_abad, spi_command_.qd_des_hip, spi_command_.qd_des_knee};
-      const float* kp[3] = {spi_command_.kp_abad, spi_command_.kp_hip, spi_command_.kp_knee};
-      const float* kd[3] = {spi_command_.kd_abad, spi_command_.kd_hip, spi_command_.kd_knee};
-      const float* tau[3] = {spi_command_.tau_abad_ff, spi_command_.tau_hip_ff, spi_command_.tau_knee_ff};
-      for (int j = 0; j < 3; ++j) {
-        out->q_des[3 * leg + j] = q_des[j][leg];
-        out->qd_des[3 * leg + j] = qd_des[j][leg];
-        out->kp[3 * leg + j] = kp[j][leg];
-        out->kd[3 * leg + j] = kd[j][leg];
-        out->tau_ff[3 * leg + j] = tau[j][leg];
-      }
-      out->flags[leg] = spi_command_.flags[leg];
-    }
+    FromMessage(spi_command_, out);
     Publish();
   }
 

@@ -7,9 +7,9 @@ mmc_mode                   : 1
 # 1: the stance projection and the one-cycle output filter; 0: the paper's rule
 mmc_recommended            : 1
 mmc_seed                   : 1
-# 1: start from config/mmc-map.bin
+# 1: start from the map file (mmc_ctrl --map FILE; default config/mmc-map.bin)
 mmc_load_map               : 0
-# while learning, save the map to config/mmc-map.bin this often, s (0: never)
+# while learning, save the map to the map file this often, s, and when mmc_ctrl stops (0: only then)
 mmc_save_period_s          : 30
 # the safety stage, per leg: |f| <= 60 N, |df/dt| <= 20000 N/s
 mmc_max_force_n            : 60

@@ -37,6 +37,8 @@ struct Capabilities {
   double compensator_tick_s = 0.0;
   // the control::Uses flags it can serve beyond per-leg forces
   std::uint32_t compensator_uses = ~std::uint32_t{0};
+  // it runs the scenario's compensators (else they run in the controller's own process)
+  bool runs_compensators = true;
 };
 
 // The scenario's fields a backend may refuse, when the scenario is loaded. A backend's

@@ -5,12 +5,14 @@
 
 #include "backends/backend_registry.h"
 #include "backends/mit/mit_backend.h"
+#include "backends/mit_ctrl/mit_ctrl_backend.h"
 #include "backends/ours/ours_backend.h"
 
 namespace mmc::backends {
 
 using Registry = BackendRegistry<OursBackend,
-                                 MitBackend>;
+                                 MitBackend,
+                                 MitCtrlBackend>;
 using BackendParams = Registry::Params;
 
 }  // namespace mmc::backends

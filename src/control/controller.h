@@ -109,6 +109,9 @@ class Controller {
   virtual const RobotState* OwnEstimate() const { return nullptr; }
   // The compensators it runs and their safety stage, or null for none.
   virtual const CompensatorStack* compensators() const { return nullptr; }
+  // For a controller whose compensators run outside this process: the forces they
+  // applied at the last tick, per leg in B, N, as that process reports them; else null.
+  virtual const LegVectors* ExternalCompensation_B() const { return nullptr; }
   // The first stage whose last output holds a NaN or infinity, or empty.
   virtual std::string NonFiniteStage() const { return ""; }
   // A copy with its own state and workspace, sharing only constant model data.

@@ -86,6 +86,12 @@ std::unique_ptr<control::Controller> ClosedLoop::MakeLocomotion(const backends::
   const double dt = s.plant.physics_dt_s;
   // a compensator may ask only for what the backend gives
   for (const compensators::EnabledCompensator& c : compensators::Registry::Enabled(s.compensators)) {
+    if (!backend.runs_compensators) {
+      throw ConfigError(s.source + ": field '" + c.switch_field + "' switches on " + c.section +
+                        ", which locomotion.backend: " + name +
+                        " does not run here: its compensators run in the controller's own process, set by that "
+                        "process's own parameter file");
+    }
     if (const std::uint32_t missing = c.uses & ~backend.compensator_uses) {
       const bool writes = backend.compensator_uses & (control::kWritesReferenceOffset | control::kWritesPlannerModel);
       throw ConfigError(s.source + ": field '" + c.switch_field + "' switches on " + c.section + ", which needs " +
@@ -207,6 +213,7 @@ Vec3 ClosedLoop::PlannedMoment_B() const {
 
 const LegVectors& ClosedLoop::compensation_f_B() const {
   static const LegVectors kNone = ZeroLegVectors();
+  if (const LegVectors* f = controller_ ? controller_->ExternalCompensation_B() : nullptr) return *f;
   const control::CompensatorStack* stack = controller_ ? controller_->compensators() : nullptr;
   return stack ? stack->applied().f_B : kNone;
 }

@@ -2,10 +2,13 @@
 
 #include <atomic>
 #include <cmath>
+#include <functional>
+#include <stdexcept>
 
 #include "mit/conventions.h"
 #include "mit/stack_hook.h"
 #include "sim_bridge.h"
+#include "sim_host.h"
 
 namespace mmc::mit {
 namespace {
@@ -19,22 +22,18 @@ constexpr const char* kNoCheckpoint =
     "state in globals); use backend ours for checkpoints";
 
 // MIT's convex MPC keeps its working data (its last solution among them) in globals,
-// which a second instance would inherit: one instance per process, ever.
-class OncePerProcess {
- public:
-  explicit OncePerProcess(const std::string& source) {
-    if (used_.exchange(true)) {
-      throw ConfigError(source + ": field 'locomotion.backend': the mit backend runs once per process (MIT's "
-                        "controller keeps its state in globals, which a second run would inherit); start "
-                        "each run in a process of its own (the CLI, a sweep)");
-    }
+// which a second instance would inherit: one instance in this process, ever.
+void ClaimProcess(const std::string& source) {
+  static std::atomic<bool> used{false};
+  if (used.exchange(true)) {
+    throw ConfigError(source + ": field 'locomotion.backend': the mit backend runs once per process (MIT's "
+                      "controller keeps its state in globals, which a second run would inherit); start "
+                      "each run in a process of its own (the CLI, a sweep), or use locomotion.backend: mit_ctrl");
   }
-  OncePerProcess(const OncePerProcess&) = delete;
-  OncePerProcess& operator=(const OncePerProcess&) = delete;
+}
 
- private:
-  static inline std::atomic<bool> used_{false};
-};
+// Makes the bridge to MIT's controller, given the hook its compensators sit behind.
+using BridgeFactory = std::function<std::unique_ptr<mmc_cs::Bridge>(mmc_cs::LegForceHook*)>;
 
 std::string OrDefault(const std::string& file, const char* name) {
   return file.empty() ? std::string(MMC_CHEETAH_CONFIG_DIR "/") + name : file;
@@ -42,12 +41,14 @@ std::string OrDefault(const std::string& file, const char* name) {
 
 class MitLocomotion final : public control::Controller {
  public:
-  MitLocomotion(const model::RobotDescription& robot, const MitParams& p, const control::LocomotionParams& loco,
-                bool cheater_mode, const SensorData* sensors, const RobotState* truth,
-                control::CompensatorStack stack, double physics_dt_s, const std::string& source)
-      : once_(source),
-        robot_(robot),
-        params_(p),
+  // `external`: the compensators run in the controller's own process, which reports
+  // their forces.
+  MitLocomotion(const model::RobotDescription& robot, const MitSchedule& schedule,
+                const control::LocomotionParams& loco, const SensorData* sensors, const RobotState* truth,
+                control::CompensatorStack stack, double physics_dt_s, const std::string& source,
+                const BridgeFactory& make_bridge, const std::string& section, bool external)
+      : robot_(robot),
+        schedule_(schedule),
         command_(loco.command),
         sensors_(sensors),
         truth_(truth),
@@ -55,21 +56,12 @@ class MitLocomotion final : public control::Controller {
         body_(control::BodyModelFor(robot, loco.friction_mu)),
         hook_(&stack_, &body_, kSameLegs),
         tick_rate_("mit controller_dt", kMitTickS, physics_dt_s),
-        sign_(JointSigns(robot)) {
-    mmc_cs::BridgeConfig c;
-    c.robot_parameters = OrDefault(p.robot_parameters, "mini-cheetah-defaults.yaml");
-    c.user_parameters = OrDefault(p.user_parameters, "mc-mit-ctrl-user-parameters.yaml");
-    c.mmc_parameters = OrDefault(p.mmc_parameters, "mmc-ctrl-parameters.yaml");
-    c.cheater_mode = cheater_mode;
-    c.quiet = p.quiet;
-    try {
-      bridge_ = mmc_cs::MakeBridge(c, &hook_);
-    } catch (const std::runtime_error& e) {
-      throw ConfigError(source + ": field 'mit': " + e.what());
-    }
+        sign_(JointSigns(robot)),
+        external_(external) {
+    bridge_ = make_bridge(&hook_);
     // the trot's period (the scenario's gait_period_s) and the compensators' tick assume it
     if (std::abs(bridge_->dt_s() - kMitTickS) > 1e-9) {
-      throw ConfigError(source + ": field 'mit.robot_parameters': controller_dt is " +
+      throw ConfigError(source + ": field '" + section + ".robot_parameters': controller_dt is " +
                         FormatNumber(bridge_->dt_s()) + "; allowed: " + FormatNumber(kMitTickS) +
                         " (the Mini Cheetah's)");
     }
@@ -94,15 +86,12 @@ class MitLocomotion final : public control::Controller {
 
   const RobotState* OwnEstimate() const override { return &estimate_; }
   const control::CompensatorStack* compensators() const override { return &stack_; }
+  const LegVectors* ExternalCompensation_B() const override { return external_ ? &external_f_B_ : nullptr; }
   std::unique_ptr<control::Controller> Clone() const override { throw ConfigError(kNoCheckpoint); }
   void SaveState(StateWriter&) const override { throw ConfigError(kNoCheckpoint); }
   void RestoreState(StateReader&) override { throw ConfigError(kNoCheckpoint); }
 
  private:
-  int ControlMode(double t_s) const {
-    return t_s < params_.stand_at_s ? 0 : t_s < params_.walk_at_s ? 6 : 4;
-  }
-
   void ControllerTick(double t_s) {
     const SensorData& s = *sensors_;
     mmc_cs::BridgeInput in;
@@ -124,7 +113,8 @@ class MitLocomotion final : public control::Controller {
     }
     const Vec3 v = command_.At(t_s);
     for (int i = 0; i < 3; ++i) in.v_cmd[i] = static_cast<float>(v[i]);
-    in.control_mode = ControlMode(t_s);
+    in.control_mode = schedule_.ControlMode(t_s);
+    in.map_off = schedule_.MapOff(t_s);
     mmc_cs::BridgeCommand out;
     bridge_->Step(in, &out);
     for (int m = 0; m < 12; ++m) {
@@ -140,6 +130,9 @@ class MitLocomotion final : public control::Controller {
 
   void Publish(double t_s) {
     const mmc_cs::BridgeEstimate& e = bridge_->estimate();
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      external_f_B_[leg] = Eigen::Map<const Eigen::Vector3d>(e.f_B[leg]);
+    }
     RobotState& s = estimate_;
     if (!e.running) {  // MIT's start-up: no estimate yet
       s = *truth_;
@@ -159,9 +152,8 @@ class MitLocomotion final : public control::Controller {
     }
   }
 
-  OncePerProcess once_;
   const model::RobotDescription& robot_;
-  MitParams params_;
+  MitSchedule schedule_;
   control::VelocityCommand command_;
   const SensorData* sensors_;
   const RobotState* truth_;
@@ -174,6 +166,8 @@ class MitLocomotion final : public control::Controller {
   std::array<float, 12> q_des_{}, qd_des_{}, kp_{}, kd_{}, tau_ff_{};  // MIT's order
   std::array<int, kNumLegs> flags_{};
   RobotState estimate_;
+  bool external_;
+  LegVectors external_f_B_ = ZeroLegVectors();
 };
 
 }  // namespace
@@ -185,8 +179,45 @@ std::unique_ptr<control::Controller> MakeMitLocomotion(const model::RobotDescrip
                                                        const RobotState* truth,
                                                        control::CompensatorStack stack,
                                                        double physics_dt_s, const std::string& source) {
-  return std::make_unique<MitLocomotion>(robot, p, loco, cheater_mode, sensors, truth, std::move(stack),
-                                         physics_dt_s, source);
+  ClaimProcess(source);
+  const BridgeFactory make = [&](mmc_cs::LegForceHook* hook) {
+    mmc_cs::BridgeConfig c;
+    c.robot_parameters = OrDefault(p.robot_parameters, "mini-cheetah-defaults.yaml");
+    c.user_parameters = OrDefault(p.user_parameters, "mc-mit-ctrl-user-parameters.yaml");
+    c.mmc_parameters = OrDefault(p.mmc_parameters, "mmc-ctrl-parameters.yaml");
+    c.cheater_mode = cheater_mode;
+    c.quiet = p.quiet;
+    try {
+      return mmc_cs::MakeBridge(c, hook);
+    } catch (const std::runtime_error& e) {
+      throw ConfigError(source + ": field 'mit': " + e.what());
+    }
+  };
+  return std::make_unique<MitLocomotion>(robot, p.schedule, loco, sensors, truth, std::move(stack), physics_dt_s,
+                                         source, make, "mit", false);
+}
+
+std::unique_ptr<control::Controller> MakeMitCtrlLocomotion(const model::RobotDescription& robot,
+                                                           const MitCtrlParams& p,
+                                                           const control::LocomotionParams& loco,
+                                                           bool cheater_mode, const SensorData* sensors,
+                                                           const RobotState* truth,
+                                                           control::CompensatorStack stack,
+                                                           double physics_dt_s, const std::string& source) {
+  const BridgeFactory make = [&](mmc_cs::LegForceHook*) {
+    mmc_cs::HostConfig c;
+    c.robot_parameters = OrDefault(p.robot_parameters, "mini-cheetah-defaults.yaml");
+    c.user_parameters = OrDefault(p.user_parameters, "mc-mit-ctrl-user-parameters.yaml");
+    c.cheater_mode = cheater_mode;
+    c.connect_timeout_s = p.connect_timeout_s;
+    try {
+      return mmc_cs::MakeHost(c);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(source + ": field 'mit_ctrl': " + e.what());
+    }
+  };
+  return std::make_unique<MitLocomotion>(robot, p.schedule, loco, sensors, truth, std::move(stack), physics_dt_s,
+                                         source, make, "mit_ctrl", true);
 }
 
 }  // namespace mmc::mit

@@ -15,6 +15,16 @@ std::unique_ptr<control::Controller> MakeMitLocomotion(const model::RobotDescrip
                     "(cmake -DMMC_CHEETAH_SOFTWARE=ON; docs/MIT_BACKEND.md)");
 }
 
+std::unique_ptr<control::Controller> MakeMitCtrlLocomotion(const model::RobotDescription&, const MitCtrlParams&,
+                                                           const control::LocomotionParams&, bool,
+                                                           const SensorData*, const RobotState*,
+                                                           control::CompensatorStack, double,
+                                                           const std::string& source) {
+  throw ConfigError(source +
+                    ": field 'locomotion.backend': 'mit_ctrl' needs a build with MIT's Cheetah-Software "
+                    "(cmake -DMMC_CHEETAH_SOFTWARE=ON; docs/MIT_BACKEND.md)");
+}
+
 std::unique_ptr<sim::Engine> MakeMitEngine(const MitPlantParams&, const MitEngineSetup& setup) {
   throw ConfigError(setup.source +
                     ": field 'plant.engine': 'mit' needs a build with MIT's Cheetah-Software "

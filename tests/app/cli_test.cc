@@ -306,19 +306,22 @@ TEST(CliTest, EverySubcommandHasHelp) {
 
 // Each case a new user tried: exit 2 and a message that names the input. `setup` makes
 // the files the command names, in the test's own folder ({dir}).
-TEST(CliTest, TheMitBackendInABuildWithoutItSaysHowToBuildIt) {
+TEST(CliTest, TheMitBackendsInABuildWithoutThemSayHowToBuildThem) {
 #ifdef MMC_HAVE_CHEETAH_SOFTWARE
-  GTEST_SKIP() << "this build has the mit backend: tests/mit/mit_backend_test.cc runs it";
+  GTEST_SKIP() << "this build has the mit backends: tests/mit/mit_backend_test.cc and the bench test run them";
 #endif
   const TestDir dir;
-  const Output o = RunCli("run " + mmc::DataPath("experiments/mit/trot_in_place.yaml") + " --quiet --out " +
-                          dir / "run");
-  EXPECT_EQ(o.code, 2) << o.text;
-  EXPECT_NE(o.text.find("field 'locomotion.backend': 'mit' needs a build with MIT's Cheetah-Software "
-                        "(cmake -DMMC_CHEETAH_SOFTWARE=ON"),
-            std::string::npos)
-      << o.text;
-  EXPECT_FALSE(std::filesystem::exists(dir / "run/summary.json"));
+  for (auto [scenario, backend] : {std::pair{"experiments/mit/trot_in_place.yaml", "mit"},
+                                   std::pair{"experiments/mit/bench/learn.yaml", "mit_ctrl"}}) {
+    const Output o = RunCli("run " + mmc::DataPath(scenario) + " --set plant.engine=mujoco --quiet --out " +
+                            dir / "run");
+    EXPECT_EQ(o.code, 2) << o.text;
+    EXPECT_NE(o.text.find("field 'locomotion.backend': '" + std::string(backend) +
+                          "' needs a build with MIT's Cheetah-Software (cmake -DMMC_CHEETAH_SOFTWARE=ON"),
+              std::string::npos)
+        << o.text;
+    EXPECT_FALSE(std::filesystem::exists(dir / "run/summary.json"));
+  }
 }
 
 TEST(CliTest, MitsPlantInABuildWithoutItSaysHowToBuildIt) {

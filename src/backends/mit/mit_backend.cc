@@ -8,9 +8,10 @@
 
 namespace mmc::backends {
 
-void MitBackend::Check(Params& p, const CheckSetup& setup) {
+void CheckMitStack(const mit::MitSchedule& schedule, const std::vector<std::pair<std::string*, std::string>>& files,
+                   const CheckSetup& setup, const std::string& name) {
   const auto refuse = [&](const std::string& field, const std::string& why) {
-    throw ConfigError(setup.source + ": field '" + field + "' " + why + " with locomotion.backend: mit");
+    throw ConfigError(setup.source + ": field '" + field + "' " + why + " with locomotion.backend: " + name);
   };
   const control::LocomotionParams& l = *setup.locomotion;
   const double period_s = mit::MitTrotPeriod(mit::kMitTickS);
@@ -24,20 +25,25 @@ void MitBackend::Check(Params& p, const CheckSetup& setup) {
   }
   if (setup.controller_knows_load) refuse("controller_knows_load", "must be false (MIT's model is its own)");
   if (setup.checkpoint_period_s > 0.0) refuse("checkpoint_period_s", "must be 0 (MIT's state cannot be saved)");
-  if (p.walk_at_s <= p.stand_at_s) {
-    refuse("mit.walk_at_s", "must be later than mit.stand_at_s (" + FormatNumber(p.stand_at_s) + ")");
+  const std::string walk = name + ".walk_at_s";
+  if (schedule.walk_at_s <= schedule.stand_at_s) {
+    refuse(walk, "must be later than " + name + ".stand_at_s (" + FormatNumber(schedule.stand_at_s) + ")");
   }
-  if (setup.safety_arm_after_s < p.walk_at_s) {
-    refuse("safety.arm_after_s", "must be at least mit.walk_at_s (" + FormatNumber(p.walk_at_s) +
+  if (setup.safety_arm_after_s < schedule.walk_at_s) {
+    refuse("safety.arm_after_s", "must be at least " + walk + " (" + FormatNumber(schedule.walk_at_s) +
                                      "): MIT's start-up lays the robot down before it stands");
   }
-  if (setup.metrics_start_s < p.walk_at_s) {
-    refuse("log.metrics_start_s", "must be at least mit.walk_at_s (" + FormatNumber(p.walk_at_s) +
+  if (setup.metrics_start_s < schedule.walk_at_s) {
+    refuse("log.metrics_start_s", "must be at least " + walk + " (" + FormatNumber(schedule.walk_at_s) +
                                       "): before it MIT's controller is still standing up");
   }
-  for (auto [file, field] : {std::pair{&p.robot_parameters, "mit.robot_parameters"},
-                             std::pair{&p.user_parameters, "mit.user_parameters"},
-                             std::pair{&p.mmc_parameters, "mit.mmc_parameters"}}) {
+  for (std::size_t i = 1; i < schedule.map_switch.size(); ++i) {
+    if (schedule.map_switch[i].t_s < schedule.map_switch[i - 1].t_s) {
+      refuse(name + ".map_switch[" + std::to_string(i) + "].t_s",
+             "must not be earlier than the press before it (" + FormatNumber(schedule.map_switch[i - 1].t_s) + ")");
+    }
+  }
+  for (auto& [file, field] : files) {
     if (file->empty()) continue;
     ResolveBeside(setup.dir, file);
     if (const std::string problem = FileProblem(*file); !problem.empty()) {
@@ -45,9 +51,17 @@ void MitBackend::Check(Params& p, const CheckSetup& setup) {
     }
   }
   if (!mit::IsMitsRobot(setup.robot)) {
-    throw ConfigError(setup.source + ": field 'robot' must be the shipped Mini Cheetah with locomotion.backend: mit "
-                      "(MIT's controller carries the Mini Cheetah's own model)");
+    throw ConfigError(setup.source + ": field 'robot' must be the shipped Mini Cheetah with locomotion.backend: " +
+                      name + " (MIT's controller carries the Mini Cheetah's own model)");
   }
+}
+
+void MitBackend::Check(Params& p, const CheckSetup& setup) {
+  CheckMitStack(p.schedule,
+                {{&p.robot_parameters, "mit.robot_parameters"},
+                 {&p.user_parameters, "mit.user_parameters"},
+                 {&p.mmc_parameters, "mit.mmc_parameters"}},
+                setup, kName);
 }
 
 std::unique_ptr<control::Controller> MitBackend::Make(const Params& p, const BuildSetup& setup,

@@ -6,6 +6,9 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "backends/backend.h"
 #include "control/compensation/compensator_stack.h"
@@ -24,10 +27,18 @@ struct MitBackend {
                                               .compensator_tick_s = mit::kMitTickS,
                                               .compensator_uses = control::kReadsBodyModel};
 
-  static double WalkingFromS(const Params& p) { return p.walk_at_s; }
+  static double WalkingFromS(const Params& p) { return p.schedule.walk_at_s; }
   static void Check(Params& p, const CheckSetup& setup);
   static std::unique_ptr<control::Controller> Make(const Params& p, const BuildSetup& setup,
                                                    control::CompensatorStack stack);
 };
+
+// The refusals of MIT's stack, in-process or not (backend `name`, whose section holds
+// `schedule`): its trot only, no oracle, no checkpoint, a schedule that stands before it
+// walks with the measurements and the safety stage after, the map switch's presses in
+// time order, the Mini Cheetah only. `files` (a parameter file and its field) are taken
+// beside the scenario and must be readable.
+void CheckMitStack(const mit::MitSchedule& schedule, const std::vector<std::pair<std::string*, std::string>>& files,
+                   const CheckSetup& setup, const std::string& name);
 
 }  // namespace mmc::backends
