@@ -12,6 +12,7 @@ class MMC_Parameters : public ControlParameters {
         INIT_PARAMETER(mmc_enable),
         INIT_PARAMETER(mmc_mode),
         INIT_PARAMETER(mmc_recommended),
+        INIT_PARAMETER(mmc_output_filter_cycles),
         INIT_PARAMETER(mmc_seed),
         INIT_PARAMETER(mmc_load_map),
         INIT_PARAMETER(mmc_save_period_s),
@@ -22,8 +23,11 @@ class MMC_Parameters : public ControlParameters {
   DECLARE_PARAMETER(double, mmc_enable);
   // 1 learn, 2 deploy (a static lookup), 3 never-ending learning
   DECLARE_PARAMETER(double, mmc_mode);
-  // 1: the stance projection and the one-cycle output filter; 0: the paper's rule
+  // 1: the stance projection; 0: the paper's rule
   DECLARE_PARAMETER(double, mmc_recommended);
+  // the deployed map's output low-passed with this time constant, gait cycles (0: none,
+  // the paper's)
+  DECLARE_PARAMETER(double, mmc_output_filter_cycles);
   DECLARE_PARAMETER(double, mmc_seed);
   // 1: start from the map file (mmc_ctrl's --map); 0: a fresh map
   DECLARE_PARAMETER(double, mmc_load_map);

@@ -43,7 +43,7 @@ mmc::compensators::AttitudeMotorMapParams MapParams(MMC_Parameters& p, double dt
   const bool recommended = p.mmc_recommended > 0.5;
   m.stance_projection = recommended ? mmc::compensators::StanceProjection::kOwnAxis
                                     : mmc::compensators::StanceProjection::kNone;
-  m.output_filter_cycles = recommended ? 1.0 : 0.0;
+  m.output_filter_cycles = p.mmc_output_filter_cycles;
   m.deploy_period_s = dt_s;  // the controller's tick: the fastest the map can act here
   m.map.seed = static_cast<std::uint64_t>(p.mmc_seed);
   if (p.mmc_load_map > 0.5) m.load_file = files.map;

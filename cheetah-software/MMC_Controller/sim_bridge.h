@@ -39,7 +39,9 @@ struct BridgeCommand {
 };
 
 struct BridgeEstimate {
-  bool running = false;  // the controller runs (after MIT's start-up): the rest is valid
+  // the controller runs (after MIT's start-up): the estimate is valid (a host, whose
+  // controller runs elsewhere, leaves it false; its map_active and f_B are valid)
+  bool running = false;
   float p_W[3] = {}, v_W[3] = {}, w_B[3] = {};
   float R_WB[3][3] = {};
   float contact[4] = {};  // MIT's contact estimate: > 0 in stance

@@ -4,8 +4,12 @@ __collection-name__: mmc-parameters
 mmc_enable                 : 1
 # 1 learn, 2 deploy (a static lookup), 3 never-ending learning
 mmc_mode                   : 1
-# 1: the stance projection and the one-cycle output filter; 0: the paper's rule
+# 1: the stance projection; 0: the paper's rule
 mmc_recommended            : 1
+# the deployed map's output low-passed over this many gait cycles (0: none, the paper's).
+# A map learned as here deploys better with it; one learned in the never-ending setting
+# rocks MIT's robot with it and does better without (docs/MIT_BACKEND.md)
+mmc_output_filter_cycles   : 1
 mmc_seed                   : 1
 # 1: start from the map file (mmc_ctrl --map FILE; default config/mmc-map.bin)
 mmc_load_map               : 0

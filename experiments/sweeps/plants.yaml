@@ -4,7 +4,8 @@
 # 0.5 ms. The front legs' mass doubled, in place and at 1 m/s: without a map, and with the
 # pitch map and the attitude map learned in place for 100 s beside that controller on that
 # plant (the paper's 4.5 -> -0.1 deg and 5 -> 0.7 +- 0.5 deg), and beside MIT's the pitch
-# map in the recommended never-ending setting. The unloaded trot at four speeds. Needs the
+# map in the recommended never-ending setting, deployed as it is and unfiltered (the
+# profile never_ending_mit), and the attitude map so. The unloaded trot at four speeds. Needs the
 # cheetah-mmc of a build with MMC_CHEETAH_SOFTWARE=ON:
 #   CHEETAH_MMC_CLI=build-mit/bin/cheetah-mmc python3 scripts/sweep.py run experiments/sweeps/plants.yaml
 # Its tables are declared below; scripts/results.py renders them into docs/MIT_BACKEND.md.
@@ -19,6 +20,7 @@ defs:
   ours_walk: &ours_walk [*ours, log.metrics_start_s=4]
   mit_walk: &mit_walk [log.metrics_start_s=12]
   ne: &ne [profile=never_ending]
+  ne_mit: &ne_mit [profile=never_ending_mit]
 grid:
   plant.engine: [mujoco, mit]
 points:
@@ -57,6 +59,17 @@ points:
      set: [*ne, *on, "motor_map.load_file={point:mit_learn_ne}/map.bin"]}
   - {name: mit_walk_ne, scenario: ../mit/walk_1mps.yaml,
      set: [*ne, *mit_walk, *on, "motor_map.load_file={point:mit_learn_ne}/map.bin"]}
+  # the same maps deployed unfiltered (the profile never_ending_mit), and the attitude
+  # map learned in the never-ending setting and deployed so
+  - {name: mit_inplace_nem, scenario: ../mit/test_in_place.yaml,
+     set: [*ne_mit, *on, "motor_map.load_file={point:mit_learn_ne}/map.bin"]}
+  - {name: mit_walk_nem, scenario: ../mit/walk_1mps.yaml,
+     set: [*ne_mit, *mit_walk, *on, "motor_map.load_file={point:mit_learn_ne}/map.bin"]}
+  - {name: mit_learn_ne_att, scenario: ../mit/learn_in_place.yaml, set: [*ne, *att]}
+  - {name: mit_inplace_nem_att, scenario: ../mit/test_in_place.yaml,
+     set: [*ne_mit, *on, *att, "motor_map.load_file={point:mit_learn_ne_att}/map.bin"]}
+  - {name: mit_walk_nem_att, scenario: ../mit/walk_1mps.yaml,
+     set: [*ne_mit, *mit_walk, *on, *att, "motor_map.load_file={point:mit_learn_ne_att}/map.bin"]}
   # the unloaded trot at 0, 0.5, 1 and 1.5 m/s
   - {name: ours_speed_0, scenario: ../paper/walk_1mps.yaml, seeds: [1], set: [*ours_walk, *off, *nominal, locomotion.command.vx_mps=0]}
   - {name: ours_speed_0.5, scenario: ../paper/walk_1mps.yaml, seeds: [1], set: [*ours_walk, *off, *nominal, locomotion.command.vx_mps=0.5]}
@@ -81,6 +94,10 @@ tables:
       - {label: "MIT's + attitude map", point: mit_inplace_att, base: mit_inplace_mpc, learn: mit_learn_att}
       - {label: "MIT's + pitch map, never-ending setting", point: mit_inplace_ne, base: mit_inplace_mpc,
          learn: mit_learn_ne}
+      - {label: "MIT's + pitch map, never-ending setting, deployed unfiltered", point: mit_inplace_nem,
+         base: mit_inplace_mpc, learn: mit_learn_ne}
+      - {label: "MIT's + attitude map, never-ending setting, deployed unfiltered", point: mit_inplace_nem_att,
+         base: mit_inplace_mpc, learn: mit_learn_ne_att}
     columns:
       - {head: plant, value: across}
       - {head: "controller, map", value: label}
@@ -106,6 +123,10 @@ tables:
       - {label: "MIT's + pitch map", point: mit_walk_map, base: mit_walk_mpc, paper: "0.7 ± 0.5"}
       - {label: "MIT's + attitude map", point: mit_walk_att, base: mit_walk_mpc}
       - {label: "MIT's + pitch map, never-ending setting", point: mit_walk_ne, base: mit_walk_mpc}
+      - {label: "MIT's + pitch map, never-ending setting, deployed unfiltered", point: mit_walk_nem,
+         base: mit_walk_mpc}
+      - {label: "MIT's + attitude map, never-ending setting, deployed unfiltered", point: mit_walk_nem_att,
+         base: mit_walk_mpc}
     columns:
       - {head: plant, value: across}
       - {head: "controller, map", value: label}
@@ -145,6 +166,8 @@ tables:
       - {label: "MIT's alone", point: mit_inplace_mpc, walk: mit_walk_mpc, paper: "4.5 / 5"}
       - {label: "MIT's + pitch map", point: mit_inplace_map, walk: mit_walk_map, paper: "-0.1 / 0.7 ± 0.5"}
       - {label: "MIT's + pitch map, never-ending setting", point: mit_inplace_ne, walk: mit_walk_ne}
+      - {label: "MIT's + pitch map, never-ending setting, deployed unfiltered", point: mit_inplace_nem,
+         walk: mit_walk_nem}
     columns:
       - {head: plant, value: across}
       - {head: "controller, front legs x2", value: label}

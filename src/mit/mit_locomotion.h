@@ -127,7 +127,8 @@ std::unique_ptr<control::Controller> MakeMitLocomotion(const model::RobotDescrip
 // The same over an mmc_ctrl in its own process, which must attach within
 // connect_timeout_s (std::runtime_error otherwise). Its map runs there, `stack` (empty)
 // here: the map's forces are read back from the controller's display
-// (ExternalCompensation_B). A controller that stops answering for 1 s ends the run with
+// (ExternalCompensation_B). MIT's estimate stays in that process: OwnEstimate() is the
+// true state throughout. A controller that stops answering for 1 s ends the run with
 // std::runtime_error saying so.
 std::unique_ptr<control::Controller> MakeMitCtrlLocomotion(const model::RobotDescription& robot,
                                                            const MitCtrlParams& p,

@@ -282,10 +282,11 @@ TEST(CliTest, ATerminalShowsAProgressLineAndQuietOrAPipeDoNot) {
   for (std::size_t at = tty.text.find("\r t "); at != std::string::npos; at = tty.text.find("\r t ", at + 1)) {
     ++lines;
   }
-  // a line every 0.25 s of the run's wall time, the first after 0.25 s
+  // a line every 0.25 s of the run's wall time, the first after 0.25 s; on a loaded
+  // machine (a sanitized build beside other tests) each can come a little late
   std::ifstream summary(out + "/summary.json");
   const double wall_s = nlohmann::json::parse(summary)["wall_time_s"].get<double>();
-  EXPECT_GE(static_cast<double>(lines), std::max(1.0, wall_s / 0.25 - 2.0)) << wall_s;
+  EXPECT_GE(static_cast<double>(lines), std::max(1.0, 0.8 * wall_s / 0.25 - 2.0)) << wall_s;
   EXPECT_LE(static_cast<double>(lines), wall_s / 0.25 + 1.0) << wall_s;
   EXPECT_NE(tty.text.find("x real time  pitch "), std::string::npos);
   EXPECT_NE(tty.text.find("\r\033[K{"), std::string::npos) << "the line is erased before the summary";

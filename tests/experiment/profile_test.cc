@@ -77,7 +77,7 @@ TEST(ProfileTest, AnUnknownProfileNamesTheOnesThatExist) {
   } catch (const ConfigError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("learn_in_place.yaml: field 'profile': no profile 'papr'"), std::string::npos) << m;
-    EXPECT_NE(m.find("allowed: never_ending, paper, tuned"), std::string::npos) << m;
+    EXPECT_NE(m.find("allowed: never_ending, never_ending_mit, paper, tuned"), std::string::npos) << m;
   }
 }
 

@@ -1,10 +1,11 @@
 __collection-name__: mmc-parameters
 
 # mmc_ctrl's map for the bench's first half: it learns (the paper's 100 Hz rule, with
-# the stance projection and the one-cycle output filter) from a fresh map
+# the stance projection) from a fresh map
 mmc_enable                 : 1
 mmc_mode                   : 1
 mmc_recommended            : 1
+mmc_output_filter_cycles   : 1
 mmc_seed                   : 1
 mmc_load_map               : 0
 mmc_save_period_s          : 10
