@@ -27,6 +27,7 @@
 #include "Utilities/SharedMemory.h"
 #include "compensators/motor_map/attitude_motor_map.h"
 #include "mit/stack_hook.h"
+#include "sim_messages.h"
 
 namespace {
 
@@ -141,14 +142,9 @@ int main(int argc, char** argv) {
   auto* controller = new MMC_Controller(nullptr);
   MMC_Parameters& params = controller->mmcParameters();
   try {
-    params.initializeFromYamlFile(files.parameters);
-  } catch (const std::exception& e) {
-    std::printf("[MMC] %s: %s\n", files.parameters.c_str(), e.what());
-    return 2;
-  }
-  if (!params.isFullyInitialized()) {
-    std::printf("[MMC] %s: parameters not set: %s\n", files.parameters.c_str(),
-                params.generateUnitializedList().c_str());
+    mmc_cs::LoadParameters(&params, files.parameters);
+  } catch (const std::runtime_error& e) {
+    std::printf("[MMC] %s\n", e.what());
     return 2;
   }
   const double dt_s = 0.002;  // Cheetah-Software's controller_dt on the Mini Cheetah

@@ -29,7 +29,6 @@ struct HostConfig {
   std::string user_parameters;   // the controller's user parameters (MIT's file)
   bool cheater_mode = false;
   double connect_timeout_s = 30.0;  // wall-clock wait for the controller to attach
-  double reply_timeout_s = 1.0;     // wall-clock wait for each answer (MIT's simulator: 1 s)
 };
 
 // Creates the shared memory and waits for a controller to attach and take its
@@ -37,9 +36,10 @@ struct HostConfig {
 // parameter file, and std::runtime_error saying what happened when no controller
 // attaches in time.
 // Thereafter Step throws std::runtime_error when the controller does not answer within
-// reply_timeout_s, with the controller's own error message when it left one.
-// estimate(): MIT's estimate as the controller publishes it for display (position and
-// orientation), and the map's forces from MMC_Controller's arrows (map_display.h).
+// 1 s (MIT's simulator's timeout; 10 s for its first tick), with the controller's own
+// error message when it left one.
+// estimate(): only the map's forces, from MMC_Controller's arrows (map_display.h); MIT's
+// estimate stays in the controller's process (`running` stays false).
 std::unique_ptr<Bridge> MakeHost(const HostConfig& config);
 
 }  // namespace mmc_cs

@@ -118,12 +118,19 @@ def test_the_deployed_map_obeys_the_gamepad_within_one_tick(learned, tmp_path):
     assert abs(on) < 1.0
 
 
-def test_a_killed_mmc_ctrl_leaves_a_clear_error_and_the_map_whole(tmp_path):
-    bench = Bench(tmp_path, "learn.yaml", "learn.mmc.yaml")
+def learning_bench_with_one_killed(folder, which):
+    """A learning bench whose host or mmc_ctrl (`which`) is killed a second after the
+    map's first save; returns the bench and the time of the kill."""
+    bench = Bench(folder, "learn.yaml", "learn.mmc.yaml")
     bench.start_ctrl()
     bench.wait_for_map()
     time.sleep(1.0)
-    bench.ctrl.send_signal(signal.SIGKILL)
+    getattr(bench, which).send_signal(signal.SIGKILL)
+    return bench, time.monotonic()
+
+
+def test_a_killed_mmc_ctrl_leaves_a_clear_error_and_the_map_whole(tmp_path):
+    bench, _ = learning_bench_with_one_killed(tmp_path, "ctrl")
     rc = bench.host.wait(30)
     err = bench.host_err.read_text()
     assert rc == 1, err
@@ -134,12 +141,7 @@ def test_a_killed_mmc_ctrl_leaves_a_clear_error_and_the_map_whole(tmp_path):
 
 
 def test_a_killed_host_leaves_mmc_ctrl_exiting_cleanly(tmp_path):
-    bench = Bench(tmp_path, "learn.yaml", "learn.mmc.yaml")
-    bench.start_ctrl()
-    bench.wait_for_map()
-    time.sleep(1.0)
-    bench.host.send_signal(signal.SIGKILL)
-    killed = time.monotonic()
+    bench, killed = learning_bench_with_one_killed(tmp_path, "host")
     assert bench.ctrl.wait(30) == 0
     # it polls the host's lock every 100 ms
     assert time.monotonic() - killed < 2.0
