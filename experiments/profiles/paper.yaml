@@ -9,6 +9,7 @@ locomotion:
 motor_map:
   mirror_symmetric: false
   stance_projection: none
+  stance_net_force: free
   output_filter_cycles: 0
   map:
     alpha: [1, 1, 5]

@@ -125,3 +125,91 @@ points:
 table: [load_events.0.settle_s, load_events.0.peak_abs_pitch_deg, load_events.0.peak_abs_roll_deg,
         load_events.0.rms_attitude_10s_deg, load_events.1.settle_s, load_events.1.peak_abs_pitch_deg,
         load_events.1.peak_abs_roll_deg, load_events.1.rms_attitude_10s_deg, steady.rms_attitude_deg]
+
+# The tables of docs/RESULTS.md ("Adaptation") and the README (scripts/sweeplib/tables.py).
+tables:
+  - name: adaptation
+    title: "Adaptation: load steps with the maps learning"
+    caption: "`experiments/sweeps/adaptation.yaml`, the tuned profile. A load is attached and later removed;
+      the controller is not told. Each map keeps learning (never-ending: the paper's rule, and beside it the
+      recommended never-ending setting, `--set profile=never_ending` (docs/METHOD.md); the ablation rows
+      undo its seven choices one at a time, and the rows marked not taken measure one more idea, with the
+      paper's rule and in the recommended setting: a map whose cells away from zero error learned to push
+      back, its reference moved within +-3 deg every second while it learned) from the previous load's map
+      (learned 100 s on the unloaded robot, in the same setting) or from an empty map; 10 seeds for a map,
+      one run for a deterministic method. Settle: until the stride-averaged pitch and roll stay within 0.5
+      deg for 2 s, median / worst seed (never: not within the run). Peak |pitch| / |roll|: the worst
+      seed's, deg. RMS: the RMS attitude error over the 10 s after the event, mean ± sd over seeds, deg."
+    across:
+      axis: event
+      head: event
+      section: "### {label}"
+      labels:
+        inplace: "in place, front legs x2.2 at 8 s, x1 at 20 s"
+        lateral: "in place, 4.5 kg at (0.05, -0.05, 0.06) m, 8 s to 20 s"
+        rear: "in place, rear legs x2, 8 s to 20 s"
+        walk: "0.8 m/s, 3 kg at (0.10, 0.03, 0.06) m, 10 s to 25 s"
+    rows: &methods
+      - {label: "MPC-WBIC alone", point: mpc}
+      - {label: "MIT's speed-gated integral", point: integral}
+      - {label: "attitude PI", point: pi}
+      - {label: "L1-adaptive", point: l1}
+      - {label: "L1-adaptive + attitude PI", point: l1_pi}
+      - {label: "pitch map as the paper applies it, from an empty map", point: raw_empty}
+      - {label: "pitch map, from the previous load's map", point: map_prev}
+      - {label: "pitch map, from an empty map", point: map_empty}
+      - {label: "attitude map, from the previous load's map", point: att_prev}
+      - {label: "attitude map, from an empty map", point: att_empty}
+      - {label: "pitch map + attitude PI, from the previous load's map", point: map_pi_prev}
+      - {label: "pitch map, recommended never-ending setting, from the previous load's map", point: rec_prev}
+      - {label: "pitch map, recommended never-ending setting, from an empty map", point: rec_empty}
+      - {label: "attitude map, recommended never-ending setting, from the previous load's map", point: att_rec_prev}
+      - {label: "attitude map, recommended never-ending setting, from an empty map", point: att_rec_empty}
+      - {label: "ablation: the recommended setting, its exploration not scaled to the error", point: rec_no_explore_prev}
+      - {label: "ablation: the same, the gain floor at 0.5", point: rec_no_gain_prev}
+      - {label: "ablation: the same, the neighbourhood floor at 3", point: rec_no_radius_prev}
+      - {label: "ablation: the same, the output rate's floor at 0.2", point: rec_no_eta_prev}
+      - {label: "ablation: the same, exploring (2, 0, 10) N", point: rec_no_alpha_prev}
+      - {label: "ablation: the same, the stance projection with lateral forces (own_axis)", point: rec_no_sagittal_prev}
+      - {label: "ablation: the same, exploration not antithetic", point: rec_no_anti_prev}
+      - {label: "not taken: pitch map whose cells learned to push back, the paper's rule", point: push_prev}
+      - {label: "not taken: the same in the recommended setting", point: rec_push_prev}
+    columns:
+      - {head: method, value: label}
+      - {head: "attach: settle", value: settle, event: 0, key: 0.settle}
+      - {head: "attach: peak", value: worst, key: 0.peak,
+         metric: [load_events.0.peak_abs_pitch_deg, load_events.0.peak_abs_roll_deg]}
+      - {head: "attach: RMS 10 s", value: stats, metric: load_events.0.rms_attitude_10s_deg, key: 0.rms}
+      - {head: "removal: settle", value: settle, event: 1, key: 1.settle}
+      - {head: "removal: peak", value: worst, key: 1.peak,
+         metric: [load_events.1.peak_abs_pitch_deg, load_events.1.peak_abs_roll_deg]}
+      - {head: "removal: RMS 10 s", value: stats, metric: load_events.1.rms_attitude_10s_deg, key: 1.rms}
+      - {head: falls, value: falls, key: falls}
+  - name: adaptation.none
+    title: "No load, 60 s"
+    level: 3
+    caption: "In place on the unloaded robot for 64 s, measured from 4 s: a never-ending map must leave it as
+      it is."
+    where: {event: none}
+    rows: *methods
+    columns:
+      - {head: method, value: label}
+      - {head: RMS attitude error, value: stats, metric: steady.rms_attitude_deg, key: rms}
+      - {head: roll ripple, value: stats, metric: steady.ripple_roll_deg, key: ripple_roll}
+      - {head: peak abs(roll), value: stats, metric: steady.peak_abs_roll_deg, key: peak_roll}
+      - {head: abs(mean pitch), value: abs, metric: steady.mean_pitch_deg}
+      - {head: falls, value: falls}
+  - name: adaptation.readme
+    rows:
+      - {label: "in place, front legs x2.2: attach", point: mpc, where: {event: inplace}, event: 0}
+      - {label: "in place, front legs x2.2: removal", point: mpc, where: {event: inplace}, event: 1}
+      - {label: "0.8 m/s, 3 kg payload: attach", point: mpc, where: {event: walk}, event: 0}
+      - {label: "0.8 m/s, 3 kg payload: removal", point: mpc, where: {event: walk}, event: 1}
+    columns:
+      - {head: "settle, median / worst seed", value: label}
+      - {head: "MPC-WBIC alone", value: settle, point: mpc}
+      - {head: "attitude PI", value: settle, point: pi}
+      - {head: "L1-adaptive + PI", value: settle, point: l1_pi}
+      - {head: "pitch map, never-ending (the paper's rule)", value: settle, point: map_prev}
+      - {head: "pitch map, recommended never-ending setting", value: settle, point: rec_prev}
+      - {head: "attitude map, recommended never-ending setting", value: settle, point: att_rec_prev}

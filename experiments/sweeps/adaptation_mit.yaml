@@ -26,3 +26,30 @@ points:
 table: [load_events.0.settle_s, load_events.0.peak_abs_pitch_deg, load_events.0.peak_abs_roll_deg,
         load_events.0.rms_attitude_10s_deg, load_events.1.settle_s, load_events.1.peak_abs_pitch_deg,
         load_events.1.peak_abs_roll_deg, load_events.1.rms_attitude_10s_deg, steady.rms_attitude_deg]
+
+# The table of docs/RESULTS.md ("Adaptation") and docs/MIT_BACKEND.md (scripts/sweeplib/tables.py).
+tables:
+  - name: adaptation_mit
+    title: "Beside MIT's controller: in place, front legs x2.2 at 14 s, x1 at 26 s"
+    level: 3
+    caption: "`experiments/sweeps/adaptation_mit.yaml`, `locomotion.backend: mit` (MIT's stack, its Kalman
+      estimator, the map through MMC_Controller's hook); the map on from 10 s, learned beside MIT's
+      controller for 100 s on the unloaded robot. The same columns as above."
+    rows:
+      - {label: "MIT's stack alone", point: mpc}
+      - {label: "pitch map, the paper's rule, from the previous load's map", point: map_prev}
+      - {label: "pitch map, the paper's rule, from an empty map", point: map_empty}
+      - {label: "pitch map, recommended never-ending setting, from the previous load's map", point: rec_prev}
+      - {label: "pitch map, recommended never-ending setting, from an empty map", point: rec_empty}
+    columns:
+      - {head: method, value: label}
+      - {head: "attach: settle", value: settle, event: 0, key: 0.settle}
+      - {head: "attach: peak", value: worst, key: 0.peak,
+         metric: [load_events.0.peak_abs_pitch_deg, load_events.0.peak_abs_roll_deg]}
+      - {head: "attach: RMS 10 s", value: stats, metric: load_events.0.rms_attitude_10s_deg, key: 0.rms}
+      - {head: "removal: settle", value: settle, event: 1, key: 1.settle}
+      - {head: "removal: peak", value: worst, key: 1.peak,
+         metric: [load_events.1.peak_abs_pitch_deg, load_events.1.peak_abs_roll_deg]}
+      - {head: "removal: RMS 10 s", value: stats, metric: load_events.1.rms_attitude_10s_deg, key: 1.rms}
+      - {head: "roll sd, 10-40 s", value: stats, metric: steady.std_roll_deg, key: std_roll}
+      - {head: falls, value: falls}

@@ -77,3 +77,93 @@ points:
            "motor_map.load_file={point:attitude_map@case=none,setting=walk_1mps}/map.bin"]}
 table: [steady.mean_pitch_deg, steady.mean_roll_deg, steady.rms_attitude_deg, steady.ripple_roll_deg]
 table_absolute: true
+
+# The tables of docs/RESULTS.md ("Load grid"; its caption and its targets are
+# scripts/results.py's) (scripts/sweeplib/tables.py).
+tables:
+  - name: load_grid
+    across: {axis: setting, section: "### {label}", labels: {in_place: in_place, walk_1mps: walk_1mps}}
+    rows:
+      - {label: "none", point: mpc, where: {case: "none"}}
+      - {label: "front_x1.25", point: mpc, where: {case: "front_x1.25"}}
+      - {label: "front_x1.75", point: mpc, where: {case: "front_x1.75"}}
+      - {label: "front_x2", point: mpc, where: {case: "front_x2"}}
+      - {label: "front_x3", point: mpc, where: {case: "front_x3"}}
+      - {label: "rear_x1.5", point: mpc, where: {case: "rear_x1.5"}}
+      - {label: "fr_leg_x3", point: mpc, where: {case: "fr_leg_x3"}}
+      - {label: "payload_2kg_front", point: mpc, where: {case: "payload_2kg_front"}}
+      - {label: "payload_3kg_rear_left", point: mpc, where: {case: "payload_3kg_rear_left"}}
+      - {label: "payload_4.5kg_front_right", point: mpc, where: {case: "payload_4.5kg_front_right"}}
+    columns:
+      - {head: case, value: label}
+      - {head: "MPC-WBIC: pitch / roll, RMS att.", point: mpc, value: template, text: "{p} / {r}, {rms}",
+         parts: {p: {value: abs, spread: false, metric: steady.mean_pitch_deg}, r: {value: abs, spread: false, metric: steady.mean_roll_deg},
+                 rms: {value: abs, spread: false, metric: steady.rms_attitude_deg}}}
+      - {head: "pitch_map: pitch / roll, RMS att., falls", point: pitch_map, value: template, text: "{p} / {r}, {rms}, {fell}",
+         parts: {p: {value: abs, spread: false, metric: steady.mean_pitch_deg}, r: {value: abs, spread: false, metric: steady.mean_roll_deg},
+                 rms: {value: abs, spread: false, metric: steady.rms_attitude_deg}, fell: {value: fell}}}
+      - {head: "pitch_map_raw: pitch / roll, RMS att., falls", point: pitch_map_raw, value: template, text: "{p} / {r}, {rms}, {fell}",
+         parts: {p: {value: abs, spread: false, metric: steady.mean_pitch_deg}, r: {value: abs, spread: false, metric: steady.mean_roll_deg},
+                 rms: {value: abs, spread: false, metric: steady.rms_attitude_deg}, fell: {value: fell}}}
+      - {head: "attitude_map: pitch / roll, RMS att., falls", point: attitude_map, value: template, text: "{p} / {r}, {rms}, {fell}",
+         parts: {p: {value: abs, spread: false, metric: steady.mean_pitch_deg}, r: {value: abs, spread: false, metric: steady.mean_roll_deg},
+                 rms: {value: abs, spread: false, metric: steady.rms_attitude_deg}, fell: {value: fell}}}
+      - {head: "attitude_map_scaled: pitch / roll, RMS att., falls", point: attitude_map_scaled, value: template, text: "{p} / {r}, {rms}, {fell}",
+         parts: {p: {value: abs, spread: false, metric: steady.mean_pitch_deg}, r: {value: abs, spread: false, metric: steady.mean_roll_deg},
+                 rms: {value: abs, spread: false, metric: steady.rms_attitude_deg}, fell: {value: fell}}}
+      - {head: "attitude_map_phased: pitch / roll, RMS att., falls", point: attitude_map_phased, value: template, text: "{p} / {r}, {rms}, {fell}",
+         parts: {p: {value: abs, spread: false, metric: steady.mean_pitch_deg}, r: {value: abs, spread: false, metric: steady.mean_roll_deg},
+                 rms: {value: abs, spread: false, metric: steady.rms_attitude_deg}, fell: {value: fell}}}
+      - {head: "attitude_map_25hz: pitch / roll, RMS att., falls", point: attitude_map_25hz, value: template, text: "{p} / {r}, {rms}, {fell}",
+         parts: {p: {value: abs, spread: false, metric: steady.mean_pitch_deg}, r: {value: abs, spread: false, metric: steady.mean_roll_deg},
+                 rms: {value: abs, spread: false, metric: steady.rms_attitude_deg}, fell: {value: fell}}}
+      - {head: "attitude_map_roll_torque: pitch / roll, RMS att., falls", point: attitude_map_roll_torque, value: template, text: "{p} / {r}, {rms}, {fell}",
+         parts: {p: {value: abs, spread: false, metric: steady.mean_pitch_deg}, r: {value: abs, spread: false, metric: steady.mean_roll_deg},
+                 rms: {value: abs, spread: false, metric: steady.rms_attitude_deg}, fell: {value: fell}}}
+      - {head: "pitch_map_never_ending: pitch / roll, RMS att., falls", point: pitch_map_never_ending, value: template, text: "{p} / {r}, {rms}, {fell}",
+         parts: {p: {value: abs, spread: false, metric: steady.mean_pitch_deg}, r: {value: abs, spread: false, metric: steady.mean_roll_deg},
+                 rms: {value: abs, spread: false, metric: steady.rms_attitude_deg}, fell: {value: fell}}}
+      - {head: "attitude_map_never_ending: pitch / roll, RMS att., falls", point: attitude_map_never_ending, value: template, text: "{p} / {r}, {rms}, {fell}",
+         parts: {p: {value: abs, spread: false, metric: steady.mean_pitch_deg}, r: {value: abs, spread: false, metric: steady.mean_roll_deg},
+                 rms: {value: abs, spread: false, metric: steady.rms_attitude_deg}, fell: {value: fell}}}
+  - name: load_grid.structure
+    title: "The attitude map's structure"
+    level: 3
+    caption: "In place: one map over (pitch, pitch rate, roll, roll rate) against a pitch map and a roll map
+      whose forces add (`attitude_map`)."
+    rows:
+      - {label: "payload_3kg_rear_left", structure: split, point: attitude_map, where: {case: "payload_3kg_rear_left", setting: in_place}}
+      - {label: "payload_3kg_rear_left", structure: joint, point: structure_joint, where: {case: "payload_3kg_rear_left", setting: in_place}}
+      - {label: "payload_4.5kg_front_right", structure: split, point: attitude_map, where: {case: "payload_4.5kg_front_right", setting: in_place}}
+      - {label: "payload_4.5kg_front_right", structure: joint, point: structure_joint, where: {case: "payload_4.5kg_front_right", setting: in_place}}
+    columns:
+      - {head: case, value: label}
+      - {head: structure, value: text, of: structure}
+      - {group: attitude}
+      - {head: falls, value: fell}
+  - name: load_grid.steps
+    title: "The payload step while walking"
+    level: 3
+    caption: "`experiments/loads/payload_step_walk.yaml`; each map starts from the one it learned on the
+      unloaded robot at 1 m/s and keeps learning. Peak |pitch| / |roll| after each event, deg; settle: until
+      the stride-averaged pitch and roll stay within 0.5 deg for 2 s (median over seeds)."
+    rows:
+      - {label: mpc, point: step_mpc}
+      - {label: attitude_pi, point: step_attitude_pi}
+      - {label: pitch_map, point: step_pitch_map}
+      - {label: pitch_map_raw, point: step_pitch_map_raw}
+      - {label: attitude_map, point: step_attitude_map}
+      - {label: attitude_map_scaled, point: step_attitude_map_scaled}
+      - {label: attitude_map_phased, point: step_attitude_map_phased}
+      - {label: attitude_map_25hz, point: step_attitude_map_25hz}
+      - {label: attitude_map_roll_torque, point: step_attitude_map_roll_torque}
+      - {label: attitude_map_and_pi, point: step_attitude_map_and_pi}
+    columns:
+      - {head: method, value: label}
+      - {head: "attach: peak, settle", value: template, text: "{p} / {r}, {settle}",
+         parts: {p: {value: stats, spread: false, metric: load_events.0.peak_abs_pitch_deg},
+                 r: {value: stats, spread: false, metric: load_events.0.peak_abs_roll_deg}, settle: {value: settled, event: 0}}}
+      - {head: "removal: peak, settle", value: template, text: "{p} / {r}, {settle}",
+         parts: {p: {value: stats, spread: false, metric: load_events.1.peak_abs_pitch_deg},
+                 r: {value: stats, spread: false, metric: load_events.1.peak_abs_roll_deg}, settle: {value: settled, event: 1}}}
+      - {head: falls, value: fell}

@@ -69,3 +69,110 @@ points:
   - {name: mit_speed_0.5, scenario: ../mit/walk_1mps.yaml, seeds: [1], set: [*mit_walk, *off, *nominal, locomotion.command.vx_mps=0.5]}
   - {name: mit_speed_1, scenario: ../mit/walk_1mps.yaml, seeds: [1], set: [*mit_walk, *off, *nominal, locomotion.command.vx_mps=1]}
   - {name: mit_speed_1.5, scenario: ../mit/walk_1mps.yaml, seeds: [1], set: [*mit_walk, *off, *nominal, locomotion.command.vx_mps=1.5]}
+
+# The tables of docs/MIT_BACKEND.md (scripts/sweeplib/tables.py); mit.points lends its
+# figures to the prose.
+tables:
+  - name: mit.side
+    caption: "Front legs' mass x2, 10 seeds for a map (mean ± sd over seeds), one run without; in place the
+      last 25 s, at 1 m/s the last 8 s (ours) and 16 s (MIT's):"
+    rows:
+      - {label: "in place: abs(mean pitch)", paper: "4.5 -> -0.1", at: inplace, point: "ours_{at}_mpc", value: abs, metric: steady.mean_pitch_deg}
+      - {label: "in place: RMS attitude error", paper: "-", at: inplace, point: "ours_{at}_mpc", value: stats, metric: steady.rms_attitude_deg}
+      - {label: "in place: roll ripple", paper: "-", at: inplace, point: "ours_{at}_mpc", value: stats, metric: steady.ripple_roll_deg}
+      - {label: "in place: peak abs(roll)", paper: "-", at: inplace, point: "ours_{at}_mpc", value: stats, metric: steady.peak_abs_roll_deg}
+      - {label: "in place: mean vx [m/s]", paper: "-", at: inplace, point: "ours_{at}_mpc", value: stats, metric: steady.mean_vx_mps}
+      - {label: "in place: falls", paper: "-", at: inplace, point: "ours_{at}_mpc", value: fell}
+      - {label: "1 m/s: abs(mean pitch)", paper: "5 -> 0.7 ± 0.5", at: walk, point: "ours_{at}_mpc", value: abs, metric: steady.mean_pitch_deg}
+      - {label: "1 m/s: RMS attitude error", paper: "-", at: walk, point: "ours_{at}_mpc", value: stats, metric: steady.rms_attitude_deg}
+      - {label: "1 m/s: roll ripple", paper: "-", at: walk, point: "ours_{at}_mpc", value: stats, metric: steady.ripple_roll_deg}
+      - {label: "1 m/s: peak abs(roll)", paper: "-", at: walk, point: "ours_{at}_mpc", value: stats, metric: steady.peak_abs_roll_deg}
+      - {label: "1 m/s: mean vx [m/s]", paper: "-", at: walk, point: "ours_{at}_mpc", value: stats, metric: steady.mean_vx_mps}
+      - {label: "1 m/s: falls", paper: "-", at: walk, point: "ours_{at}_mpc", value: fell}
+    columns:
+      - {head: front legs x2 (deg), value: label}
+      - {head: "paper (MIT's stack)", value: text, of: paper}
+      - {head: "ours alone", point: "ours_{at}_mpc"}
+      - {head: "ours + pitch map", point: "ours_{at}_map"}
+      - {head: "ours + attitude map", point: "ours_{at}_att"}
+      - {head: "MIT's alone", point: "mit_{at}_mpc"}
+      - {head: "MIT's + pitch map", point: "mit_{at}_map"}
+      - {head: "MIT's + attitude map", point: "mit_{at}_att"}
+  - name: mit.points
+    rows:
+      - {label: ours_inplace_mpc, point: ours_inplace_mpc, key: ours.inplace.mpc}
+      - {label: ours_inplace_map, point: ours_inplace_map, key: ours.inplace.map, base: ours_inplace_mpc}
+      - {label: ours_inplace_att, point: ours_inplace_att, key: ours.inplace.att, base: ours_inplace_mpc}
+      - {label: ours_walk_mpc, point: ours_walk_mpc, key: ours.walk.mpc}
+      - {label: ours_walk_map, point: ours_walk_map, key: ours.walk.map, base: ours_walk_mpc}
+      - {label: ours_walk_att, point: ours_walk_att, key: ours.walk.att, base: ours_walk_mpc}
+      - {label: mit_inplace_mpc, point: mit_inplace_mpc, key: mit.inplace.mpc}
+      - {label: mit_inplace_map, point: mit_inplace_map, key: mit.inplace.map, base: mit_inplace_mpc}
+      - {label: mit_inplace_att, point: mit_inplace_att, key: mit.inplace.att, base: mit_inplace_mpc}
+      - {label: mit_walk_mpc, point: mit_walk_mpc, key: mit.walk.mpc}
+      - {label: mit_walk_map, point: mit_walk_map, key: mit.walk.map, base: mit_walk_mpc}
+      - {label: mit_walk_att, point: mit_walk_att, key: mit.walk.att, base: mit_walk_mpc}
+    columns:
+      - {head: point, value: label}
+      - {head: abs(mean pitch), value: abs, metric: steady.mean_pitch_deg, key: pitch}
+      - {head: cut, value: cut, metric: steady.mean_pitch_deg, base: base, key: cut}
+      - {head: cut of RMS, value: cut, metric: steady.rms_attitude_deg, base: base, key: rms_cut}
+      - {head: falls, value: fell, key: falls}
+  - name: mit.late
+    caption: "The maps beside MIT's controller switched on at 9 s, 2.5 s into its trot, rather than with its
+      first step (the table above); measured from 10 s (in place) and 12 s (1 m/s):"
+    rows:
+      - {label: "in place, pitch map", point: mit_inplace_map_late, key: inplace.map}
+      - {label: "in place, attitude map", point: mit_inplace_att_late, key: inplace.att}
+      - {label: "1 m/s, pitch map", point: mit_walk_map_late, key: walk.map}
+      - {label: "1 m/s, attitude map", point: mit_walk_att_late, key: walk.att}
+    columns:
+      - {head: "MIT's stack, front legs x2", value: label}
+      - {head: abs(mean pitch), value: abs, metric: steady.mean_pitch_deg}
+      - {head: RMS attitude error, value: stats, metric: steady.rms_attitude_deg}
+      - {head: roll ripple, value: stats, metric: steady.ripple_roll_deg}
+      - {head: peak abs(roll), value: stats, metric: steady.peak_abs_roll_deg}
+      - {head: falls, value: fell, key: falls}
+  - name: mit.speeds
+    caption: "Unloaded, each stack alone: mean pitch [deg] (mean vx [m/s]), the last 8 s (ours) and 16 s
+      (MIT's) of the run:"
+    rows:
+      - {label: "ours", s: ours, point: ours_speed_0, key: ours}
+      - {label: "MIT's", s: mit, point: mit_speed_0, key: mit}
+    columns:
+      - {head: stack, value: label}
+      - {head: 0 m/s, point: "{s}_speed_0", value: template, if_fell: fell, text: "{pitch} ({vx})",
+         parts: {pitch: {value: stats, spread: false, metric: steady.mean_pitch_deg},
+                 vx: {value: stats, spread: false, metric: steady.mean_vx_mps}}}
+      - {head: pitch, point: "{s}_speed_0", value: stats, spread: false, metric: steady.mean_pitch_deg, hidden: true,
+         key: speed_0.pitch}
+      - {head: 0.5 m/s, point: "{s}_speed_0.5", value: template, if_fell: fell, text: "{pitch} ({vx})",
+         parts: {pitch: {value: stats, spread: false, metric: steady.mean_pitch_deg},
+                 vx: {value: stats, spread: false, metric: steady.mean_vx_mps}}}
+      - {head: pitch, point: "{s}_speed_0.5", value: stats, spread: false, metric: steady.mean_pitch_deg, hidden: true,
+         key: speed_0.5.pitch}
+      - {head: 1 m/s, point: "{s}_speed_1", value: template, if_fell: fell, text: "{pitch} ({vx})",
+         parts: {pitch: {value: stats, spread: false, metric: steady.mean_pitch_deg},
+                 vx: {value: stats, spread: false, metric: steady.mean_vx_mps}}}
+      - {head: pitch, point: "{s}_speed_1", value: stats, spread: false, metric: steady.mean_pitch_deg, hidden: true,
+         key: speed_1.pitch}
+      - {head: 1.5 m/s, point: "{s}_speed_1.5", value: template, if_fell: fell, text: "{pitch} ({vx})",
+         parts: {pitch: {value: stats, spread: false, metric: steady.mean_pitch_deg},
+                 vx: {value: stats, spread: false, metric: steady.mean_vx_mps}}}
+      - {head: pitch, point: "{s}_speed_1.5", value: stats, spread: false, metric: steady.mean_pitch_deg, hidden: true,
+         key: speed_1.5.pitch}
+  - name: mit.learning
+    caption: "While each map learns in place (the last 20 s of its 100 s), mean ± sd over 10 seeds:"
+    rows:
+      - {label: "ours, pitch map", point: ours_learn, key: ours.learn}
+      - {label: "ours, attitude map", point: ours_learn_att, key: ours.learn_att}
+      - {label: "MIT's, pitch map", point: mit_learn, key: mit.learn}
+      - {label: "MIT's, attitude map", point: mit_learn_att, key: mit.learn_att}
+    columns:
+      - {head: "stack, map", value: label}
+      - {head: abs(mean pitch), value: abs, metric: steady.mean_pitch_deg}
+      - {head: roll sd, value: stats, metric: steady.std_roll_deg}
+      - {head: peak abs(roll), value: stats, metric: steady.peak_abs_roll_deg}
+      - {head: RMS attitude error, value: stats, metric: steady.rms_attitude_deg}
+      - {head: falls, value: fell, key: falls}
+      - {head: roll sd, value: stats, spread: false, metric: steady.std_roll_deg, hidden: true, key: std_roll_deg}

@@ -5,7 +5,10 @@
 # pitch map and the attitude map learned in place for 100 s beside that controller on that
 # plant (the paper's 4.5 -> -0.1 deg and 5 -> 0.7 +- 0.5 deg), and beside MIT's the pitch
 # map in the recommended never-ending setting, deployed as it is and unfiltered (the
-# profile never_ending_mit), and the attitude map so. The unloaded trot at four speeds. Needs the
+# profile never_ending_mit), and the attitude map so; the same two maps with the least net
+# force their moment allows (motor_map.stance_net_force: least), and two ways out of a
+# deployed map's stuck lean (it keeps learning, or it learned with its reference moved).
+# The unloaded trot at four speeds. Needs the
 # cheetah-mmc of a build with MMC_CHEETAH_SOFTWARE=ON:
 #   CHEETAH_MMC_CLI=build-mit/bin/cheetah-mmc python3 scripts/sweep.py run experiments/sweeps/plants.yaml
 # Its tables are declared below; scripts/results.py renders them into docs/MIT_BACKEND.md.
@@ -21,6 +24,9 @@ defs:
   mit_walk: &mit_walk [log.metrics_start_s=12]
   ne: &ne [profile=never_ending]
   ne_mit: &ne_mit [profile=never_ending_mit]
+  least: &least [motor_map.stance_net_force=least]
+  # the reference moved within +-3 deg every second until 90 s while the map learns
+  excursions: &excursions [motor_map.excursion_deg=3, motor_map.excursion_hold_s=1, motor_map.excursion_until_s=90]
 grid:
   plant.engine: [mujoco, mit]
 points:
@@ -70,6 +76,25 @@ points:
      set: [*ne_mit, *on, *att, "motor_map.load_file={point:mit_learn_ne_att}/map.bin"]}
   - {name: mit_walk_nem_att, scenario: ../mit/walk_1mps.yaml,
      set: [*ne_mit, *mit_walk, *on, *att, "motor_map.load_file={point:mit_learn_ne_att}/map.bin"]}
+  # the same two maps learned and deployed with the least net force their moment allows
+  # (motor_map.stance_net_force: least)
+  - {name: mit_learn_nel, scenario: ../mit/learn_in_place.yaml, set: [*ne, *least]}
+  - {name: mit_inplace_neml, scenario: ../mit/test_in_place.yaml,
+     set: [*ne_mit, *least, *on, "motor_map.load_file={point:mit_learn_nel}/map.bin"]}
+  - {name: mit_walk_neml, scenario: ../mit/walk_1mps.yaml,
+     set: [*ne_mit, *least, *mit_walk, *on, "motor_map.load_file={point:mit_learn_nel}/map.bin"]}
+  - {name: mit_learn_nel_att, scenario: ../mit/learn_in_place.yaml, set: [*ne, *least, *att]}
+  - {name: mit_inplace_neml_att, scenario: ../mit/test_in_place.yaml,
+     set: [*ne_mit, *least, *on, *att, "motor_map.load_file={point:mit_learn_nel_att}/map.bin"]}
+  - {name: mit_walk_neml_att, scenario: ../mit/walk_1mps.yaml,
+     set: [*ne_mit, *least, *mit_walk, *on, *att, "motor_map.load_file={point:mit_learn_nel_att}/map.bin"]}
+  # two ways out of a deployed map's stuck lean: it keeps learning (never-ending), or it
+  # learned with its reference moved, so that cells away from zero error learned to push
+  - {name: mit_inplace_neml_ne, scenario: ../mit/test_in_place.yaml,
+     set: [*ne_mit, *least, *on, motor_map.mode=never_ending, "motor_map.load_file={point:mit_learn_nel}/map.bin"]}
+  - {name: mit_learn_nelx, scenario: ../mit/learn_in_place.yaml, set: [*ne, *least, *excursions]}
+  - {name: mit_inplace_nemlx, scenario: ../mit/test_in_place.yaml,
+     set: [*ne_mit, *least, *on, "motor_map.load_file={point:mit_learn_nelx}/map.bin"]}
   # the unloaded trot at 0, 0.5, 1 and 1.5 m/s
   - {name: ours_speed_0, scenario: ../paper/walk_1mps.yaml, seeds: [1], set: [*ours_walk, *off, *nominal, locomotion.command.vx_mps=0]}
   - {name: ours_speed_0.5, scenario: ../paper/walk_1mps.yaml, seeds: [1], set: [*ours_walk, *off, *nominal, locomotion.command.vx_mps=0.5]}
@@ -98,6 +123,14 @@ tables:
          base: mit_inplace_mpc, learn: mit_learn_ne}
       - {label: "MIT's + attitude map, never-ending setting, deployed unfiltered", point: mit_inplace_nem_att,
          base: mit_inplace_mpc, learn: mit_learn_ne_att}
+      - {label: "MIT's + pitch map, never-ending setting, least net force, deployed unfiltered",
+         point: mit_inplace_neml, base: mit_inplace_mpc, learn: mit_learn_nel}
+      - {label: "MIT's + pitch map, never-ending setting, least net force, deployed still learning",
+         point: mit_inplace_neml_ne, base: mit_inplace_mpc, learn: mit_learn_nel}
+      - {label: "MIT's + pitch map, never-ending setting, least net force, learned with excursions",
+         point: mit_inplace_nemlx, base: mit_inplace_mpc, learn: mit_learn_nelx}
+      - {label: "MIT's + attitude map, never-ending setting, least net force, deployed unfiltered",
+         point: mit_inplace_neml_att, base: mit_inplace_mpc, learn: mit_learn_nel_att}
     columns:
       - {head: plant, value: across}
       - {head: "controller, map", value: label}
@@ -111,6 +144,27 @@ tables:
       - {head: falls, value: falls, key: falls}
       - {head: "learning: roll sd [deg]", value: stats, metric: steady.std_roll_deg, of: learn, key: learn_roll_sd}
       - {head: "learning: falls", value: falls, of: learn, key: learn_falls}
+  - name: plants.force
+    caption: "In place, front legs x2, the pitch map beside MIT's controller in the never-ending setting,
+      deployed unfiltered: what it pushes the robot with, the mean over the last 25 s of the net force of
+      its stance feet and of its pitch moment about the COM (B; + forward, + up: the force on the ground),
+      and the attitude it leaves."
+    across: *plants
+    rows:
+      - {label: "stance net force free", point: mit_inplace_nem}
+      - {label: "least net force", point: mit_inplace_neml}
+      - {label: "least net force, deployed still learning", point: mit_inplace_neml_ne}
+      - {label: "least net force, learned with excursions", point: mit_inplace_nemlx}
+    columns:
+      - {head: plant, value: across}
+      - {head: map, value: label}
+      - {head: "net force f_x [N]", value: stats, metric: "motor_map.mean_stance_force_B_n[0]", digits: 1, key: fx}
+      - {head: "net force f_z [N]", value: stats, metric: "motor_map.mean_stance_force_B_n[2]", digits: 1, key: fz}
+      - {head: "pitch moment [N m]", value: stats, metric: "motor_map.mean_moment_B_nm[1]", digits: 1, key: my}
+      - {head: "abs(mean pitch) [deg]", value: abs, metric: steady.mean_pitch_deg, key: pitch}
+      - {head: "roll sd [deg]", value: stats, metric: steady.std_roll_deg, key: roll_sd}
+      - {head: "RMS attitude error [deg]", value: stats, metric: steady.rms_attitude_deg, key: rms}
+      - {head: falls, value: falls, key: falls}
   - name: plants.walk
     caption: "At 1 m/s, front legs x2: the last 8 s (ours) and 16 s (MIT's), the maps learned in place; the
       paper's 5 -> 0.7 ± 0.5 deg is MIT's controller on MIT's simulator."
@@ -127,6 +181,10 @@ tables:
          base: mit_walk_mpc}
       - {label: "MIT's + attitude map, never-ending setting, deployed unfiltered", point: mit_walk_nem_att,
          base: mit_walk_mpc}
+      - {label: "MIT's + pitch map, never-ending setting, least net force, deployed unfiltered",
+         point: mit_walk_neml, base: mit_walk_mpc}
+      - {label: "MIT's + attitude map, never-ending setting, least net force, deployed unfiltered",
+         point: mit_walk_neml_att, base: mit_walk_mpc}
     columns:
       - {head: plant, value: across}
       - {head: "controller, map", value: label}
@@ -168,6 +226,8 @@ tables:
       - {label: "MIT's + pitch map, never-ending setting", point: mit_inplace_ne, walk: mit_walk_ne}
       - {label: "MIT's + pitch map, never-ending setting, deployed unfiltered", point: mit_inplace_nem,
          walk: mit_walk_nem}
+      - {label: "MIT's + pitch map, never-ending setting, least net force, deployed unfiltered",
+         point: mit_inplace_neml, walk: mit_walk_neml}
     columns:
       - {head: plant, value: across}
       - {head: "controller, front legs x2", value: label}

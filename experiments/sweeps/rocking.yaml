@@ -50,3 +50,31 @@ points:
      set: [*test, *att, "motor_map.load_file={point:learn_att}/map.bin"]}
 table: [steady.mean_pitch_deg, steady.rms_attitude_deg, steady.ripple_roll_deg, steady.peak_abs_roll_deg,
         motor_map.mean_moment_B_nm]
+
+# The table of docs/ROCKING.md (scripts/sweeplib/tables.py).
+tables:
+  - name: rocking
+    caption: "In place, front legs x2, tuned profile, the map always on (3 seeds where it learns): the whole
+      attitude, deg, and the mean roll moment of the map's (or the couple's) stance forces about the COM, N
+      m."
+    across: {axis: locomotion.gait, section: "**{label}**", labels: {trot: trot, pace: pace, bound: bound}}
+    rows:
+      - {label: "MPC-WBIC alone", point: mpc}
+      - {label: "the map, forces as the paper applies them", point: map_raw}
+      - {label: "  the same, its f_z zeroed", point: raw_no_fz}
+      - {label: "  the same, f_x only", point: raw_fx_only}
+      - {label: "  the same, on one diagonal pair (FR, HL) only", point: raw_one_pair}
+      - {label: "  the same, smoothed over a gait cycle", point: raw_filtered}
+      - {label: "a constant 15 N fore-aft couple of vertical forces", point: couple}
+      - {label: "  the same, projected for the stance feet onto pitch", point: couple_projected}
+      - {label: "the map learned and applied with the stance projection", point: map_projected_only}
+      - {label: "  and smoothed over a gait cycle (recommended)", point: map}
+      - {label: "the attitude map, forces as the paper applies them", point: att_raw}
+      - {label: "the attitude map, projected and smoothed", point: att}
+    columns:
+      - {head: run, value: label}
+      - {head: seeds, value: runs}
+      - {group: attitude}
+      - {head: falls, value: fell}
+      - {head: ripple, value: abs, metric: steady.ripple_roll_deg, spread: false, hidden: true, key: ripple_roll_deg}
+      - {head: RMS, value: abs, metric: steady.rms_attitude_deg, spread: false, hidden: true, key: rms_attitude_deg}

@@ -38,3 +38,59 @@ points:
   - {name: cand_mpc_weights_10, grid: {locomotion.command.vx_mps: [1.0]},
      set: ["locomotion.mpc.weights=[10,10,10,2,2,50,0,0,0.3,0.2,0.2,0.1]"]}
 table: [steady.mean_pitch_deg, steady.mean_vx_mps, steady.mean_planned_my_B_nm, steady.mean_ground_my_B_nm]
+
+# The tables of docs/WALKING.md (scripts/sweeplib/tables.py).
+tables:
+  - name: walking
+    caption: "Mean pitch [deg, + nose-down] of the unloaded trot, last 8 s of 12 (mean vx [m/s]):"
+    rows: &fixes
+      - {label: "before: lever arms held, stance feet damped to zero velocity", point: fix_both_off}
+      - {label: "stance feet damped to their expected velocity only", point: fix_damping_only}
+      - {label: "predicted lever arms only", point: fix_arms_only}
+      - {label: "no stance damping, lever arms held", point: fix_no_damping_held_arms}
+      - {label: "after: predicted lever arms, damping to the expected velocity (default)", point: fix_both_on}
+      - {label: "after, MPC-only mode (no WBIC)", point: fix_mpc_only}
+    columns:
+      - {head: controller, value: label}
+      - {head: 0 m/s, where: {locomotion.command.vx_mps: 0.0}, value: template, if_fell: fell, text: "{pitch} ({vx})",
+         parts: {pitch: {value: stats, metric: steady.mean_pitch_deg}, vx: {value: stats, metric: steady.mean_vx_mps}}}
+      - {head: 0.5 m/s, where: {locomotion.command.vx_mps: 0.5}, value: template, if_fell: fell, text: "{pitch} ({vx})",
+         parts: {pitch: {value: stats, metric: steady.mean_pitch_deg}, vx: {value: stats, metric: steady.mean_vx_mps}}}
+      - {head: 1 m/s, where: {locomotion.command.vx_mps: 1.0}, value: template, if_fell: fell, text: "{pitch} ({vx})",
+         parts: {pitch: {value: stats, metric: steady.mean_pitch_deg}, vx: {value: stats, metric: steady.mean_vx_mps}}}
+      - {head: 1.5 m/s, where: {locomotion.command.vx_mps: 1.5}, value: template, if_fell: fell, text: "{pitch} ({vx})",
+         parts: {pitch: {value: stats, metric: steady.mean_pitch_deg}, vx: {value: stats, metric: steady.mean_vx_mps}}}
+      - {head: 2 m/s, where: {locomotion.command.vx_mps: 2.0}, value: template, if_fell: fell, text: "{pitch} ({vx})",
+         parts: {pitch: {value: stats, metric: steady.mean_pitch_deg}, vx: {value: stats, metric: steady.mean_vx_mps}}}
+  - name: walking.moments
+    caption: "The MPC's planned pitch moment about its COM and the ground's actual moment about the robot's
+      COM [N m, in B, mean], at 1 m/s:"
+    where: {locomotion.command.vx_mps: 1.0}
+    rows: *fixes
+    columns:
+      - {head: controller, value: label}
+      - {head: planned, value: stats, metric: steady.mean_planned_my_B_nm}
+      - {head: actual, value: stats, metric: steady.mean_ground_my_B_nm}
+      - {head: "mean pitch [deg]", value: stats, metric: steady.mean_pitch_deg}
+  - name: walking.candidates
+    caption: "Other candidates, one at a time at 1 m/s: mean pitch [deg] on the stack before and after the
+      fix:"
+    where: {locomotion.command.vx_mps: 1.0}
+    rows:
+      - {label: "none", point: cand_none}
+      - {label: "light legs known", point: cand_light_legs_known}
+      - {label: "wbic base weight x100", point: cand_wbic_base_weight_x100}
+      - {label: "wbic force weight div100", point: cand_wbic_force_weight_div100}
+      - {label: "no raibert feedback", point: cand_no_raibert_feedback}
+      - {label: "footholds under hip", point: cand_footholds_under_hip}
+      - {label: "swing apex 0.10", point: cand_swing_apex_0.10}
+      - {label: "gait period 0.40", point: cand_gait_period_0.40}
+      - {label: "horizon 5", point: cand_horizon_5}
+      - {label: "horizon 16", point: cand_horizon_16}
+      - {label: "friction 2.0", point: cand_friction_2.0}
+      - {label: "ideal motors", point: cand_ideal_motors}
+      - {label: "mpc weights 10", point: cand_mpc_weights_10}
+    columns:
+      - {head: candidate, value: label}
+      - {head: before, value: stats, metric: steady.mean_pitch_deg, where: {stack: before}, if_fell: fell}
+      - {head: after, value: stats, metric: steady.mean_pitch_deg, where: {stack: after}, if_fell: fell}

@@ -1,35 +1,76 @@
 """Tables declared in a sweep's spec, beside its points: which rows (points, and a grid
-axis they are crossed with), which columns (a statistic of a summary value over each
-row's seeds), which paper figure. sweep.py checks a declaration when it loads the spec;
-results.py renders each one between <!--t:NAME--> and <!--/t:NAME--> from the sweep's
-snapshot. The format is in docs/SWEEPS.md.
+axis or a set of values they are crossed with), which columns (a statistic of a summary
+value over each row's seeds), which paper figure. sweep.py checks a declaration when it
+loads the spec; results.py renders each one between <!--t:NAME--> and <!--/t:NAME--> from
+the sweep's snapshot, and the ones with a title into docs/RESULTS.md. The format is in
+docs/SWEEPS.md.
 
 A declaration:
   tables:
     - name: NAME                   # the markers' name
-      caption: TEXT                # optional, a paragraph above the table
-      across: {axis: KEY, head: TEXT, labels: {VALUE: TEXT, ...}}   # optional
+      title: TEXT                  # optional, its heading in docs/RESULTS.md (level: 2 to 4)
+      caption: TEXT                # optional, a paragraph above the table; {F} is figure F
+      figures: {F: CELL, ...}      # its figures, each a cell with its point, quoted as NAME.F
+      where: {AXIS: VALUE, ...}    # optional, the runs at these grid values only
+      across: {axis: KEY, head: TEXT, labels: {VALUE: TEXT, ...}, section: TEXT}   # optional
       rows:
-        - {label: TEXT, point: POINT, ROLE: POINT or TEXT, ...}
+        - {label: TEXT, point: POINT, where: {AXIS: VALUE}, key: TEXT, FIELD: VALUE, ...}
       columns:
-        - {head: TEXT, value: KIND, metric: KEY, of: ROLE, base: ROLE, digits: N, key: KEY}
+        - {head: TEXT, key: KEY, hidden: BOOL, ...CELL}
+        - {group: attitude}        # the seven columns of the whole attitude
+  a CELL: {value: KIND, metric: KEY or [KEY, ...], of: ROLE, point: POINT or [POINT, ...],
+           where: {AXIS: VALUE}, seed: N, base: ROLE, digits: N, spread: BOOL, all: BOOL,
+           together: BOOL, event: N, events: PREFIX, text: TEXT, zero: TEXT, parts: {P: CELL},
+           missing: TEXT, if_fell: TEXT}
 
-Column kinds: label (the row's label), across (the axis value's label), seeds (runs
-that completed), falls, stats (mean ± sd over the completed runs), abs (the same of each
-run's magnitude), cut (100 (1 - mean|m| / mean|m_base|) against the point the row names
-under `base`), text (the row's field `of`, as written). A statistic reads the row's
-`point`, or the point it names under `of`. A column with a `key` lends each of its cells
-to the prose, as the figure NAME.VALUE.POINT.KEY (VALUE the `across` value, if any):
-<!--f:...--> and <!--/f--> around it in a document.
+Points are templates: {across} is the `across` value, {FIELD} the row's field. Kinds:
+label (the row's label), across (the value's label), text (the row's field `of`, as
+written), seeds (runs that completed), runs (every run), falls (`text` with {fell} and
+{runs}, default "{fell} of {runs}"; `zero` where none fell), fell (k), stats (mean ± sd
+over the completed runs; the mean alone with spread false), abs (the same of each run's
+magnitude), cut (100 (1 - mean|m| / mean|m_base|) against the point the row names under
+`base`), worst (the largest value over the completed runs, or every run with `all`; of
+each metric joined by " / ", or of them all with `together`), settle (event N's settle
+time under PREFIX, default load_events: median / worst over the runs), settled (the
+median over the runs that settled, and how many never did) and template (`text`
+with each {P} replaced by the cell of part P, which reads the template's runs unless it
+names its own). A metric KEY[i] is element i of a list
+(evidence.column). A cell's missing `value`, `metric`, `digits`, `event` and `events` come
+from the row. It reads the row's `point`, the point the row names under its `of`, or its
+own `point` (a list: their runs together), at the table's, the row's and its own `where`,
+and of one `seed` if it names one; with no runs it shows `missing` ("-"), and `if_fell`
+instead of its value where a run fell. Without `axis`, `across` only sets {across}. With
+`section`, each value is a table of its own under the heading `section` ({label} its
+label); a value with no row is left out. A hidden column makes no cell. A column with a
+`key` lends each of its cells to the prose, as the figure NAME.VALUE.ROW.KEY (VALUE the
+`across` value, if any; ROW the row's `key`, else its point): <!--f:...--> and <!--/f-->
+around it in a document.
 """
 import math
+import re
 
-from evidence import column, completed, falls, fmt, fmt_stats, stats
+from evidence import column, completed, falls, fmt, fmt_stats, median_worst, settle_times, stats
 
-KINDS = ("label", "across", "seeds", "falls", "stats", "abs", "cut", "text")
-TABLE_KEYS = {"name", "caption", "across", "rows", "columns"}
-COLUMN_KEYS = {"head", "value", "metric", "of", "base", "digits", "key"}
-ACROSS_KEYS = {"axis", "head", "labels"}
+KINDS = ("label", "across", "text", "seeds", "runs", "falls", "fell", "stats", "abs", "cut", "worst", "settle",
+         "settled", "template")
+STATISTICS = ("stats", "abs", "cut", "worst")
+TABLE_KEYS = {"name", "title", "level", "caption", "figures", "where", "across", "rows", "columns"}
+CELL_KEYS = {"value", "metric", "of", "point", "base", "digits", "spread", "event", "events", "text", "parts", "zero",
+             "all", "together", "missing", "where", "seed", "if_fell"}
+COLUMN_KEYS = CELL_KEYS | {"head", "key", "hidden"}
+ROW_DEFAULTS = ("value", "metric", "digits", "event", "events")
+ACROSS_KEYS = {"axis", "head", "labels", "section"}
+# the whole attitude, as most studies show it
+GROUPS = {"attitude": [
+    {"head": "abs(mean pitch)", "value": "abs", "metric": "steady.mean_pitch_deg"},
+    {"head": "pitch ripple", "value": "stats", "metric": "steady.ripple_pitch_deg"},
+    {"head": "abs(mean roll)", "value": "abs", "metric": "steady.mean_roll_deg"},
+    {"head": "roll ripple", "value": "stats", "metric": "steady.ripple_roll_deg"},
+    {"head": "peak abs(pitch)", "value": "stats", "metric": "steady.peak_abs_pitch_deg"},
+    {"head": "peak abs(roll)", "value": "stats", "metric": "steady.peak_abs_roll_deg"},
+    {"head": "RMS attitude error", "value": "stats", "metric": "steady.rms_attitude_deg"},
+]}
+FIELD = re.compile(r"{(\w+)}")
 
 
 class TableError(Exception):
@@ -54,6 +95,108 @@ def _text(node, field):
     return node
 
 
+def _where(node, field, axes):
+    if not isinstance(node, dict) or not node:
+        raise TableError(field, "must map grid axes to their values")
+    for axis in node:
+        if axis not in axes:
+            raise TableError(f"{field}.{axis}", f"is no grid axis (axes: {', '.join(axes) or 'none'})")
+    return node
+
+
+def _int(node, field, lo, hi, what):
+    if not isinstance(node, int) or isinstance(node, bool) or not lo <= node <= hi:
+        raise TableError(field, f"is {node!r}, allowed: {what}, {lo} to {hi}")
+    return node
+
+
+def columns(table):
+    """The table's columns, groups expanded and nested lists flattened."""
+    out = []
+    for c in table["columns"]:
+        if isinstance(c, list):
+            out += columns({"columns": c})
+        elif isinstance(c, dict) and set(c) == {"group"}:
+            out += GROUPS[c["group"]]
+        else:
+            out.append(c)
+    return out
+
+
+def _point(name, field, r, values, points):
+    """A point a template names must be one of the spec's for some `across` value (a row
+    is left out where its point has no runs)."""
+    fields = {k: str(v) for k, v in r.items() if isinstance(v, (str, int, float))}
+    for one in name if isinstance(name, list) else [name]:
+        _text(one, field)
+        try:
+            got = [one.format(**fields, across=value) for value in values]
+        except (KeyError, IndexError, ValueError):
+            raise TableError(field, f"is {one!r}, whose {{...}} names no field of the row")
+        if not set(got) & set(points):
+            raise TableError(field, f"is {got[0]!r}" + (" (or the same at another `across` value)" if len(got) > 1
+                                                        else "") + ", which is no point of the spec")
+
+
+def _cell_spec(c, field, roles, has_across, axes):
+    kind = c.get("value")
+    if kind is None:
+        return  # the row gives it
+    if kind not in KINDS:
+        raise TableError(f"{field}.value", f"is {kind!r}, allowed: {', '.join(KINDS)}")
+    if kind == "across" and not has_across:
+        raise TableError(f"{field}.value", "is across, but the table has no `across`")
+    if kind in STATISTICS and "metric" in c:
+        metrics = c["metric"]
+        for k, m in enumerate(metrics if isinstance(metrics, list) and kind == "worst" else [metrics]):
+            _text(m, f"{field}.metric" + (f"[{k}]" if isinstance(metrics, list) else ""))
+    if kind == "cut":
+        roles.add(_text(c.get("base"), f"{field}.base"))
+    if kind == "text":
+        _text(c.get("of"), f"{field}.of")
+    elif "of" in c:
+        roles.add(_text(c["of"], f"{field}.of"))
+    if kind == "falls" and "text" in c:
+        _text(c["text"], f"{field}.text")
+    if "zero" in c and not isinstance(c["zero"], str):
+        raise TableError(f"{field}.zero", "must be a text")
+    for key in ("missing", "if_fell"):
+        if key in c and not isinstance(c[key], str):
+            raise TableError(f"{field}.{key}", "must be a text")
+    if kind == "template":
+        _text(c.get("text"), f"{field}.text")
+        parts = c.get("parts")
+        if not isinstance(parts, dict) or not parts:
+            raise TableError(f"{field}.parts", "must map each {P} of the text to a cell")
+        for name in FIELD.findall(c["text"]):
+            if name not in parts:
+                raise TableError(f"{field}.text", f"names {{{name}}}, which is no part")
+        for name, part in parts.items():
+            _map(part, f"{field}.parts.{name}", CELL_KEYS)
+            _cell_spec(part, f"{field}.parts.{name}", roles, has_across, axes)
+    if "digits" in c:
+        _int(c["digits"], f"{field}.digits", 0, 6, "digits")
+    if "event" in c:
+        _int(c["event"], f"{field}.event", 0, 99, "an event index")
+    if "events" in c:
+        _text(c["events"], f"{field}.events")
+    if "where" in c:
+        _where(c["where"], f"{field}.where", axes)
+    if "seed" in c:
+        _int(c["seed"], f"{field}.seed", 1, 10**6, "a seed")
+    for key in ("spread", "hidden", "all", "together"):
+        if key in c and not isinstance(c[key], bool):
+            raise TableError(f"{field}.{key}", "must be true or false")
+
+
+def _column_points(c, field):
+    """The column's own points, with where they are declared, parts included."""
+    out = [(c["point"], f"{field}.point")] if "point" in c else []
+    for name, part in (c.get("parts") or {}).items():
+        out += _column_points(part, f"{field}.parts.{name}")
+    return out
+
+
 def check(tables, points, axes):
     """The declarations, checked against the spec's point names and grid axes."""
     if not isinstance(tables, list):
@@ -66,40 +209,46 @@ def check(tables, points, axes):
         if name in names:
             raise TableError(f"{field}.name", f"is '{name}', which an earlier table has")
         names.add(name)
-        if "caption" in t:
-            _text(t["caption"], f"{field}.caption")
+        for key in ("title", "caption"):
+            if key in t:
+                _text(t[key], f"{field}.{key}")
+        if "level" in t:
+            _int(t["level"], f"{field}.level", 2, 4, "a heading level")
+        if "where" in t:
+            _where(t["where"], f"{field}.where", axes)
+        values = [None]
         if "across" in t:
             a = _map(t["across"], f"{field}.across", ACROSS_KEYS)
-            if a.get("axis") not in axes:
-                raise TableError(f"{field}.across.axis", f"is {a.get('axis')!r}, allowed: {', '.join(axes) or 'no axes'}")
-            _text(a.get("head"), f"{field}.across.head")
+            if "axis" in a and a["axis"] not in axes:
+                raise TableError(f"{field}.across.axis", f"is {a['axis']!r}, allowed: {', '.join(axes) or 'no axes'}")
+            for key in ("head", "section"):
+                if key in a:
+                    _text(a[key], f"{field}.across.{key}")
             if not isinstance(a.get("labels"), dict) or not a["labels"]:
-                raise TableError(f"{field}.across.labels", "must map the axis's values to their labels")
-        columns = t.get("columns")
-        if not isinstance(columns, list) or not columns:
+                raise TableError(f"{field}.across.labels", "must map the values to their labels")
+            values = [str(v) for v in a["labels"]]
+        if not isinstance(t.get("columns"), list) or not t["columns"]:
             raise TableError(f"{field}.columns", "must be a non-empty list")
-        roles = set()
-        for j, c in enumerate(columns):
+        roles, own = set(), []
+        for j, c in enumerate(columns(t)):
             cf = f"{field}.columns[{j}]"
             _map(c, cf, COLUMN_KEYS)
             _text(c.get("head"), f"{cf}.head")
-            if c.get("value") not in KINDS:
-                raise TableError(f"{cf}.value", f"is {c.get('value')!r}, allowed: {', '.join(KINDS)}")
-            if c["value"] == "across" and "across" not in t:
-                raise TableError(f"{cf}.value", "is across, but the table has no `across`")
-            if c["value"] in ("stats", "abs", "cut"):
-                _text(c.get("metric"), f"{cf}.metric")
-            if c["value"] == "cut":
-                roles.add(_text(c.get("base"), f"{cf}.base"))
-            if c["value"] == "text":
-                _text(c.get("of"), f"{cf}.of")
-            elif "of" in c:
-                roles.add(_text(c["of"], f"{cf}.of"))
+            _cell_spec(c, cf, roles, "across" in t, axes)
             if "key" in c:
                 _text(c["key"], f"{cf}.key")
-            digits = c.get("digits", 2)
-            if not isinstance(digits, int) or isinstance(digits, bool) or not 0 <= digits <= 6:
-                raise TableError(f"{cf}.digits", f"is {digits!r}, allowed: 0 to 6")
+            own += _column_points(c, cf)
+        figures = t.get("figures", {})
+        if not isinstance(figures, dict):
+            raise TableError(f"{field}.figures", "must map the caption's {F} to cells")
+        for name in FIELD.findall(t.get("caption", "")):
+            if name not in figures:
+                raise TableError(f"{field}.caption", f"names {{{name}}}, which is no figure")
+        for name, c in figures.items():
+            _map(c, f"{field}.figures.{name}", CELL_KEYS)
+            _cell_spec(c, f"{field}.figures.{name}", roles, False, axes)
+            if "point" not in c:
+                raise TableError(f"{field}.figures.{name}.point", "must name the figure's point")
         rows = t.get("rows")
         if not isinstance(rows, list) or not rows:
             raise TableError(f"{field}.rows", "must be a non-empty list")
@@ -108,13 +257,25 @@ def check(tables, points, axes):
             if not isinstance(r, dict):
                 raise TableError(rf, "must be a map")
             _text(r.get("label"), f"{rf}.label")
+            if "where" in r:
+                _where(r["where"], f"{rf}.where", axes)
+            _cell_spec({k: r[k] for k in ROW_DEFAULTS if k in r}, rf, set(), "across" in t, axes)
             for key in ["point"] + sorted(roles & set(r)):
-                if r.get(key) not in points:
-                    raise TableError(f"{rf}.{key}", f"is {r.get(key)!r}, which is no point of the spec")
+                _point(r.get(key), f"{rf}.{key}", r, values, points)
+            for p, pf in own:
+                _point(p, pf, r, values, points)
+            for k, c in enumerate(columns(t)):
+                if "value" not in c and "value" not in r:
+                    raise TableError(f"{rf}.value", f"is needed: column {k} ({c['head']}) takes its kind from the row")
+        for name, c in figures.items():
+            _point(c["point"], f"{field}.figures.{name}.point", {}, [None], points)
     return tables
 
 
 def _cell(c, r, runs, across_label):
+    c = {**{k: r[k] for k in ROW_DEFAULTS if k in r}, **c}
+    if "where" in c:
+        r = {**r, "where": {**r.get("where", {}), **c["where"]}}
     kind = c["value"]
     if kind == "label":
         return r["label"]
@@ -122,45 +283,115 @@ def _cell(c, r, runs, across_label):
         return across_label
     if kind == "text":
         return str(r.get(c["of"], "-"))
-    got = runs(r.get(c.get("of", "point")))
+    point = c["point"] if "point" in c else r.get(c.get("of", "point"))
+    got = runs(point, r)
+    if got is not None and "seed" in c:
+        got = got[got["seed"] == c["seed"]]
+        got = None if got.empty else got
     if got is None:
-        return "-"
+        return c.get("missing", "-")
+    if "if_fell" in c and falls(got):
+        return c["if_fell"]
+    if kind == "template":
+        def part(name):
+            p = c["parts"][name]
+            return _cell(p if "point" in p or "of" in p else {"point": point, **p}, r, runs, across_label)
+        return FIELD.sub(lambda m: part(m.group(1)), c["text"])
     if kind == "seeds":
         return str(len(completed(got)))
+    if kind == "runs":
+        return str(len(got))
     if kind == "falls":
-        return f"{falls(got)} of {len(got)}"
-    values = column(completed(got), c["metric"])
+        text = c.get("text", "{fell} of {runs}")
+        return (c.get("zero", text) if not falls(got) else text).format(fell=falls(got), runs=len(got))
+    if kind == "fell":
+        return str(falls(got))
+    if kind in ("settle", "settled"):
+        times = settle_times(got, c.get("event", 0), c.get("events", "load_events"))
+        if kind == "settle":
+            return median_worst(times)
+        settled = [x for x in times if not math.isinf(x)]
+        never = len(times) - len(settled)
+        if not settled:
+            return "never"
+        return f"{settled[len(settled) // 2]:.2f} s" + (f" ({never} of {len(times)} never)" if never else "")
     digits = c.get("digits", 2)
+    if kind == "worst":
+        metrics = c["metric"] if isinstance(c["metric"], list) else [c["metric"]]
+        values = [column(got if c.get("all") else completed(got), m) for m in metrics]
+        if c.get("together"):
+            values = [[x for v in values for x in v]]
+        return " / ".join(fmt(max(v), digits) if v else "-" for v in values)
+    values = column(completed(got), c["metric"])
     if kind in ("stats", "abs"):
-        return fmt_stats(values, digits, absolute=kind == "abs")
-    base = runs(r.get(c["base"]))
+        if c.get("spread", True):
+            return fmt_stats(values, digits, absolute=kind == "abs")
+        return fmt(stats([abs(x) if kind == "abs" else x for x in values])[0], digits)
+    base = runs(r.get(c["base"]), r)
     b = stats([abs(x) for x in column(completed(base), c["metric"])])[0] if base is not None else math.nan
     m = stats([abs(x) for x in values])[0]
-    return fmt(100.0 * (1.0 - m / b), 0) + "%" if b > 0 and not math.isnan(m) else "-"
+    return fmt(100.0 * (1.0 - m / b), digits if "digits" in c else 0) + "%" if b > 0 and not math.isnan(m) else "-"
+
+
+def _select(frame, where):
+    for axis, value in where.items():
+        frame = frame[frame["grid." + axis].astype(str) == str(value)]
+    return frame
 
 
 def render(table, frame):
     """The table's Markdown lines from a sweep's rows (a DataFrame), and its quoted
     figures by key."""
-    across = table.get("across")
-    values = list(across["labels"].items()) if across else [(None, None)]
-    heads = [c["head"] for c in table["columns"]]
-    lines = ([table["caption"], ""] if "caption" in table else []) + \
-        ["| " + " | ".join(heads) + " |", "|" + "---|" * len(heads)]
-    quotes = {}
-    for value, label in values:
-        def runs(point, value=value):
+    across = table.get("across") or {}
+    values = [(str(v), label) for v, label in across["labels"].items()] if across else [(None, None)]
+    cols = columns(table)
+    shown = [c for c in cols if not c.get("hidden")]
+    frame = _select(frame, table.get("where", {}))
+
+    def runs_at(value):
+        def runs(point, r):
             if point is None:
                 return None
-            got = frame[frame["name"] == point]
-            if across:
-                got = got[got["grid." + across["axis"]].astype(str) == str(value)]
+            fields = {k: str(v) for k, v in r.items() if isinstance(v, (str, int, float))}
+            names = [p.format(**fields, across=value) for p in (point if isinstance(point, list) else [point])]
+            got = _select(frame[frame["name"].isin(names)], r.get("where", {}))
+            if "axis" in across:
+                got = got[got["grid." + across["axis"]].astype(str) == value]
             return None if got.empty else got
-        for r in table["rows"]:
-            if runs(r["point"]) is None:
+        return runs
+
+    lines = []
+    figures = {k: _cell(c, {}, runs_at(None), None) for k, c in table.get("figures", {}).items()}
+    if "caption" in table:
+        lines += [FIELD.sub(lambda m: figures[m.group(1)], table["caption"]), ""]
+    quotes, started = {f"{table['name']}.{k}": text for k, text in figures.items()}, False
+    head = ["| " + " | ".join(c["head"] for c in shown) + " |", "|" + "---|" * len(shown)]
+    for value, label in values:
+        runs = runs_at(value)
+        present = [r for r in table["rows"] if runs(r["point"], r) is not None]
+        if "section" in across:
+            if not present:
                 continue
-            cells = [_cell(c, r, runs, label) for c in table["columns"]]
-            lines.append("| " + " | ".join(cells) + " |")
-            prefix = ".".join([table["name"]] + ([str(value)] if across else []) + [r["point"]])
-            quotes.update({f"{prefix}.{c['key']}": cell for c, cell in zip(table["columns"], cells) if "key" in c})
+            lines += ([""] if started else []) + [across["section"].format(label=label), ""] + head
+        elif not started:
+            lines += head
+        started = True
+        for r in present:
+            cells = [_cell(c, r, runs, label) for c in cols]
+            lines.append("| " + " | ".join(cell for c, cell in zip(cols, cells) if not c.get("hidden")) + " |")
+            if "key" in r:
+                row_key = str(r["key"])
+            else:
+                first = r["point"][0] if isinstance(r["point"], list) else r["point"]
+                row_key = first.format(**{k: str(v) for k, v in r.items() if isinstance(v, (str, int, float))},
+                                       across=value)
+            prefix = ".".join([table["name"]] + ([value] if across else []) + [row_key])
+            quotes.update({f"{prefix}.{c['key']}": cell for c, cell in zip(cols, cells) if "key" in c})
     return lines, quotes
+
+
+def titled(table, lines):
+    """The table's lines as a part of docs/RESULTS.md: its heading, if any, before it and
+    a blank line after it."""
+    head = ["#" * table.get("level", 2) + " " + table["title"], ""] if "title" in table else []
+    return head + lines + [""]

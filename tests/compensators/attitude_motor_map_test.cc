@@ -281,6 +281,33 @@ TEST(AttitudeMotorMapTest, BodyTorqueBecomesVerticalForcesWithThatMomentAndNoNet
   }
 }
 
+TEST(AttitudeMotorMapTest, TheLeastNetForceKeepsTheMomentAndLeavesTheForeAftPush) {
+  // a diagonal stance pair 0.3 m below the COM, the sagittal projection, then free or least
+  CompensatorContext context;
+  context.stance = {true, false, false, true};
+  Vec3 moment[2], net[2];
+  LegVectors f[2];
+  for (int k = 0; k < 2; ++k) {
+    AttitudeMotorMapParams p = Deployed();
+    p.stance_projection = StanceProjection::kOwnAxisSagittal;
+    p.stance_net_force = k == 0 ? StanceNetForce::kFree : StanceNetForce::kLeast;
+    AttitudeMotorMap mm(p);
+    FillOutputs(&mm, Pattern());
+    CompensatorOutput out;
+    mm.Update(PitchedOverARectangle(), context, &out);
+    moment[k] = mm.last_moment_B();
+    net[k] = mm.last_stance_force_B();
+    f[k] = out.f_B;
+  }
+  EXPECT_NEAR((moment[1] - moment[0]).norm(), 0.0, 1e-9);
+  EXPECT_GT(std::abs(moment[0].y()), 1.0);
+  // left free, the pair pushes up or down as well; at least, only M_y = 0.3 F_x is left
+  EXPECT_GT(std::abs(net[0].z()), 10.0);
+  EXPECT_NEAR((net[1] - Vec3(moment[0].y() / 0.3, 0.0, 0.0)).norm(), 0.0, 1e-9);
+  EXPECT_EQ(f[1][kFL], f[0][kFL]);  // in swing: as it was
+  EXPECT_EQ(f[1][kHR], f[0][kHR]);
+}
+
 TEST(AttitudeMotorMapTest, RollTorqueKeepsThePitchMapsForces) {
   AttitudeMotorMapParams p = RollPitch(MapStructure::kSplit);
   p.output = MapOutput::kRollTorque;

@@ -112,5 +112,63 @@ TEST(StanceProjectionTest, WithNoFootInStanceNothingChanges) {
   EXPECT_EQ(f[kFR], PitchCouple()[kFR]);
 }
 
+Vec3 NetForce(const LegVectors& f, const std::array<bool, kNumLegs>& stance) {
+  Vec3 sum = Vec3::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (stance[leg]) sum += f[leg];
+  }
+  return sum;
+}
+
+TEST(StanceProjectionTest, TheLeastNetForceOfASagittalPitchMomentIsItsForeAftPush) {
+  // a pitch moment with neither roll nor yaw, made by vertical and fore-aft forces on the
+  // diagonal pair, plus 20 N up on each foot
+  LegVectors f = PitchCouple();
+  f[kFR] += Vec3(-3.0, 0.0, 20.0);
+  f[kHL] += Vec3(-3.0, 0.0, 20.0);
+  ProjectStanceMoment(Trot(), Vec3::Zero(), kDiagonal, MomentAxes::kPitch, &f, /*lateral=*/false);
+  const Vec3 m = StanceMoment(Trot(), Vec3::Zero(), kDiagonal, f);
+  ASSERT_GT(NetForce(f, kDiagonal).z(), 30.0);
+  LeastNetForce(Trot(), Vec3::Zero(), kDiagonal, &f, /*lateral=*/false);
+  EXPECT_NEAR((StanceMoment(Trot(), Vec3::Zero(), kDiagonal, f) - m).norm(), 0.0, 1e-9);
+  // with no roll a vertical couple cannot stay (it rolls as it pitches) and an equal pair
+  // does not pitch about a COM midway: what is left is the fore-aft push, M_y = 0.3 F_x
+  for (int leg : {kFR, kHL}) {
+    EXPECT_NEAR(f[leg].z(), 0.0, 1e-9);
+    EXPECT_EQ(f[leg].y(), 0.0);
+  }
+  EXPECT_NEAR((NetForce(f, kDiagonal) - Vec3(m.y() / 0.3, 0.0, 0.0)).norm(), 0.0, 1e-9);
+  EXPECT_EQ(f[kFL], Vec3(1.0, 2.0, 3.0));
+}
+
+TEST(StanceProjectionTest, TheLeastNetForceKeepsTheMomentOfAnyStance) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0.0, 10.0);
+  const RobotState s = Trot();
+  const Vec3 com_B(0.02, -0.01, 0.01);
+  const std::array<std::array<bool, kNumLegs>, 3> stances = {
+      {{true, true, true, true}, {true, false, false, true}, {false, true, false, false}}};
+  for (const auto& stance : stances) {
+    for (int trial = 0; trial < 10; ++trial) {
+      LegVectors f = ZeroLegVectors();
+      for (auto& leg : f) leg = Vec3(n(rng), n(rng), n(rng));
+      const LegVectors before = f;
+      const Vec3 m = StanceMoment(s, com_B, stance, f);
+      LeastNetForce(s, com_B, stance, &f);
+      EXPECT_NEAR((StanceMoment(s, com_B, stance, f) - m).norm(), 0.0, 1e-8);
+      // four feet hold any moment with no net force at all; two, with less than before
+      const double net = NetForce(f, stance).norm(), was = NetForce(before, stance).norm();
+      if (stance[kFL] && stance[kFR]) {
+        EXPECT_LT(net, 1e-8);
+      } else {
+        EXPECT_LE(net, was + 1e-9);
+      }
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        if (!stance[leg]) EXPECT_EQ(f[leg], before[leg]);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mmc::control

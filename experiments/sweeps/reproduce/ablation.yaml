@@ -40,3 +40,48 @@ points:
   - {name: inplace_map, scenario: ../../paper/test_in_place.yaml, set: [*fast, *inplace, *map, *always_on]}
   - {name: walk_mpc, scenario: ../../paper/walk_1mps.yaml, seeds: [1], set: [*fast, *walk, motor_map.mode=off]}
   - {name: walk_map, scenario: ../../paper/walk_1mps.yaml, set: [*fast, *walk, *map, *always_on]}
+
+# The table of docs/RESULTS.md (scripts/sweeplib/tables.py).
+tables:
+  - name: ablation
+    title: "Ablation: from the paper profile one deviation at a time, and from the tuned one one choice undone
+      at a time"
+    caption: "Each row learns 1000 epochs in place (front legs x2) and is tested at 2 ms physics with the map
+      at 500 Hz: per-seed |mean pitch|, MPC-WBIC alone -> with the map (cut); the RMS attitude error and the
+      roll ripple with the map, deg; falls in the learning and test runs. Seeds: {seeds}."
+    figures:
+      seeds: {value: runs, point: learn, where: {row: paper}}
+    rows:
+      - {label: "paper profile (the method as written)", point: inplace_map, where: {row: paper}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+      - {label: "+ left/right mirrored forces", point: inplace_map, where: {row: mirror}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+      - {label: "+ exploration (2, 0, 10) N", point: inplace_map, where: {row: alpha}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+      - {label: "+ pitch rate weighed 1/10 in the winner search", point: inplace_map, where: {row: scale}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+      - {label: "+ MPC roll/pitch weights 3, alpha 1e-5", point: inplace_map, where: {row: mpc_weights}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+      - {label: "+ forces projected for the stance feet onto pitch", point: inplace_map, where: {row: projection}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+      - {label: "+ the deployed output smoothed over a gait cycle", point: inplace_map, where: {row: filter}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+      - {label: "+ linear instead of geometric schedules", point: inplace_map, where: {row: linear}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+      - {label: "+ 980 epochs (learning 98 s of the 100 s run)", point: inplace_map, where: {row: epochs_980}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+      - {label: "tuned profile (all of the first six)", point: inplace_map, where: {row: tuned}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+      - {label: "tuned, - mirroring (12 independent outputs)", point: inplace_map, where: {row: tuned_no_mirror}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+      - {label: "tuned, - exploration back to (1, 1, 5) N", point: inplace_map, where: {row: tuned_alpha}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+      - {label: "tuned, - winner search back to raw units", point: inplace_map, where: {row: tuned_scale}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+      - {label: "tuned, - MPC weights back to MIT's", point: inplace_map, where: {row: tuned_mpc_weights}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+      - {label: "tuned, - stance projection", point: inplace_map, where: {row: tuned_no_projection}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+      - {label: "tuned, - stride filter", point: inplace_map, where: {row: tuned_no_filter}, base: inplace_mpc, wb: walk_mpc, wm: walk_map}
+    columns:
+      - {head: row, value: label}
+      - {head: "in place: pitch (cut)", value: template, text: "{b} -> {m} ({c})",
+         parts: {b: {value: abs, spread: false, metric: steady.mean_pitch_deg, of: base},
+                 m: {value: abs, spread: false, metric: steady.mean_pitch_deg},
+                 c: {value: cut, metric: steady.mean_pitch_deg, base: base}}}
+      - {head: "in place: RMS attitude, roll ripple", value: template, text: "{rms}, {ripple}",
+         parts: {rms: {value: abs, spread: false, metric: steady.rms_attitude_deg},
+                 ripple: {value: abs, spread: false, metric: steady.ripple_roll_deg}}}
+      - {head: "1 m/s: pitch (cut)", value: template, text: "{b} -> {m} ({c})",
+         parts: {b: {value: abs, spread: false, metric: steady.mean_pitch_deg, of: wb},
+                 m: {value: abs, spread: false, metric: steady.mean_pitch_deg, of: wm},
+                 c: {value: cut, metric: steady.mean_pitch_deg, base: wb, of: wm}}}
+      - {head: "1 m/s: RMS attitude, roll ripple", value: template, text: "{rms}, {ripple}",
+         parts: {rms: {value: abs, spread: false, metric: steady.rms_attitude_deg, of: wm},
+                 ripple: {value: abs, spread: false, metric: steady.ripple_roll_deg, of: wm}}}
+      - {head: falls, value: falls, point: [inplace_map, walk_map, learn]}

@@ -117,3 +117,96 @@ points:
      set: [*ne, *att, "motor_map.load_file={point:learn_att_nominal}/map.bin"]}
   - {name: step_rt, scenario: ../../loads/payload_step_walk.yaml,
      set: [*ne, *rt, "motor_map.load_file={point:learn_rt_nominal}/map.bin"]}
+
+# The tables of docs/RESULTS.md (scripts/sweeplib/tables.py): each setting with every
+# method, the deployment rate, the learning run.
+tables:
+  - name: settings
+    across:
+      section: "## {label}"
+      labels:
+        inplace: "In place, front legs x2 (maps at 10 kHz)"
+        walk0.5: "Walking 0.5 m/s, front legs x2 (maps learned in place)"
+        walk: "Walking 1 m/s, front legs x2 (maps learned in place)"
+        walk1.5: "Walking 1.5 m/s, front legs x2 (maps learned in place)"
+        slopes: "Alternating +-14 deg slopes at 0.5 m/s, front legs x2 (never-ending learning)"
+        nominal: "No disturbance, in place (maps learned on the nominal robot)"
+    rows:
+      - {label: "MPC-WBIC alone", point: "{across}_mpc", key: mpc}
+      - {label: "MIT's speed-gated integral", point: "{across}_integral", key: integral}
+      - {label: "attitude PI", point: "{across}_pi", key: pi}
+      - {label: "L1-adaptive", point: "{across}_l1", key: l1}
+      - {label: "L1-adaptive + attitude PI", point: "{across}_l1_pi", key: l1_pi}
+      - {label: "oracle (knows the load)", point: "{across}_oracle", key: oracle}
+      - {label: "pitch motor map, forces as the paper applies them", point: "{across}_raw", key: raw}
+      - {label: "pitch motor map, recommended (stance projection, stride filter)", point: "{across}_map", key: map}
+      - {label: "attitude motor map", point: "{across}_att", key: att}
+      - {label: "attitude motor map, 25 Hz, roll torque", point: "{across}_rt", key: rt}
+      - {label: "pitch motor map + attitude PI", point: "{across}_map_pi", key: map_pi}
+    columns:
+      - {head: method, value: label}
+      - {head: seeds, value: runs}
+      - {group: attitude}
+      - {head: "mean forward speed [m/s]", value: stats, metric: steady.mean_vx_mps, digits: 3}
+      - {head: falls, value: fell}
+      - {head: RMS, value: abs, metric: steady.rms_attitude_deg, spread: false, hidden: true, key: rms_attitude_deg}
+      - {head: ripple, value: abs, metric: steady.ripple_roll_deg, spread: false, hidden: true, key: ripple_roll_deg}
+      - {head: pitch, value: abs, metric: steady.mean_pitch_deg, spread: false, hidden: true, key: mean_pitch_deg}
+  - name: rate
+    title: "Deployment rate (in place, front legs x2, the same recommended maps)"
+    rows:
+      - {label: 10 kHz, point: inplace_map}
+      - {label: 500 Hz, point: inplace_map_500hz}
+      - {label: 100 Hz, point: inplace_map_100hz}
+    columns:
+      - {head: map looked up at, value: label}
+      - {group: attitude}
+      - {head: falls, value: fell}
+  - name: learning
+    title: "Learning in place (1000 epochs, 100 s)"
+    caption: "Mean reward over the last 20 s of learning: {reward} over {seeds} seeds (the paper: about -0.5).
+      While it learns, the recommended map's whole attitude over the same 20 s:"
+    figures:
+      reward: {value: stats, metric: motor_map.mean_reward, point: learn}
+      mean_reward: {value: stats, metric: motor_map.mean_reward, spread: false, point: learn}
+      seeds: {value: runs, point: learn}
+    rows:
+      - {label: "pitch motor map, forces as the paper applies them", point: learn_raw}
+      - {label: "pitch motor map, recommended (stance projection, stride filter)", point: learn}
+    columns:
+      - {head: map, value: label}
+      - {group: attitude}
+  - name: headline
+    rows:
+      - {label: "in place: abs(mean pitch)", paper: "4.5 -> -0.1", at: inplace, points: "`inplace_*`", point: "{at}_mpc", value: abs, metric: steady.mean_pitch_deg}
+      - {label: "in place: RMS attitude error", paper: "-", at: inplace, points: "`inplace_*`", point: "{at}_mpc", value: stats, metric: steady.rms_attitude_deg}
+      - {label: "in place: roll ripple", paper: "-", at: inplace, points: "`inplace_*`", point: "{at}_mpc", value: stats, metric: steady.ripple_roll_deg}
+      - {label: "in place: peak abs(roll)", paper: "-", at: inplace, points: "`inplace_*`", point: "{at}_mpc", value: stats, metric: steady.peak_abs_roll_deg}
+      - {label: "1 m/s: abs(mean pitch)", paper: "5 -> 0.7 ± 0.5", at: walk, points: "`walk_*`", point: "{at}_mpc", value: abs, metric: steady.mean_pitch_deg}
+      - {label: "1 m/s: RMS attitude error", paper: "-", at: walk, points: "`walk_*`", point: "{at}_mpc", value: stats, metric: steady.rms_attitude_deg}
+      - {label: "1 m/s: roll ripple", paper: "-", at: walk, points: "`walk_*`", point: "{at}_mpc", value: stats, metric: steady.ripple_roll_deg}
+      - {label: "1 m/s: peak abs(roll)", paper: "-", at: walk, points: "`walk_*`", point: "{at}_mpc", value: stats, metric: steady.peak_abs_roll_deg}
+      - {label: "+-14 deg slopes: abs(mean pitch)", paper: "copes after one pass", at: slopes, points: "`slopes_*`", point: "{at}_mpc", value: abs, metric: steady.mean_pitch_deg}
+      - {label: "+-14 deg slopes: RMS attitude error", paper: "-", at: slopes, points: "`slopes_*`", point: "{at}_mpc", value: stats, metric: steady.rms_attitude_deg}
+      - {label: "+-14 deg slopes: roll ripple", paper: "-", at: slopes, points: "`slopes_*`", point: "{at}_mpc", value: stats, metric: steady.ripple_roll_deg}
+      - {label: "+-14 deg slopes: peak abs(roll)", paper: "-", at: slopes, points: "`slopes_*`", point: "{at}_mpc", value: stats, metric: steady.peak_abs_roll_deg}
+    columns:
+      - {head: "setting, front legs x2 (deg)", value: label}
+      - {head: paper, value: text, of: paper}
+      - {head: MPC-WBIC alone, point: "{at}_mpc"}
+      - {head: attitude PI, point: "{at}_pi"}
+      - {head: pitch map as the paper applies it, point: "{at}_raw"}
+      - {head: "pitch map, recommended", point: "{at}_map"}
+      - {head: points of `reproduce.sh`, value: text, of: points}
+  # the cuts the prose quotes as cut.SETTING.METHOD.pitch|rms
+  - name: cut
+    rows:
+      - {label: inplace, key: inplace, point: inplace_map, base: inplace_mpc, pi: inplace_pi}
+      - {label: walk, key: walk, point: walk_map, base: walk_mpc, pi: walk_pi}
+      - {label: slopes, key: slopes, point: slopes_map, base: slopes_mpc, pi: slopes_pi}
+    columns:
+      - {head: setting, value: label}
+      - {head: map, value: cut, metric: steady.mean_pitch_deg, base: base, key: map.pitch}
+      - {head: map RMS, value: cut, metric: steady.rms_attitude_deg, base: base, key: map.rms}
+      - {head: PI, value: cut, metric: steady.mean_pitch_deg, base: base, of: pi, key: pi.pitch}
+      - {head: PI RMS, value: cut, metric: steady.rms_attitude_deg, base: base, of: pi, key: pi.rms}

@@ -195,6 +195,7 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
     was_enabled_ = false;
     f_B_ = f_B;
     moment_B_.setZero();
+    stance_force_B_.setZero();
     return;
   }
   was_enabled_ = true;
@@ -217,9 +218,12 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
       m.filtered = m.output;
     }
     LegVectors f = Project(filtered ? m.filtered : m.output, m.projection);
+    const bool lateral = params_.stance_projection != StanceProjection::kOwnAxisSagittal;
     if (params_.stance_projection != StanceProjection::kNone) {
-      control::ProjectStanceMoment(s, Com(context), context.stance, m.axes, &f,
-                                   params_.stance_projection == StanceProjection::kOwnAxis);
+      control::ProjectStanceMoment(s, Com(context), context.stance, m.axes, &f, lateral);
+    }
+    if (params_.stance_net_force == StanceNetForce::kLeast) {
+      control::LeastNetForce(s, Com(context), context.stance, &f, lateral);
     }
     for (int leg = 0; leg < kNumLegs; ++leg) f_B[leg] += f[leg];
   }
@@ -228,6 +232,10 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
   Finish(&f_B);
   f_B_ = f_B;
   moment_B_ = control::StanceMoment(s, Com(context), context.stance, f_B);
+  stance_force_B_.setZero();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (context.stance[leg]) stance_force_B_ += f_B[leg];
+  }
 }
 
 void AttitudeMotorMap::Finish(LegVectors* f_B) const {

@@ -42,7 +42,10 @@
 // stance_projection.h: the pitch map's keep pitch, the roll map's roll, the joint map's
 // both; yaw never), and `own_axis_sagittal` the same with no lateral force on a stance
 // foot, so that the roll a diagonal pair's pitch forces make is cancelled by vertical and
-// fore-aft forces rather than by lateral ones, which sway the robot;
+// fore-aft forces rather than by lateral ones, which sway the robot; `stance_net_force:
+// least` then keeps each map's moment and makes its forces' net force the least it can be
+// (LeastNetForce), which the reward, seeing the attitude only, leaves free (`free`: as the
+// projection leaves it);
 // `output_filter_cycles` = n > 0 low-passes each deployed map's output with a time
 // constant of n gait cycles, tau = n T (T = context.gait_period_s):
 //   o_f <- o_f + (1 - e^(-dt / tau)) (o - o_f),   dt = deploy_period_s,
@@ -94,6 +97,10 @@ inline constexpr Names<StanceProjection, 3> kStanceProjectionNames = {
      {StanceProjection::kOwnAxis, "own_axis"},
      {StanceProjection::kOwnAxisSagittal, "own_axis_sagittal"}}};
 
+enum class StanceNetForce { kFree, kLeast };
+inline constexpr Names<StanceNetForce, 2> kStanceNetForceNames = {
+    {{StanceNetForce::kFree, "free"}, {StanceNetForce::kLeast, "least"}}};
+
 struct AttitudeMotorMapParams {
   MapMode mode = MapMode::kOff;
   MapAxes axes = MapAxes::kPitch;
@@ -101,6 +108,7 @@ struct AttitudeMotorMapParams {
   MapOutput output = MapOutput::kLegForces;       // see above
   // this project's defaults (the tuned profile); the paper has none and 0
   StanceProjection stance_projection = StanceProjection::kOwnAxis;
+  StanceNetForce stance_net_force = StanceNetForce::kFree;
   double output_filter_cycles = 1.0;  // tau of the deployed output's low-pass, gait cycles; 0 none
   std::array<double, 3> output_scale = {1.0, 1.0, 1.0};       // applied f_x, f_y, f_z
   std::array<double, kNumLegs> output_legs = {1.0, 1.0, 1.0, 1.0};  // applied per leg
@@ -147,6 +155,7 @@ struct AttitudeMotorMapParams {
     v("structure", structure, kMapStructureNames);
     v("output", output, kMapOutputNames);
     v("stance_projection", stance_projection, kStanceProjectionNames);
+    v("stance_net_force", stance_net_force, kStanceNetForceNames);
     v("output_filter_cycles", output_filter_cycles, Range{0.0, 1000.0}, kUnitless);
     v("output_scale", output_scale, Range{-100.0, 100.0}, kUnitless, Labels{"f_x", "f_y", "f_z"});
     v("output_legs", output_legs, Range{-100.0, 100.0}, kUnitless, Labels{"FR", "FL", "HR", "HL"});
@@ -222,6 +231,8 @@ class AttitudeMotorMap final : public control::WithState<AttitudeMotorMap, contr
   const LegVectors& last_forces() const { return f_B_; }
   // Their reactions' moment about the COM for the feet then in stance (B, N m).
   const Vec3& last_moment_B() const { return moment_B_; }
+  // The sum of those the feet then in stance apply, the only ones that act (B, N).
+  const Vec3& last_stance_force_B() const { return stance_force_B_; }
   // The forces map k alone applies for its output: its projection, then the clamp
   // (a torque map's: through the feet of the last update).
   LegVectors Applied(const Vector& output, int k = 0) const;
@@ -239,7 +250,7 @@ class AttitudeMotorMap final : public control::WithState<AttitudeMotorMap, contr
   template <class A>
   void State(A& ar) {
     for (Slot& m : maps_) ar(m.map)(m.input)(m.output)(m.filtered)(m.reward);
-    ar(reward_)(updates_)(was_enabled_)(override_)(torque_to_fz_)(f_B_)(moment_B_)(filter_started_);
+    ar(reward_)(updates_)(was_enabled_)(override_)(torque_to_fz_)(f_B_)(moment_B_)(stance_force_B_)(filter_started_);
   }
 
  private:
@@ -272,6 +283,7 @@ class AttitudeMotorMap final : public control::WithState<AttitudeMotorMap, contr
   double reward_ = 0.0;
   LegVectors f_B_ = ZeroLegVectors();
   Vec3 moment_B_ = Vec3::Zero();
+  Vec3 stance_force_B_ = Vec3::Zero();
   bool filter_started_ = false;
   std::int64_t updates_ = 0;
   bool was_enabled_ = false;

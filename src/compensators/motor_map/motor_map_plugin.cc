@@ -128,6 +128,7 @@ void MotorMapPlugin::Observe(const StepView& v) {
       for (int k = 0; k < 3; ++k) force_n_[3 * leg + k].Add(mm_->last_forces()[leg][k]);
     }
     for (int k = 0; k < 3; ++k) moment_nm_[k].Add(mm_->last_moment_B()[k]);
+    for (int k = 0; k < 3; ++k) stance_force_n_[k].Add(mm_->last_stance_force_B()[k]);
     // each input the map acted on, once: between updates it holds the same one
     if (mm_->updates() != measured_updates_) {
       measured_updates_ = mm_->updates();
@@ -161,6 +162,9 @@ void MotorMapPlugin::Summarize(nlohmann::json* j) const {
         JsonNumber(force_n_[3 * leg].mean()), JsonNumber(force_n_[3 * leg + 1].mean()), JsonNumber(force_n_[3 * leg + 2].mean())};
   }
   m["mean_moment_B_nm"] = {JsonNumber(moment_nm_[0].mean()), JsonNumber(moment_nm_[1].mean()), JsonNumber(moment_nm_[2].mean())};
+  // what the map pushes the robot with: the net force on its stance feet (the others do not act)
+  m["mean_stance_force_B_n"] = {JsonNumber(stance_force_n_[0].mean()), JsonNumber(stance_force_n_[1].mean()),
+                                JsonNumber(stance_force_n_[2].mean())};
   // where map 0's input layer lies: the 2nd to 98th percentile of each input weight
   const auto& w_in = mm_->map(0).input_weights();
   for (int j = 0; j < w_in.cols(); ++j) {

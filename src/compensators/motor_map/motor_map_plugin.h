@@ -74,7 +74,7 @@ class MotorMapPlugin final : public PluginWithState<MotorMapPlugin> {
 
   template <class A>
   void State(A& ar) {
-    ar(windows_)(reward_)(force_n_)(moment_nm_)(coverage_)(measured_updates_)(end_s_);
+    ar(windows_)(reward_)(force_n_)(moment_nm_)(stance_force_n_)(coverage_)(measured_updates_)(end_s_);
   }
 
  private:
@@ -86,6 +86,7 @@ class MotorMapPlugin final : public PluginWithState<MotorMapPlugin> {
   RunningStat reward_;               // over the steady window
   std::array<RunningStat, 3 * kNumLegs> force_n_;  // its forces, (x, y, z) per leg
   std::array<RunningStat, 3> moment_nm_;
+  std::array<RunningStat, 3> stance_force_n_;
   motormap::Coverage coverage_;      // of map 0's inputs, over the steady window while on
   std::int64_t measured_updates_ = 0;  // the updates whose input coverage has counted
   // what the loaded map's file recorded: its seconds of learning, and how its load

@@ -1,6 +1,9 @@
 #include "control/compensation/stance_projection.h"
 
+#include <algorithm>
+
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include "common/rotation.h"
 
@@ -11,7 +14,47 @@ Vec3 LeverArm(const RobotState& s, const Vec3& com_B, int leg) {
   return s.R_WB.transpose() * (s.p_WF[leg] - s.p_WB) - com_B;
 }
 
+using StanceMatrix = Eigen::Matrix<double, 3, 3 * kNumLegs>;
+using StanceVector = Eigen::Matrix<double, 3 * kNumLegs, 1>;
+using StanceSquare = Eigen::Matrix<double, 3 * kNumLegs, 3 * kNumLegs>;
+
+// The pseudo-inverse of a symmetric positive semi-definite 3 x 3 matrix; eigenvalues below
+// 1e-9 of the largest count as zero (a single stance foot, feet on a line).
+Mat3 PseudoInverse(const Mat3& a) {
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(a);
+  const Vec3 lambda = eig.eigenvalues();
+  const double floor = 1e-9 * std::max(lambda.maxCoeff(), 0.0);
+  Vec3 inverse = Vec3::Zero();
+  for (int k = 0; k < 3; ++k) {
+    if (lambda[k] > floor && lambda[k] > 0.0) inverse[k] = 1.0 / lambda[k];
+  }
+  return eig.eigenvectors() * inverse.asDiagonal() * eig.eigenvectors().transpose();
+}
+
 }  // namespace
+
+void LeastNetForce(const RobotState& s, const Vec3& com_B, const std::array<bool, kNumLegs>& stance,
+                   LegVectors* f_B, bool lateral) {
+  StanceMatrix C = StanceMatrix::Zero();  // moment of -f
+  StanceMatrix S = StanceMatrix::Zero();  // sum of f
+  StanceVector f = StanceVector::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!stance[leg]) continue;
+    C.block<3, 3>(0, 3 * leg) = -Skew(LeverArm(s, com_B, leg));
+    S.block<3, 3>(0, 3 * leg).setIdentity();
+    if (!lateral) {
+      C.col(3 * leg + 1).setZero();
+      S.col(3 * leg + 1).setZero();
+    }
+    f.segment<3>(3 * leg) = (*f_B)[leg];
+  }
+  const StanceSquare P = StanceSquare::Identity() - C.transpose() * PseudoInverse(C * C.transpose()) * C;
+  const StanceMatrix SP = S * P;
+  const StanceVector correction = SP.transpose() * (PseudoInverse(SP * S.transpose()) * (S * f));
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (stance[leg]) (*f_B)[leg] -= correction.segment<3>(3 * leg);
+  }
+}
 
 Vec3 StanceMoment(const RobotState& s, const Vec3& com_B, const std::array<bool, kNumLegs>& stance,
                   const LegVectors& f_B) {
