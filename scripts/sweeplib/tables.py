@@ -117,16 +117,23 @@ def columns(table):
         if isinstance(c, list):
             out += columns({"columns": c})
         elif isinstance(c, dict) and set(c) == {"group"}:
+            if c["group"] not in GROUPS:
+                raise TableError("columns.group", f"is {c['group']!r}, allowed: {', '.join(GROUPS)}")
             out += GROUPS[c["group"]]
         else:
             out.append(c)
     return out
 
 
+def _fields(r):
+    """A row's fields that a point template may name."""
+    return {k: str(v) for k, v in r.items() if isinstance(v, (str, int, float))}
+
+
 def _point(name, field, r, values, points):
     """A point a template names must be one of the spec's for some `across` value (a row
     is left out where its point has no runs)."""
-    fields = {k: str(v) for k, v in r.items() if isinstance(v, (str, int, float))}
+    fields = _fields(r)
     for one in name if isinstance(name, list) else [name]:
         _text(one, field)
         try:
@@ -352,10 +359,9 @@ def render(table, frame):
         def runs(point, r):
             if point is None:
                 return None
-            fields = {k: str(v) for k, v in r.items() if isinstance(v, (str, int, float))}
-            names = [p.format(**fields, across=value) for p in (point if isinstance(point, list) else [point])]
+            names = [p.format(**_fields(r), across=value) for p in (point if isinstance(point, list) else [point])]
             got = _select(frame[frame["name"].isin(names)], r.get("where", {}))
-            if "axis" in across:
+            if "axis" in across and value is not None:  # a caption's figure reads every value
                 got = got[got["grid." + across["axis"]].astype(str) == value]
             return None if got.empty else got
         return runs
@@ -383,8 +389,7 @@ def render(table, frame):
                 row_key = str(r["key"])
             else:
                 first = r["point"][0] if isinstance(r["point"], list) else r["point"]
-                row_key = first.format(**{k: str(v) for k, v in r.items() if isinstance(v, (str, int, float))},
-                                       across=value)
+                row_key = first.format(**_fields(r), across=value)
             prefix = ".".join([table["name"]] + ([value] if across else []) + [row_key])
             quotes.update({f"{prefix}.{c['key']}": cell for c, cell in zip(cols, cells) if "key" in c})
     return lines, quotes
