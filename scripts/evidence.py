@@ -37,6 +37,15 @@ def fmt_stats(values, digits=2, absolute=False):
     return fmt(m, digits) if len(v) == 1 else f"{fmt(m, digits)} ± {fmt(s, digits)}"
 
 
+def vector(text):
+    """A list the flattening wrote as JSON text, or None."""
+    try:
+        v = json.loads(text)
+        return v if isinstance(v, list) else None
+    except (TypeError, ValueError):
+        return None
+
+
 def column(rows, key):
     """The values of a column of rows (a DataFrame), as floats; empty if it is absent.
     KEY[i] is element i of a column whose cells are lists (JSON text)."""
@@ -45,8 +54,8 @@ def column(rows, key):
         key, i = element.group(1), int(element.group(2))
         if key not in rows:
             return []
-        lists = [json.loads(x) if isinstance(x, str) else None for x in rows[key]]
-        return [float(v[i]) for v in lists if isinstance(v, list) and len(v) > i and number(v[i])]
+        lists = [vector(x) for x in rows[key]]
+        return [float(v[i]) for v in lists if v and len(v) > i and number(v[i])]
     if key not in rows:
         return []
     return [float(x) for x in pd.to_numeric(rows[key], errors="coerce") if number(x)]
@@ -87,3 +96,13 @@ def median_worst(times):
         return one(times[0])
     never = sum(math.isinf(x) for x in times)
     return f"{one(median(times))} / {one(times[-1])}" + (f" ({never} of {len(times)} never)" if never else "")
+
+
+def settled_median(times):
+    """The median of the runs that settled (sorted times, inf for never), and how many
+    never did; 'never' when none did."""
+    settled = [x for x in times if not math.isinf(x)]
+    if not settled:
+        return "never"
+    never = len(times) - len(settled)
+    return f"{settled[len(settled) // 2]:.2f} s" + (f" ({never} of {len(times)} never)" if never else "")

@@ -29,7 +29,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from sweeplib import tables as declared  # noqa: E402  (this folder's scripts)
 from sweeplib.spec import load_spec  # noqa: E402
 from evidence import (column, completed, falls, fmt, fmt_stats, median, median_worst, number,  # noqa: E402
-                      settle_times, stats)
+                      settle_times, settled_median, stats, vector)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = os.path.join(ROOT, "docs", "data")
@@ -111,15 +111,6 @@ class Data:
         return df
 
 
-def vector(text):
-    """A list the flattening wrote as JSON text, or None."""
-    try:
-        v = json.loads(text)
-        return v if isinstance(v, list) else None
-    except (TypeError, ValueError):
-        return None
-
-
 def mean_abs(rows, key):
     """The mean over the completed runs of each run's |value|."""
     return stats([abs(x) for x in column(completed(rows), key)])[0]
@@ -131,24 +122,16 @@ def cut(base, rows, key="steady.mean_pitch_deg"):
     return 100.0 * (1.0 - m / b) if number(b) and number(m) and b > 0 else float("nan")
 
 
-# the whole-attitude columns of a table row: per-seed |mean pitch|, pitch ripple, |mean
-# roll|, roll ripple, peak |roll|, RMS attitude error, over the seeds
-ATTITUDE_HEAD = ["abs(mean pitch)", "pitch ripple", "abs(mean roll)", "roll ripple", "peak abs(pitch)",
-                 "peak abs(roll)", "RMS attitude error"]
-ATTITUDE_COLS = len(ATTITUDE_HEAD)
+# the whole-attitude columns of a table row, as the declared tables have them
+ATTITUDE = declared.GROUPS["attitude"]
+ATTITUDE_HEAD = [c["head"] for c in ATTITUDE]
 
 
-def attitude_cells(rows, prefix="steady."):
+def attitude_cells(rows):
     ok = completed(rows)
     if ok.empty:
-        return ["-"] * ATTITUDE_COLS
-    return [fmt_stats(column(ok, prefix + "mean_pitch_deg"), absolute=True),
-            fmt_stats(column(ok, prefix + "ripple_pitch_deg")),
-            fmt_stats(column(ok, prefix + "mean_roll_deg"), absolute=True),
-            fmt_stats(column(ok, prefix + "ripple_roll_deg")),
-            fmt_stats(column(ok, prefix + "peak_abs_pitch_deg")),
-            fmt_stats(column(ok, prefix + "peak_abs_roll_deg")),
-            fmt_stats(column(ok, prefix + "rms_attitude_deg"))]
+        return ["-"] * len(ATTITUDE)
+    return [fmt_stats(column(ok, c["metric"]), absolute=c["value"] == "abs") for c in ATTITUDE]
 
 
 def row(cells):
@@ -233,14 +216,9 @@ def step_cell(rows, k):
     ok = completed(rows)
     if ok.empty or f"load_events.{k}.peak_abs_pitch_deg" not in ok:
         return "-"
-    settles = pd.to_numeric(ok[f"load_events.{k}.settle_s"], errors="coerce")
-    settled = sorted(x for x in settles if number(x))
-    never = len(ok) - len(settled)
-    text = "never" if not settled else f"{settled[len(settled) // 2]:.2f} s"
-    if settled and never:
-        text += f" ({never} of {len(ok)} never)"
     return (f"{fmt(stats(column(ok, f'load_events.{k}.peak_abs_pitch_deg'))[0])} / "
-            f"{fmt(stats(column(ok, f'load_events.{k}.peak_abs_roll_deg'))[0])}, {text}")
+            f"{fmt(stats(column(ok, f'load_events.{k}.peak_abs_roll_deg'))[0])}, "
+            f"{settled_median(settle_times(ok, k))}")
 
 
 def every_method(d, f):

@@ -49,7 +49,8 @@ around it in a document.
 import math
 import re
 
-from evidence import column, completed, falls, fmt, fmt_stats, median_worst, settle_times, stats
+from evidence import (column, completed, falls, fmt, fmt_stats, median_worst, settle_times, settled_median,
+                      stats)
 
 KINDS = ("label", "across", "text", "seeds", "runs", "falls", "fell", "stats", "abs", "cut", "worst", "settle",
          "settled", "template")
@@ -315,13 +316,7 @@ def _cell(c, r, runs, across_label):
         return str(falls(got))
     if kind in ("settle", "settled"):
         times = settle_times(got, c.get("event", 0), c.get("events", "load_events"))
-        if kind == "settle":
-            return median_worst(times)
-        settled = [x for x in times if not math.isinf(x)]
-        never = len(times) - len(settled)
-        if not settled:
-            return "never"
-        return f"{settled[len(settled) // 2]:.2f} s" + (f" ({never} of {len(times)} never)" if never else "")
+        return median_worst(times) if kind == "settle" else settled_median(times)
     digits = c.get("digits", 2)
     if kind == "worst":
         metrics = c["metric"] if isinstance(c["metric"], list) else [c["metric"]]

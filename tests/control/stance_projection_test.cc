@@ -32,6 +32,8 @@ TEST(StanceProjectionTest, APitchCoupleOnADiagonalPairAlsoRolls) {
   // (-1, -2, 0) N m each
   const Vec3 m = StanceMoment(Trot(), Vec3::Zero(), kDiagonal, PitchCouple());
   EXPECT_NEAR((m - Vec3(-2.0, -4.0, 0.0)).norm(), 0.0, 1e-12) << m.transpose();
+  // a couple has no net force; the swing foot's (1, 2, 3) N does not act
+  EXPECT_EQ(StanceForce(kDiagonal, PitchCouple()), Vec3::Zero());
 }
 
 TEST(StanceProjectionTest, KeepingPitchRemovesTheRollAndYawAndLeavesTheSwingLegs) {
@@ -112,14 +114,6 @@ TEST(StanceProjectionTest, WithNoFootInStanceNothingChanges) {
   EXPECT_EQ(f[kFR], PitchCouple()[kFR]);
 }
 
-Vec3 NetForce(const LegVectors& f, const std::array<bool, kNumLegs>& stance) {
-  Vec3 sum = Vec3::Zero();
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (stance[leg]) sum += f[leg];
-  }
-  return sum;
-}
-
 TEST(StanceProjectionTest, TheLeastNetForceOfASagittalPitchMomentIsItsForeAftPush) {
   // a pitch moment with neither roll nor yaw, made by vertical and fore-aft forces on the
   // diagonal pair, plus 20 N up on each foot
@@ -128,7 +122,7 @@ TEST(StanceProjectionTest, TheLeastNetForceOfASagittalPitchMomentIsItsForeAftPus
   f[kHL] += Vec3(-3.0, 0.0, 20.0);
   ProjectStanceMoment(Trot(), Vec3::Zero(), kDiagonal, MomentAxes::kPitch, &f, /*lateral=*/false);
   const Vec3 m = StanceMoment(Trot(), Vec3::Zero(), kDiagonal, f);
-  ASSERT_GT(NetForce(f, kDiagonal).z(), 30.0);
+  ASSERT_GT(StanceForce(kDiagonal, f).z(), 30.0);
   LeastNetForce(Trot(), Vec3::Zero(), kDiagonal, &f, /*lateral=*/false);
   EXPECT_NEAR((StanceMoment(Trot(), Vec3::Zero(), kDiagonal, f) - m).norm(), 0.0, 1e-9);
   // with no roll a vertical couple cannot stay (it rolls as it pitches) and an equal pair
@@ -137,7 +131,7 @@ TEST(StanceProjectionTest, TheLeastNetForceOfASagittalPitchMomentIsItsForeAftPus
     EXPECT_NEAR(f[leg].z(), 0.0, 1e-9);
     EXPECT_EQ(f[leg].y(), 0.0);
   }
-  EXPECT_NEAR((NetForce(f, kDiagonal) - Vec3(m.y() / 0.3, 0.0, 0.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((StanceForce(kDiagonal, f) - Vec3(m.y() / 0.3, 0.0, 0.0)).norm(), 0.0, 1e-9);
   EXPECT_EQ(f[kFL], Vec3(1.0, 2.0, 3.0));
 }
 
@@ -157,14 +151,16 @@ TEST(StanceProjectionTest, TheLeastNetForceKeepsTheMomentOfAnyStance) {
       LeastNetForce(s, com_B, stance, &f);
       EXPECT_NEAR((StanceMoment(s, com_B, stance, f) - m).norm(), 0.0, 1e-8);
       // four feet hold any moment with no net force at all; two, with less than before
-      const double net = NetForce(f, stance).norm(), was = NetForce(before, stance).norm();
+      const double net = StanceForce(stance, f).norm(), was = StanceForce(stance, before).norm();
       if (stance[kFL] && stance[kFR]) {
         EXPECT_LT(net, 1e-8);
       } else {
         EXPECT_LE(net, was + 1e-9);
       }
       for (int leg = 0; leg < kNumLegs; ++leg) {
-        if (!stance[leg]) EXPECT_EQ(f[leg], before[leg]);
+        if (!stance[leg]) {
+          EXPECT_EQ(f[leg], before[leg]);
+        }
       }
     }
   }

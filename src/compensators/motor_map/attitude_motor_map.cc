@@ -205,6 +205,7 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
     filter_period_s_ = context.gait_period_s;
     filter_step_ = 1.0 - std::exp(-params_.deploy_period_s / (params_.output_filter_cycles * filter_period_s_));
   }
+  const bool lateral = params_.stance_projection != StanceProjection::kOwnAxisSagittal;
   for (Slot& m : maps_) {
     if (deploy_) {
       m.map.Lookup(m.input, m.output);
@@ -218,7 +219,6 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
       m.filtered = m.output;
     }
     LegVectors f = Project(filtered ? m.filtered : m.output, m.projection);
-    const bool lateral = params_.stance_projection != StanceProjection::kOwnAxisSagittal;
     if (params_.stance_projection != StanceProjection::kNone) {
       control::ProjectStanceMoment(s, Com(context), context.stance, m.axes, &f, lateral);
     }
@@ -232,10 +232,7 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
   Finish(&f_B);
   f_B_ = f_B;
   moment_B_ = control::StanceMoment(s, Com(context), context.stance, f_B);
-  stance_force_B_.setZero();
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (context.stance[leg]) stance_force_B_ += f_B[leg];
-  }
+  stance_force_B_ = control::StanceForce(context.stance, f_B);
 }
 
 void AttitudeMotorMap::Finish(LegVectors* f_B) const {

@@ -65,6 +65,14 @@ Vec3 StanceMoment(const RobotState& s, const Vec3& com_B, const std::array<bool,
   return m;
 }
 
+Vec3 StanceForce(const std::array<bool, kNumLegs>& stance, const LegVectors& f_B) {
+  Vec3 sum = Vec3::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (stance[leg]) sum += f_B[leg];
+  }
+  return sum;
+}
+
 void ProjectStanceMoment(const RobotState& s, const Vec3& com_B, const std::array<bool, kNumLegs>& stance,
                          MomentAxes keep, LegVectors* f_B, bool lateral) {
   // the removed axes: always yaw, and roll or pitch unless kept

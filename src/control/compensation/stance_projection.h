@@ -46,4 +46,7 @@ void LeastNetForce(const RobotState& s, const Vec3& com_B, const std::array<bool
 Vec3 StanceMoment(const RobotState& s, const Vec3& com_B, const std::array<bool, kNumLegs>& stance,
                   const LegVectors& f_B);
 
+// The net force of the stance feet's forces, F = S f, in B (N).
+Vec3 StanceForce(const std::array<bool, kNumLegs>& stance, const LegVectors& f_B);
+
 }  // namespace mmc::control
