@@ -302,7 +302,7 @@ TEST(AttitudeMotorMapTest, TheLeastNetForceKeepsTheMomentAndLeavesTheForeAftPush
   EXPECT_NEAR((moment[1] - moment[0]).norm(), 0.0, 1e-9);
   EXPECT_GT(std::abs(moment[0].y()), 1.0);
   // left free, the pair pushes up or down as well; at least, only M_y = 0.3 F_x is left
-  EXPECT_GT(std::abs(net[0].z()), 10.0);
+  EXPECT_GT(std::abs(net[0].z()), 20.0);  // 35 N here
   EXPECT_NEAR((net[1] - Vec3(moment[0].y() / 0.3, 0.0, 0.0)).norm(), 0.0, 1e-9);
   EXPECT_EQ(f[1][kFL], f[0][kFL]);  // in swing: as it was
   EXPECT_EQ(f[1][kHR], f[0][kHR]);
