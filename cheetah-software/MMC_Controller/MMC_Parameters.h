@@ -17,7 +17,8 @@ class MMC_Parameters : public ControlParameters {
         INIT_PARAMETER(mmc_load_map),
         INIT_PARAMETER(mmc_save_period_s),
         INIT_PARAMETER(mmc_max_force_n),
-        INIT_PARAMETER(mmc_max_force_rate_n_per_s) {}
+        INIT_PARAMETER(mmc_max_force_rate_n_per_s),
+        INIT_PARAMETER(mmc_guard_deg) {}
 
   // 1: the map may act; 0: it never does. The gamepad's B turns it off at once, A back on.
   DECLARE_PARAMETER(double, mmc_enable);
@@ -36,4 +37,7 @@ class MMC_Parameters : public ControlParameters {
   // the safety stage on the applied force of each leg: its norm, N, and its rate, N/s
   DECLARE_PARAMETER(double, mmc_max_force_n);
   DECLARE_PARAMETER(double, mmc_max_force_rate_n_per_s);
+  // the map held off for 2 s when |roll| or |pitch| passes this, deg; a learning map then
+  // starts again from where it began (0: no guard, the paper's)
+  DECLARE_PARAMETER(double, mmc_guard_deg);
 };

@@ -45,6 +45,7 @@ mmc::compensators::AttitudeMotorMapParams MapParams(MMC_Parameters& p, double dt
   m.stance_projection = recommended ? mmc::compensators::StanceProjection::kOwnAxis
                                     : mmc::compensators::StanceProjection::kNone;
   m.output_filter_cycles = p.mmc_output_filter_cycles;
+  m.guard_deg = p.mmc_guard_deg;
   m.deploy_period_s = dt_s;  // the controller's tick: the fastest the map can act here
   m.map.seed = static_cast<std::uint64_t>(p.mmc_seed);
   if (p.mmc_load_map > 0.5) m.load_file = files.map;

@@ -18,3 +18,6 @@ mmc_save_period_s          : 30
 # the safety stage, per leg: |f| <= 60 N, |df/dt| <= 20000 N/s
 mmc_max_force_n            : 60
 mmc_max_force_rate_n_per_s : 20000
+# the map held off for 2 s when |roll| or |pitch| passes this, deg, a learning map then
+# fresh again (0: none, the paper's; 10 beside MIT's controller in docs/MIT_BACKEND.md)
+mmc_guard_deg              : 0

@@ -27,6 +27,12 @@ defs:
   least: &least [motor_map.stance_net_force=least]
   # the reference moved within +-3 deg every second until 90 s while the map learns
   excursions: &excursions [motor_map.excursion_deg=3, motor_map.excursion_hold_s=1, motor_map.excursion_until_s=90]
+  # a deployed map switched on at 9 s, after MIT's stand-to-trot transition (at 6.5 s),
+  # measured from 15 s
+  late: &late [motor_map.enabled=false, "motor_map.toggle_times_s=[9.0]", log.metrics_start_s=15]
+  still: &still [motor_map.mode=never_ending]
+  # the map held off for 2 s when the attitude passes 10 deg, a learning map then fresh again
+  guard: &guard [motor_map.guard_deg=10, motor_map.guard_hold_s=2]
 grid:
   plant.engine: [mujoco, mit]
 points:
@@ -95,6 +101,32 @@ points:
   - {name: mit_learn_nelx, scenario: ../mit/learn_in_place.yaml, set: [*ne, *least, *excursions]}
   - {name: mit_inplace_nemlx, scenario: ../mit/test_in_place.yaml,
      set: [*ne_mit, *least, *on, "motor_map.load_file={point:mit_learn_nelx}/map.bin"]}
+  # the same two ways out with the map switched on after the stand-to-trot transition, in
+  # place and at 1 m/s
+  - {name: mit_inplace_neml_ne_late, scenario: ../mit/test_in_place.yaml,
+     set: [*ne_mit, *least, *late, *still, "motor_map.load_file={point:mit_learn_nel}/map.bin"]}
+  - {name: mit_walk_neml_ne_late, scenario: ../mit/walk_1mps.yaml,
+     set: [*ne_mit, *least, *mit_walk, *late, *still, "motor_map.load_file={point:mit_learn_nel}/map.bin"]}
+  - {name: mit_inplace_nemlx_late, scenario: ../mit/test_in_place.yaml,
+     set: [*ne_mit, *least, *late, "motor_map.load_file={point:mit_learn_nelx}/map.bin"]}
+  - {name: mit_walk_nemlx_late, scenario: ../mit/walk_1mps.yaml,
+     set: [*ne_mit, *least, *mit_walk, *late, "motor_map.load_file={point:mit_learn_nelx}/map.bin"]}
+  # the attitude map with the least net force and the guard, learned and deployed
+  - {name: mit_learn_nelg_att, scenario: ../mit/learn_in_place.yaml, set: [*ne, *least, *att, *guard]}
+  - {name: mit_inplace_nemlg_att, scenario: ../mit/test_in_place.yaml,
+     set: [*ne_mit, *least, *on, *att, *guard, "motor_map.load_file={point:mit_learn_nelg_att}/map.bin"]}
+  - {name: mit_walk_nemlg_att, scenario: ../mit/walk_1mps.yaml,
+     set: [*ne_mit, *least, *mit_walk, *on, *att, *guard, "motor_map.load_file={point:mit_learn_nelg_att}/map.bin"]}
+  # the same deployed still learning, and learned with excursions
+  - {name: mit_inplace_nemlg_att_ne, scenario: ../mit/test_in_place.yaml,
+     set: [*ne_mit, *least, *on, *att, *guard, *still, "motor_map.load_file={point:mit_learn_nelg_att}/map.bin"]}
+  - {name: mit_walk_nemlg_att_ne, scenario: ../mit/walk_1mps.yaml,
+     set: [*ne_mit, *least, *mit_walk, *on, *att, *guard, *still, "motor_map.load_file={point:mit_learn_nelg_att}/map.bin"]}
+  - {name: mit_learn_nelgx_att, scenario: ../mit/learn_in_place.yaml, set: [*ne, *least, *att, *guard, *excursions]}
+  - {name: mit_inplace_nemlgx_att, scenario: ../mit/test_in_place.yaml,
+     set: [*ne_mit, *least, *on, *att, *guard, "motor_map.load_file={point:mit_learn_nelgx_att}/map.bin"]}
+  - {name: mit_walk_nemlgx_att, scenario: ../mit/walk_1mps.yaml,
+     set: [*ne_mit, *least, *mit_walk, *on, *att, *guard, "motor_map.load_file={point:mit_learn_nelgx_att}/map.bin"]}
   # the unloaded trot at 0, 0.5, 1 and 1.5 m/s
   - {name: ours_speed_0, scenario: ../paper/walk_1mps.yaml, seeds: [1], set: [*ours_walk, *off, *nominal, locomotion.command.vx_mps=0]}
   - {name: ours_speed_0.5, scenario: ../paper/walk_1mps.yaml, seeds: [1], set: [*ours_walk, *off, *nominal, locomotion.command.vx_mps=0.5]}
@@ -108,7 +140,10 @@ tables:
   - name: plants.inplace
     caption: "In place, front legs x2: the last 25 s of the test run (MIT's stack from 10 s), each map learned
       beside that controller on that plant; 10 seeds for a map, 3 without (mean ± sd over seeds). The
-      learning columns are the map's learning run, its last 20 s. Paper: MIT's controller on MIT's simulator."
+      learning columns are the map's learning run, its last 20 s. Paper: MIT's controller on MIT's simulator.
+      Switched on late: at 9 s of MIT's controller clock, which starts 3.06 s into the run, and measured
+      from 15 s. Guard: the map held off for 2 s when the attitude passes 10 deg, a learning map then
+      fresh again (table \"What the guard did\")."
     across: &plants {axis: plant.engine, head: plant, labels: {mujoco: MuJoCo, mit: "MIT's simulator"}}
     rows:
       - {label: "ours alone", point: ours_inplace_mpc}
@@ -131,6 +166,16 @@ tables:
          point: mit_inplace_nemlx, base: mit_inplace_mpc, learn: mit_learn_nelx}
       - {label: "MIT's + attitude map, never-ending setting, least net force, deployed unfiltered",
          point: mit_inplace_neml_att, base: mit_inplace_mpc, learn: mit_learn_nel_att}
+      - {label: "MIT's + pitch map, never-ending setting, least net force, deployed still learning, switched on late",
+         point: mit_inplace_neml_ne_late, base: mit_inplace_mpc, learn: mit_learn_nel}
+      - {label: "MIT's + pitch map, never-ending setting, least net force, learned with excursions, switched on late",
+         point: mit_inplace_nemlx_late, base: mit_inplace_mpc, learn: mit_learn_nelx}
+      - {label: "MIT's + attitude map, never-ending setting, least net force, guard, deployed unfiltered",
+         point: mit_inplace_nemlg_att, base: mit_inplace_mpc, learn: mit_learn_nelg_att}
+      - {label: "MIT's + attitude map, never-ending setting, least net force, guard, deployed still learning",
+         point: mit_inplace_nemlg_att_ne, base: mit_inplace_mpc, learn: mit_learn_nelg_att}
+      - {label: "MIT's + attitude map, never-ending setting, least net force, guard, learned with excursions",
+         point: mit_inplace_nemlgx_att, base: mit_inplace_mpc, learn: mit_learn_nelgx_att}
     columns:
       - {head: plant, value: across}
       - {head: "controller, map", value: label}
@@ -141,7 +186,7 @@ tables:
       - {head: "roll sd [deg]", value: stats, metric: steady.std_roll_deg, key: roll_sd}
       - {head: "roll ripple [deg]", value: stats, metric: steady.ripple_roll_deg}
       - {head: "peak abs(roll) [deg]", value: stats, metric: steady.peak_abs_roll_deg, key: peak_roll}
-      - {head: falls, value: falls, key: falls}
+      - {head: falls, value: falls, map: learn, key: falls}
       - {head: "learning: roll sd [deg]", value: stats, metric: steady.std_roll_deg, of: learn, key: learn_roll_sd}
       - {head: "learning: falls", value: falls, of: learn, key: learn_falls}
   - name: plants.force
@@ -165,26 +210,56 @@ tables:
       - {head: "roll sd [deg]", value: stats, metric: steady.std_roll_deg, key: roll_sd}
       - {head: "RMS attitude error [deg]", value: stats, metric: steady.rms_attitude_deg, key: rms}
       - {head: falls, value: falls, key: falls}
+  - name: plants.guard
+    caption: "What the guard did: how often it held the map off per run (mean ± sd over the 10 seeds, and
+      the most in one run), and the runs that fell."
+    across: *plants
+    rows:
+      - {label: "learning in place", point: mit_learn_nelg_att}
+      - {label: "deployed unfiltered, in place", point: mit_inplace_nemlg_att}
+      - {label: "deployed unfiltered, 1 m/s", point: mit_walk_nemlg_att}
+      - {label: "deployed still learning, in place", point: mit_inplace_nemlg_att_ne}
+      - {label: "deployed still learning, 1 m/s", point: mit_walk_nemlg_att_ne}
+      - {label: "learning with excursions in place", point: mit_learn_nelgx_att}
+      - {label: "learned with excursions, in place", point: mit_inplace_nemlgx_att}
+      - {label: "learned with excursions, 1 m/s", point: mit_walk_nemlgx_att}
+    columns:
+      - {head: plant, value: across}
+      - {head: "MIT's + attitude map, least net force, guard", value: label}
+      - {head: "trips per run", value: stats, metric: motor_map.guard.trips, digits: 1, key: trips}
+      - {head: "most in a run", value: worst, metric: motor_map.guard.trips, digits: 0}
+      - {head: falls, value: falls, key: falls}
   - name: plants.walk
-    caption: "At 1 m/s, front legs x2: the last 8 s (ours) and 16 s (MIT's), the maps learned in place; the
-      paper's 5 -> 0.7 ± 0.5 deg is MIT's controller on MIT's simulator."
+    caption: "At 1 m/s, front legs x2: the last 8 s (ours) and 16 s (MIT's; 13 s switched on late, as in
+      place), the maps learned in place; the paper's 5 -> 0.7 ± 0.5 deg is MIT's controller on MIT's
+      simulator."
     across: *plants
     rows:
       - {label: "ours alone", point: ours_walk_mpc}
-      - {label: "ours + pitch map", point: ours_walk_map, base: ours_walk_mpc}
-      - {label: "ours + attitude map", point: ours_walk_att, base: ours_walk_mpc}
+      - {label: "ours + pitch map", point: ours_walk_map, base: ours_walk_mpc, learn: ours_learn}
+      - {label: "ours + attitude map", point: ours_walk_att, base: ours_walk_mpc, learn: ours_learn_att}
       - {label: "MIT's alone", point: mit_walk_mpc, paper: "5"}
-      - {label: "MIT's + pitch map", point: mit_walk_map, base: mit_walk_mpc, paper: "0.7 ± 0.5"}
-      - {label: "MIT's + attitude map", point: mit_walk_att, base: mit_walk_mpc}
-      - {label: "MIT's + pitch map, never-ending setting", point: mit_walk_ne, base: mit_walk_mpc}
+      - {label: "MIT's + pitch map", point: mit_walk_map, base: mit_walk_mpc, learn: mit_learn, paper: "0.7 ± 0.5"}
+      - {label: "MIT's + attitude map", point: mit_walk_att, base: mit_walk_mpc, learn: mit_learn_att}
+      - {label: "MIT's + pitch map, never-ending setting", point: mit_walk_ne, base: mit_walk_mpc, learn: mit_learn_ne}
       - {label: "MIT's + pitch map, never-ending setting, deployed unfiltered", point: mit_walk_nem,
-         base: mit_walk_mpc}
+         base: mit_walk_mpc, learn: mit_learn_ne}
       - {label: "MIT's + attitude map, never-ending setting, deployed unfiltered", point: mit_walk_nem_att,
-         base: mit_walk_mpc}
+         base: mit_walk_mpc, learn: mit_learn_ne_att}
       - {label: "MIT's + pitch map, never-ending setting, least net force, deployed unfiltered",
-         point: mit_walk_neml, base: mit_walk_mpc}
+         point: mit_walk_neml, base: mit_walk_mpc, learn: mit_learn_nel}
       - {label: "MIT's + attitude map, never-ending setting, least net force, deployed unfiltered",
-         point: mit_walk_neml_att, base: mit_walk_mpc}
+         point: mit_walk_neml_att, base: mit_walk_mpc, learn: mit_learn_nel_att}
+      - {label: "MIT's + pitch map, never-ending setting, least net force, deployed still learning, switched on late",
+         point: mit_walk_neml_ne_late, base: mit_walk_mpc, learn: mit_learn_nel}
+      - {label: "MIT's + pitch map, never-ending setting, least net force, learned with excursions, switched on late",
+         point: mit_walk_nemlx_late, base: mit_walk_mpc, learn: mit_learn_nelx}
+      - {label: "MIT's + attitude map, never-ending setting, least net force, guard, deployed unfiltered",
+         point: mit_walk_nemlg_att, base: mit_walk_mpc, learn: mit_learn_nelg_att}
+      - {label: "MIT's + attitude map, never-ending setting, least net force, guard, deployed still learning",
+         point: mit_walk_nemlg_att_ne, base: mit_walk_mpc, learn: mit_learn_nelg_att}
+      - {label: "MIT's + attitude map, never-ending setting, least net force, guard, learned with excursions",
+         point: mit_walk_nemlgx_att, base: mit_walk_mpc, learn: mit_learn_nelgx_att}
     columns:
       - {head: plant, value: across}
       - {head: "controller, map", value: label}
@@ -195,7 +270,7 @@ tables:
       - {head: "roll ripple [deg]", value: stats, metric: steady.ripple_roll_deg}
       - {head: "peak abs(roll) [deg]", value: stats, metric: steady.peak_abs_roll_deg}
       - {head: "mean vx [m/s]", value: stats, metric: steady.mean_vx_mps, key: vx}
-      - {head: falls, value: falls, key: falls}
+      - {head: falls, value: falls, map: learn, key: falls}
   - name: plants.speeds
     caption: "Unloaded, each controller alone, one run: the last 8 s (ours) and 16 s (MIT's)."
     across: *plants
@@ -228,6 +303,10 @@ tables:
          walk: mit_walk_nem}
       - {label: "MIT's + pitch map, never-ending setting, least net force, deployed unfiltered",
          point: mit_inplace_neml, walk: mit_walk_neml}
+      - {label: "MIT's + attitude map, never-ending setting, least net force, guard, deployed unfiltered",
+         point: mit_inplace_nemlg_att, walk: mit_walk_nemlg_att}
+      - {label: "MIT's + attitude map, never-ending setting, least net force, guard, learned with excursions",
+         point: mit_inplace_nemlgx_att, walk: mit_walk_nemlgx_att}
     columns:
       - {head: plant, value: across}
       - {head: "controller, front legs x2", value: label}

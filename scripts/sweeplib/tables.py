@@ -21,12 +21,14 @@ A declaration:
   a CELL: {value: KIND, metric: KEY or [KEY, ...], of: ROLE, point: POINT or [POINT, ...],
            where: {AXIS: VALUE}, seed: N, base: ROLE, digits: N, spread: BOOL, all: BOOL,
            together: BOOL, event: N, events: PREFIX, text: TEXT, zero: TEXT, parts: {P: CELL},
-           missing: TEXT, if_fell: TEXT}
+           missing: TEXT, if_fell: TEXT, map: ROLE}
 
 Points are templates: {across} is the `across` value, {FIELD} the row's field. Kinds:
 label (the row's label), across (the value's label), text (the row's field `of`, as
 written), seeds (runs that completed), runs (every run), falls (`text` with {fell} and
-{runs}, default "{fell} of {runs}"; `zero` where none fell), fell (k), stats (mean ± sd
+{runs}, default "{fell} of {runs}"; `zero` where none fell; with `map: ROLE`, the falls of
+runs that deployed the map of a run of ROLE's point that fell, at the same seed, are
+counted after it), fell (k), stats (mean ± sd
 over the completed runs; the mean alone with spread false), abs (the same of each run's
 magnitude), cut (100 (1 - mean|m| / mean|m_base|) against the point the row names under
 `base`), worst (the largest value over the completed runs, or every run with `all`; of
@@ -57,7 +59,7 @@ KINDS = ("label", "across", "text", "seeds", "runs", "falls", "fell", "stats", "
 STATISTICS = ("stats", "abs", "cut", "worst")
 TABLE_KEYS = {"name", "title", "level", "caption", "figures", "where", "across", "rows", "columns"}
 CELL_KEYS = {"value", "metric", "of", "point", "base", "digits", "spread", "event", "events", "text", "parts", "zero",
-             "all", "together", "missing", "where", "seed", "if_fell"}
+             "all", "together", "missing", "where", "seed", "if_fell", "map"}
 COLUMN_KEYS = CELL_KEYS | {"head", "key", "hidden"}
 ROW_DEFAULTS = ("value", "metric", "digits", "event", "events")
 ACROSS_KEYS = {"axis", "head", "labels", "section"}
@@ -166,6 +168,10 @@ def _cell_spec(c, field, roles, has_across, axes):
         roles.add(_text(c["of"], f"{field}.of"))
     if kind == "falls" and "text" in c:
         _text(c["text"], f"{field}.text")
+    if "map" in c:
+        if kind != "falls":
+            raise TableError(f"{field}.map", f"is for a falls cell; this one is {kind}")
+        roles.add(_text(c["map"], f"{field}.map"))
     if "zero" in c and not isinstance(c["zero"], str):
         raise TableError(f"{field}.zero", "must be a text")
     for key in ("missing", "if_fell"):
@@ -280,6 +286,15 @@ def check(tables, points, axes):
     return tables
 
 
+def _fallen_map_falls(got, learned):
+    """How many of the runs in `got` fell with the map of a run in `learned` that fell, at the
+    same seed: a map saved as its run fell, and deployed."""
+    if learned is None:
+        return 0
+    fallen = set(learned.loc[learned["status"] == "fell", "seed"])
+    return int(((got["status"] == "fell") & got["seed"].isin(fallen)).sum())
+
+
 def _cell(c, r, runs, across_label):
     c = {**{k: r[k] for k in ROW_DEFAULTS if k in r}, **c}
     if "where" in c:
@@ -311,7 +326,9 @@ def _cell(c, r, runs, across_label):
         return str(len(got))
     if kind == "falls":
         text = c.get("text", "{fell} of {runs}")
-        return (c.get("zero", text) if not falls(got) else text).format(fell=falls(got), runs=len(got))
+        cell = (c.get("zero", text) if not falls(got) else text).format(fell=falls(got), runs=len(got))
+        inherited = _fallen_map_falls(got, runs(r.get(c["map"]), r)) if "map" in c else 0
+        return cell + (f" ({inherited} with the map of a learning run that fell)" if inherited else "")
     if kind == "fell":
         return str(falls(got))
     if kind in ("settle", "settled"):

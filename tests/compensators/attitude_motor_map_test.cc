@@ -130,6 +130,48 @@ AttitudeMotorMapParams RollPitch(MapStructure structure) {
   return p;
 }
 
+TEST(AttitudeMotorMapTest, TheGuardHoldsTheMapOffAndALearningMapStartsAgain) {
+  AttitudeMotorMapParams p = Deployed();
+  p.mode = MapMode::kLearn;
+  p.guard_deg = 10.0;
+  p.guard_hold_s = 1.0;
+  AttitudeMotorMap mm(p);
+  const Eigen::MatrixXd initial = mm.map().output_weights();
+  FillOutputs(&mm, Pattern());  // as if it had learned
+  CompensatorOutput out;
+  RobotState s;
+  auto f_z = [&](double t_s, double roll_deg, double pitch_deg) {
+    s.time_s = t_s;
+    s.rpy = Vec3(roll_deg, pitch_deg, 0.0) / kDegPerRad;
+    mm.Update(s, {}, &out);
+    return out.f_B[kFL].z();
+  };
+  EXPECT_NE(f_z(0.5, 0.0, 9.9), 0.0) << "within the guard it acts";
+  EXPECT_EQ(mm.guard_trips(), 0);
+  EXPECT_EQ(f_z(1.0, -10.5, 0.0), 0.0) << "roll passes it";
+  EXPECT_EQ(mm.guard_trips(), 1);
+  EXPECT_EQ(mm.first_trip_s(), 1.0);
+  EXPECT_EQ(mm.map().output_weights(), initial) << "what it learned is dropped";
+  EXPECT_STREQ(mm.state_at(1.5), "tripped");
+  EXPECT_EQ(f_z(1.99, 0.0, 0.0), 0.0) << "held off for guard_hold_s, level or not";
+  EXPECT_NE(f_z(2.0, 0.0, 0.0), 0.0) << "then it learns again";
+  EXPECT_EQ(f_z(2.5, 0.0, -11.0), 0.0) << "pitch passes it";
+  EXPECT_EQ(mm.guard_trips(), 2);
+  EXPECT_EQ(mm.last_trip_s(), 2.5);
+
+  p.mode = MapMode::kDeploy;
+  AttitudeMotorMap deployed(p);
+  FillOutputs(&deployed, Pattern());
+  s.rpy = Vec3(0.0, 12.0, 0.0) / kDegPerRad;
+  s.time_s = 0.0;
+  deployed.Update(s, {}, &out);
+  EXPECT_EQ(out.f_B[kFL].z(), 0.0);
+  s.rpy.setZero();
+  s.time_s = 1.0;
+  deployed.Update(s, {}, &out);
+  EXPECT_EQ(out.f_B[kFL].z(), 30.0) << "a deployed map comes back as it was";
+}
+
 TEST(AttitudeMotorMapTest, ExcursionsMoveTheReferenceWhileItLearnsAndOnlyThen) {
   AttitudeMotorMapParams p = RollPitch(MapStructure::kSplit);
   p.mode = MapMode::kNeverEnding;

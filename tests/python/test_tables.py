@@ -153,3 +153,31 @@ def test_an_element_of_a_list_and_the_settled_runs_median():
     lines, _ = tables.render(table, runs)
     # -4, -6, -8: -6 ± 2; of 1 s and 3 s the upper median, one never; with it counted: 3 s / never
     assert lines[2] == "| -6.0 ± 2.0 | 3.00 s (1 of 3 never) | 3.00 s / never (1 of 3 never) |"
+
+
+def test_falls_with_the_map_of_a_learning_run_that_fell():
+    # learning fell at seed 2; its deployed run fell too, and so did seed 3's, whose learning
+    # completed: two falls, one of them with a fallen run's map
+    runs = pd.DataFrame([
+        {"name": "learn", "seed": 1, "status": "completed"},
+        {"name": "learn", "seed": 2, "status": "fell"},
+        {"name": "learn", "seed": 3, "status": "completed"},
+        {"name": "deploy", "seed": 1, "status": "completed"},
+        {"name": "deploy", "seed": 2, "status": "fell"},
+        {"name": "deploy", "seed": 3, "status": "fell"},
+        {"name": "again", "seed": 1, "status": "completed"},
+        {"name": "again", "seed": 2, "status": "completed"},
+    ])
+    table = {"name": "m", "rows": [{"label": "d", "point": "deploy", "learn": "learn"},
+                                   {"label": "a", "point": "again", "learn": "learn"}],
+             "columns": [{"head": "falls", "value": "falls", "map": "learn"},
+                         {"head": "learning", "value": "falls", "of": "learn"}]}
+    tables.check([table], ["learn", "deploy", "again"], [])
+    lines, _ = tables.render(table, runs)
+    # a run that deployed a fallen run's map and did not fall is no fall
+    assert lines[2:] == ["| 2 of 3 (1 with the map of a learning run that fell) | 1 of 3 |",
+                         "| 0 of 2 | 1 of 3 |"]
+    bad = {**table, "columns": [{"head": "x", "value": "seeds", "map": "learn"}]}
+    with pytest.raises(tables.TableError) as e:
+        tables.check([bad], ["learn", "deploy", "again"], [])
+    assert "'tables[0].columns[0].map' is for a falls cell; this one is seeds" in str(e.value)

@@ -11,3 +11,4 @@ mmc_load_map               : 0
 mmc_save_period_s          : 10
 mmc_max_force_n            : 60
 mmc_max_force_rate_n_per_s : 20000
+mmc_guard_deg              : 0

@@ -113,9 +113,10 @@ AttitudeMotorMap::AttitudeMotorMap(const AttitudeMotorMapParams& params)
   using control::MomentAxes;
   auto add = [this](const motormap::MotorMapParams& p, const std::string& file, Projection projection,
                     MomentAxes axes) {
-    maps_.push_back(Slot{MakeMap(p, file), projection, axes, Vector::Zero(p.n_in), Vector::Zero(p.n_out),
-                         Vector::Zero(p.n_out)});
-    maps_.back().map.set_mode(ToMode(params_.mode));
+    motormap::MotorMap map = MakeMap(p, file);
+    map.set_mode(ToMode(params_.mode));
+    maps_.push_back(Slot{map, projection, axes, Vector::Zero(p.n_in), Vector::Zero(p.n_out), Vector::Zero(p.n_out),
+                         0.0, map, p.seed});
   };
   const bool mirror = params_.mirror_symmetric;
   if (joint_) {
@@ -187,7 +188,7 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
   reward_ = roll_ ? r_p + r_r : r_p;
 
   LegVectors& f_B = out->f_B;
-  const bool on = enabled_at(s.time_s);
+  const bool on = enabled_at(s.time_s) && !Guarded(s);
   for (auto& f : f_B) f.setZero();
   if (!on) {
     // a pause breaks the reward chain: the next action is not credited with it
@@ -233,6 +234,26 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
   f_B_ = f_B;
   moment_B_ = control::StanceMoment(s, Com(context), context.stance, f_B);
   stance_force_B_ = control::StanceForce(context.stance, f_B);
+}
+
+bool AttitudeMotorMap::Guarded(const RobotState& s) {
+  if (params_.guard_deg <= 0.0) return false;
+  if (s.time_s < held_until_s_) return true;
+  const double e_p = s.rpy.y() * kDegPerRad - params_.pitch_ref_deg;
+  const double e_r = s.rpy.x() * kDegPerRad - params_.roll_ref_deg;
+  if (std::abs(e_p) <= params_.guard_deg && std::abs(e_r) <= params_.guard_deg) return false;
+  ++guard_trips_;
+  if (guard_trips_ == 1) first_trip_s_ = s.time_s;
+  last_trip_s_ = s.time_s;
+  held_until_s_ = s.time_s + params_.guard_hold_s;
+  if (!deploy_) {
+    for (Slot& m : maps_) {
+      m.map = m.initial;
+      // each trip draws new exploration; the split maps' seeds differ by one
+      m.map.Reseed(m.seed + 2 * static_cast<std::uint64_t>(guard_trips_));
+    }
+  }
+  return true;
 }
 
 void AttitudeMotorMap::Finish(LegVectors* f_B) const {

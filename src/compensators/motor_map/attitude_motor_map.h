@@ -54,12 +54,20 @@
 // output_scale (f_x, f_y, f_z) and by output_legs (per leg): studies of which forces do
 // what, and the safety stage's test.
 //
+// `guard_deg` > 0, a guard beside the paper's rule: when the attitude passes it about
+// either axis, |phi - phi_ref| or |theta - theta_ref| > guard_deg (the references without
+// their excursions), the map trips. It outputs zero and does not learn for guard_hold_s,
+// so that the host controller catches the robot, and a learning map starts again from the
+// state it began the run with (fresh, or its load_file), its exploration drawn anew: what it
+// learned drove the robot there. A deployed map is kept as it is.
+//
 // Modes: off; learn (MotorMap::Learn every learn_period_s, the output held in between);
 // deploy (a static lookup every deploy_period_s, up to every physics step); never_ending
 // (learning that keeps a plasticity floor). `toggle_times_s` switches the map off and on
 // at the given times (it starts `enabled`); while off it outputs zero and does not learn.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -125,6 +133,8 @@ struct AttitudeMotorMapParams {
   double excursion_hold_s = 1.0;
   double excursion_until_s = 0.0;
   double max_force_n = 60.0;         // safety clamp on each applied component
+  double guard_deg = 0.0;            // see above; 0 = none (the paper)
+  double guard_hold_s = 2.0;         // how long a tripped map stays off
   bool mirror_symmetric = true;      // each map in its left-right half (see above)
   bool enabled = true;               // at t = 0
   std::vector<double> toggle_times_s = {};
@@ -169,6 +179,8 @@ struct AttitudeMotorMapParams {
     v("excursion_hold_s", excursion_hold_s, Range{1e-3, 1e3}, kScheduleSecond);
     v("excursion_until_s", excursion_until_s, Range{0.0, 1e6}, kScheduleSecond);
     v("max_force_n", max_force_n, Range{0.0, 1e4}, kNewton);
+    v("guard_deg", guard_deg, Range{0.0, 90.0}, kDegree);
+    v("guard_hold_s", guard_hold_s, Range{0.0, 1e3}, kSecond);
     v("mirror_symmetric", mirror_symmetric);
     v("enabled", enabled);
     v("toggle_times_s", toggle_times_s, Range{0.0, 1e6}, kScheduleSecond);
@@ -221,10 +233,16 @@ class AttitudeMotorMap final : public control::WithState<AttitudeMotorMap, contr
   const AttitudeMotorMapParams& params() const { return params_; }
   // A static lookup (mode deploy), rather than learning.
   bool deployed() const { return deploy_; }
-  // What the map does at t_s, for displays: "off", "deployed" or "learning".
+  // Switched on and not held off by its guard.
+  bool acting_at(double t_s) const { return enabled_at(t_s) && !(t_s < held_until_s_); }
+  // What the map does at t_s, for displays: "off", "tripped", "deployed" or "learning".
   const char* state_at(double t_s) const {
-    return !enabled_at(t_s) ? "off" : deployed() ? "deployed" : "learning";
+    return !enabled_at(t_s) ? "off" : !acting_at(t_s) ? "tripped" : deployed() ? "deployed" : "learning";
   }
+  // How often the guard tripped, and when first and last (s; NaN before the first).
+  int guard_trips() const { return guard_trips_; }
+  double first_trip_s() const { return first_trip_s_; }
+  double last_trip_s() const { return last_trip_s_; }
   // The reward of the last update, summed over the axes the maps see.
   double last_reward() const { return reward_; }
   // The forces of the last update, as it output them (B, N, the foot on the ground).
@@ -250,7 +268,8 @@ class AttitudeMotorMap final : public control::WithState<AttitudeMotorMap, contr
   template <class A>
   void State(A& ar) {
     for (Slot& m : maps_) ar(m.map)(m.input)(m.output)(m.filtered)(m.reward);
-    ar(reward_)(updates_)(was_enabled_)(override_)(torque_to_fz_)(f_B_)(moment_B_)(stance_force_B_)(filter_started_);
+    ar(reward_)(updates_)(was_enabled_)(override_)(torque_to_fz_)(f_B_)(moment_B_)(stance_force_B_)(filter_started_)
+      (held_until_s_)(guard_trips_)(first_trip_s_)(last_trip_s_);
   }
 
  private:
@@ -263,7 +282,11 @@ class AttitudeMotorMap final : public control::WithState<AttitudeMotorMap, contr
     Vector input, output;
     Vector filtered;  // the output's low-pass, with output_filter_cycles
     double reward = 0.0;
+    motormap::MotorMap initial;  // as it began the run, for the guard
+    std::uint64_t seed;          // its exploration's
   };
+  // Whether the guard holds the map off at s.time_s; trips it if the attitude passed it.
+  bool Guarded(const RobotState& s);
   // The projected forces of one map's output, unclamped.
   LegVectors Project(const Vector& output, Projection projection) const;
   // G from the feet in `s`; kept as it was if the feet do not span a plane.
@@ -288,6 +311,9 @@ class AttitudeMotorMap final : public control::WithState<AttitudeMotorMap, contr
   std::int64_t updates_ = 0;
   bool was_enabled_ = false;
   std::optional<bool> override_;
+  double held_until_s_ = -1.0;
+  int guard_trips_ = 0;
+  double first_trip_s_ = NAN, last_trip_s_ = NAN;
   Eigen::Matrix<double, kNumLegs, 2> torque_to_fz_ = Eigen::Matrix<double, kNumLegs, 2>::Zero();
 };
 

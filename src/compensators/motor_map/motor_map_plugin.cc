@@ -104,7 +104,7 @@ MotorMapPlugin::MotorMapPlugin(const Params& p, const RunSetup& setup)
 
 std::vector<Column> MotorMapPlugin::Columns() const {
   std::vector<Column> c;
-  c.push_back({"mm_on", "1", [this](const RobotState& s) { return mm_->enabled_at(s.time_s) ? 1.0 : 0.0; }});
+  c.push_back({"mm_on", "1", [this](const RobotState& s) { return mm_->acting_at(s.time_s) ? 1.0 : 0.0; }});
   c.push_back({"mm_reward", "1", [this](const RobotState&) { return mm_->last_reward(); }});
   const char* kAxes[] = {"x", "y", "z"};
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -154,6 +154,10 @@ void MotorMapPlugin::Summarize(nlohmann::json* j) const {
        {"coverage", JsonNumber(coverage_.inputs ? coverage_.fraction() : NAN)},
        {"quantisation_error", JsonNumber(coverage_.inputs ? coverage_.mean_quantisation() : NAN)}};
   if (params_.axes == MapAxes::kRollPitch) m["structure"] = NameOf(params_.structure, kMapStructureNames);
+  if (params_.guard_deg > 0.0) {
+    m["guard"] = {{"trips", mm_->guard_trips()}, {"first_s", JsonNumber(mm_->first_trip_s())},
+                  {"last_s", JsonNumber(mm_->last_trip_s())}};
+  }
   if (loaded_provenance_) {
     m["loaded_map"] = {{"learned_s", learned_before_s_}, {"load_difference", load_difference_}};
   }
