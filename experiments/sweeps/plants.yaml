@@ -7,7 +7,9 @@
 # map in the recommended never-ending setting, deployed as it is and unfiltered (the
 # profile never_ending_mit), and the attitude map so; the same two maps with the least net
 # force their moment allows (motor_map.stance_net_force: least), and two ways out of a
-# deployed map's stuck lean (it keeps learning, or it learned with its reference moved).
+# deployed map's stuck lean (it keeps learning, or it learned with its reference moved),
+# also switched on after the stand-to-trot transition; the attitude map with a guard
+# (motor_map.guard_deg), learned in place, with excursions, and walking at 1 m/s.
 # The unloaded trot at four speeds. Needs the
 # cheetah-mmc of a build with MMC_CHEETAH_SOFTWARE=ON:
 #   CHEETAH_MMC_CLI=build-mit/bin/cheetah-mmc python3 scripts/sweep.py run experiments/sweeps/plants.yaml
@@ -127,6 +129,12 @@ points:
      set: [*ne_mit, *least, *on, *att, *guard, "motor_map.load_file={point:mit_learn_nelgx_att}/map.bin"]}
   - {name: mit_walk_nemlgx_att, scenario: ../mit/walk_1mps.yaml,
      set: [*ne_mit, *least, *mit_walk, *on, *att, *guard, "motor_map.load_file={point:mit_learn_nelgx_att}/map.bin"]}
+  # the same map learned walking at 1 m/s (from 7 s, reached at 9 s), deployed at 1 m/s
+  - {name: mit_learn_walk_nelg_att, scenario: ../mit/learn_in_place.yaml,
+     set: [*ne, *least, *att, *guard, locomotion.command.vx_mps=1, locomotion.command.start_s=7,
+           locomotion.command.ramp_s=2]}
+  - {name: mit_walk_nemlgw_att, scenario: ../mit/walk_1mps.yaml,
+     set: [*ne_mit, *least, *mit_walk, *on, *att, *guard, "motor_map.load_file={point:mit_learn_walk_nelg_att}/map.bin"]}
   # the unloaded trot at 0, 0.5, 1 and 1.5 m/s
   - {name: ours_speed_0, scenario: ../paper/walk_1mps.yaml, seeds: [1], set: [*ours_walk, *off, *nominal, locomotion.command.vx_mps=0]}
   - {name: ours_speed_0.5, scenario: ../paper/walk_1mps.yaml, seeds: [1], set: [*ours_walk, *off, *nominal, locomotion.command.vx_mps=0.5]}
@@ -223,6 +231,8 @@ tables:
       - {label: "learning with excursions in place", point: mit_learn_nelgx_att}
       - {label: "learned with excursions, in place", point: mit_inplace_nemlgx_att}
       - {label: "learned with excursions, 1 m/s", point: mit_walk_nemlgx_att}
+      - {label: "learning at 1 m/s", point: mit_learn_walk_nelg_att}
+      - {label: "learned at 1 m/s, 1 m/s", point: mit_walk_nemlgw_att}
     columns:
       - {head: plant, value: across}
       - {head: "MIT's + attitude map, least net force, guard", value: label}
@@ -231,7 +241,7 @@ tables:
       - {head: falls, value: falls, key: falls}
   - name: plants.walk
     caption: "At 1 m/s, front legs x2: the last 8 s (ours) and 16 s (MIT's; 13 s switched on late, as in
-      place), the maps learned in place; the paper's 5 -> 0.7 ± 0.5 deg is MIT's controller on MIT's
+      place), the maps learned in place but one, learned walking at 1 m/s for 100 s; the paper's 5 -> 0.7 ± 0.5 deg is MIT's controller on MIT's
       simulator."
     across: *plants
     rows:
@@ -260,6 +270,8 @@ tables:
          point: mit_walk_nemlg_att_ne, base: mit_walk_mpc, learn: mit_learn_nelg_att}
       - {label: "MIT's + attitude map, never-ending setting, least net force, guard, learned with excursions",
          point: mit_walk_nemlgx_att, base: mit_walk_mpc, learn: mit_learn_nelgx_att}
+      - {label: "MIT's + attitude map, never-ending setting, least net force, guard, learned at 1 m/s",
+         point: mit_walk_nemlgw_att, base: mit_walk_mpc, learn: mit_learn_walk_nelg_att}
     columns:
       - {head: plant, value: across}
       - {head: "controller, map", value: label}
