@@ -167,10 +167,11 @@ bool ToggledOnAt(const AttitudeMotorMapParams& p, double t_s) {
 
 void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& context,
                               CompensatorOutput* out) {
-  const double pitch_ref = params_.pitch_ref_deg + (deploy_ ? 0.0 : Excursion(params_, 0, s.time_s));
-  const double roll_ref = params_.roll_ref_deg + (deploy_ ? 0.0 : Excursion(params_, 1, s.time_s));
-  const double e_p = s.rpy.y() * kDegPerRad - pitch_ref, edot_p = s.w_B.y() * kDegPerRad;
-  const double e_r = s.rpy.x() * kDegPerRad - roll_ref, edot_r = s.w_B.x() * kDegPerRad;
+  // the errors from the references, then from the references moved by their excursions
+  const double ref_e_p = s.rpy.y() * kDegPerRad - params_.pitch_ref_deg;
+  const double ref_e_r = s.rpy.x() * kDegPerRad - params_.roll_ref_deg;
+  const double e_p = ref_e_p - (deploy_ ? 0.0 : Excursion(params_, 0, s.time_s)), edot_p = s.w_B.y() * kDegPerRad;
+  const double e_r = ref_e_r - (deploy_ ? 0.0 : Excursion(params_, 1, s.time_s)), edot_r = s.w_B.x() * kDegPerRad;
   const double r_p = motormap::PaperReward(e_p, edot_p, params_.beta);
   const double r_r = motormap::PaperReward(e_r, edot_r, params_.beta);
   Slot& first = maps_[0];
@@ -188,7 +189,7 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
   reward_ = roll_ ? r_p + r_r : r_p;
 
   LegVectors& f_B = out->f_B;
-  const bool on = enabled_at(s.time_s) && !Guarded(s);
+  const bool on = enabled_at(s.time_s) && !Guarded(s.time_s, ref_e_p, ref_e_r);
   for (auto& f : f_B) f.setZero();
   if (!on) {
     // a pause breaks the reward chain: the next action is not credited with it
@@ -236,16 +237,14 @@ void AttitudeMotorMap::Update(const RobotState& s, const CompensatorContext& con
   stance_force_B_ = control::StanceForce(context.stance, f_B);
 }
 
-bool AttitudeMotorMap::Guarded(const RobotState& s) {
+bool AttitudeMotorMap::Guarded(double t_s, double e_p, double e_r) {
   if (params_.guard_deg <= 0.0) return false;
-  if (s.time_s < held_until_s_) return true;
-  const double e_p = s.rpy.y() * kDegPerRad - params_.pitch_ref_deg;
-  const double e_r = s.rpy.x() * kDegPerRad - params_.roll_ref_deg;
+  if (t_s < held_until_s_) return true;
   if (std::abs(e_p) <= params_.guard_deg && std::abs(e_r) <= params_.guard_deg) return false;
   ++guard_trips_;
-  if (guard_trips_ == 1) first_trip_s_ = s.time_s;
-  last_trip_s_ = s.time_s;
-  held_until_s_ = s.time_s + params_.guard_hold_s;
+  if (guard_trips_ == 1) first_trip_s_ = t_s;
+  last_trip_s_ = t_s;
+  held_until_s_ = t_s + params_.guard_hold_s;
   if (!deploy_) {
     for (Slot& m : maps_) {
       m.map = m.initial;

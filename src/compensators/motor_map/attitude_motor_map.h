@@ -285,8 +285,9 @@ class AttitudeMotorMap final : public control::WithState<AttitudeMotorMap, contr
     motormap::MotorMap initial;  // as it began the run, for the guard
     std::uint64_t seed;          // its exploration's
   };
-  // Whether the guard holds the map off at s.time_s; trips it if the attitude passed it.
-  bool Guarded(const RobotState& s);
+  // Whether the guard holds the map off at t_s; trips it if the errors from the
+  // references (deg, without excursions) passed it.
+  bool Guarded(double t_s, double e_p, double e_r);
   // The projected forces of one map's output, unclamped.
   LegVectors Project(const Vector& output, Projection projection) const;
   // G from the feet in `s`; kept as it was if the feet do not span a plane.
