@@ -2,8 +2,9 @@
 # Reproduces the paper's experiments with every baseline over 10 seeds, both profiles, the
 # ablation, the rocking study, the walking study, the baselines' gain sweeps, the adaptation
 # study (load steps with the maps learning), the faults study (a real robot's sensors,
-# motors and world) and, where
-# Cheetah-Software's source is, MIT's stack beside ours (docs/MIT_BACKEND.md); with
+# motors and world), where their models are the published quadrupeds (docs/ROBOTS.md),
+# and, where Cheetah-Software's source is, MIT's stack beside ours on both plants
+# (docs/MIT_BACKEND.md); with
 # --all also the load grid (about an hour more). Then snapshots the tables into docs/data,
 # draws the figures and writes docs/RESULTS.md and the README's and docs' tables
 # (scripts/results.py). The runs are the sweep specs of experiments/sweeps, run by the
@@ -38,16 +39,24 @@ sweep gains/l1_adaptive.yaml sweeps/gains_l1_adaptive
 sweep adaptation.yaml sweeps/adaptation --seeds "$seeds"
 sweep faults.yaml sweeps/faults --seeds "$seeds"
 if $all; then sweep load_grid.yaml sweeps/load_grid --seeds "$seeds"; fi
+shared="${MMC_SHARED_DIR:-$root/../shared}"
+# the published quadrupeds (docs/ROBOTS.md), where their models' meshes are
+if [[ -d "$shared/robots" ]]; then
+  sweep robots.yaml sweeps/robots
+else
+  echo "reproduce: no published robot models (MMC_SHARED_DIR): the robots tables keep their snapshots"
+fi
 # MIT's Cheetah-Software beside ours (docs/MIT_BACKEND.md), where its source is
-if [[ -d "${MMC_SHARED_DIR:-$root/../shared}/third_party/cheetah-software" ]]; then
+if [[ -d "$shared/third_party/cheetah-software" ]]; then
   bash "$root/scripts/build_mit.sh" cheetah-mmc bench_control
-  CHEETAH_MMC_CLI="$root/build-mit/bin/cheetah-mmc" sweep mit.yaml sweeps/mit --seeds "$seeds"
-  CHEETAH_MMC_CLI="$root/build-mit/bin/cheetah-mmc" sweep adaptation_mit.yaml sweeps/adaptation_mit --seeds "$seeds"
+  for spec in mit plants mit_walk_learning adaptation_mit; do
+    CHEETAH_MMC_CLI="$root/build-mit/bin/cheetah-mmc" sweep "$spec.yaml" "sweeps/$spec" --seeds "$seeds"
+  done
   "$root/build-mit/bin/bench_control" --benchmark_filter='BM_ControlPeriod|BM_ControllerPeriod/0$|BM_MitControlPeriod' \
     --benchmark_repetitions=10 --benchmark_report_aggregates_only=true --benchmark_format=json \
     > "$out/sweeps/mit/bench_mit.json"
 else
-  echo "reproduce: no Cheetah-Software source (MMC_SHARED_DIR): the mit and adaptation_mit tables keep their snapshots"
+  echo "reproduce: no Cheetah-Software source (MMC_SHARED_DIR): the tables of MIT's stack keep their snapshots"
 fi
 if command -v xvfb-run > /dev/null; then
   # Fig. 10(c): walking with the map (3.5 s) and without it (7.5 s), from the side and the front
