@@ -65,9 +65,9 @@ tables:
     caption: "Beside MIT's controller, front legs x2, the attitude map with the least net force and the
       guard deployed unfiltered: learned in place for 100 s, walking at 1 m/s for 100 s, or in place and
       then 100 s more walking at 1 m/s (exploration unscaled: motor_map.map.explore_ref_reward=0 while
-      walking; phase credit: motor_map.map.phase_bins=26 while walking and deployed). In place the last 25 s (from 10 s), at 1 m/s the last 16 s; 10
-      seeds for a map, 3 without (mean ± sd over seeds). The learning columns are the last learning run,
-      its last 20 s."
+      walking; phase credit: motor_map.map.phase_bins=26 while walking and deployed). In place the last
+      25 s (from 10 s), at 1 m/s the last 16 s; 10 seeds for a map, 3 without (mean ± sd over seeds). The
+      learning columns are the last learning run, its last 20 s."
     across: {axis: plant.engine, head: plant, labels: {mujoco: MuJoCo, mit: "MIT's simulator"}}
     rows:
       - {label: "in place: MIT's alone", point: mit_inplace_mpc}
