@@ -40,9 +40,10 @@ sweep adaptation.yaml sweeps/adaptation --seeds "$seeds"
 sweep faults.yaml sweeps/faults --seeds "$seeds"
 if $all; then sweep load_grid.yaml sweeps/load_grid --seeds "$seeds"; fi
 shared="${MMC_SHARED_DIR:-$root/../shared}"
-# the published quadrupeds (docs/ROBOTS.md), where their models' meshes are
+# the published quadrupeds (docs/ROBOTS.md), where their models are: their robot files name
+# the models' folder through MMC_SHARED_DIR
 if [[ -d "$shared/robots" ]]; then
-  sweep robots.yaml sweeps/robots
+  MMC_SHARED_DIR="$shared" sweep robots.yaml sweeps/robots
 else
   echo "reproduce: no published robot models (MMC_SHARED_DIR): the robots tables keep their snapshots"
 fi
